@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(rocksph VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# Bit-identical results need the same rounding everywhere: no contraction into FMAs, no fast-math.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2")
+add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
+
+option(ROCKSPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ROCKSPH_MPI "Build the MPI ensemble driver (OpenMPI)" OFF)
+option(ROCKSPH_TESTS "Build the test suite" ON)
+option(ROCKSPH_BENCH "Build the Google Benchmark target" ON)
+
+if(ROCKSPH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(cmake/dependencies.cmake)
+include(cmake/provenance.cmake)
+
+add_subdirectory(solver)
+add_subdirectory(verification)
+if(ROCKSPH_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ROCKSPH_BENCH)
+  add_subdirectory(tests/bench)
+endif()

@@ -1,0 +1,83 @@
+#pragma once
+// Every parameter of a run, with the paper's values (SPEC.md §2) as defaults. SI units throughout.
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace rocksph {
+
+// Bad input names the field it came from (a config key, a CLI option, a JSON Lines key).
+struct InputError : std::runtime_error {
+  std::string field;
+  InputError(std::string field_, const std::string& what)
+      : std::runtime_error(field_ + ": " + what), field(std::move(field_)) {}
+};
+
+enum class Platen { frictionless, bonded };
+
+struct Geometry {
+  double width = 0.05;    // m
+  double height = 0.10;   // m
+  double dx = 1.0e-3;     // lattice spacing, m
+  double h_over_dx = 1.2; // smoothing length h = h_over_dx * dx
+  double skin_over_dx = 1.0; // neighbour-list skin (SPEC.md §3: displacements stay < 0.5 mm)
+};
+
+struct Material {
+  double density = 2700.0; // kg/m^3
+  double youngs = 25.0e9;  // Pa
+  double poisson = 0.3;
+  double phi0_deg = 30.0;  // initial friction angle
+  double phi1_deg = 5.0;   // residual friction angle
+  double k1 = 1.0 / 1.8;   // actual / theoretical tensile strength
+  double k2 = 0.5;         // residual / actual tensile strength
+  bool failure = true;     // off: purely elastic (the elastic_modulus check)
+};
+
+struct Heterogeneity {
+  double weibull_m = 3.0;       // shape (homogeneity degree); schemes 1-4: 2.5, 3, 4, 5
+  double weibull_x0 = 33.0e6;   // Pa; the scale of Eq. 12 (SPEC.md §6)
+  bool mean_matched = false;    // option: x0 / Gamma(1 + 1/m) so that the mean is 33 MPa
+  std::uint64_t seed = 2020;    // the one uniform field shared by every scheme
+  double uniform_cohesion = 0;  // > 0: every particle gets this c (Pa) instead of a Weibull draw
+};
+
+struct Loading {
+  double platen_velocity = 0.2; // m/s, downward
+  Platen platen = Platen::frictionless;
+};
+
+struct Numerics {
+  double dt = 1.5e-7;            // s
+  int steps = 9000;
+  double av_alpha = 1.0;         // Monaghan artificial viscosity
+  double av_beta = 1.0;
+  double av_eta = 0.1;
+  bool gradient_correction = false;
+  bool jaumann = false;
+  int curve_every = 20;          // σ_a-ε_a sample interval, steps
+  int ae_bin = 20;               // AE rate bin, steps (the paper: 20)
+};
+
+struct RunParams {
+  Geometry geometry;
+  Material material;
+  Heterogeneity heterogeneity;
+  Loading loading;
+  Numerics numerics;
+};
+
+// Derived elastic constants (plane strain).
+struct Elastic {
+  double lambda, shear, p_wave, bar_modulus;
+  explicit Elastic(const Material& m);
+};
+
+// Throws InputError naming the first bad field (dotted path as in the config file, e.g.
+// "geometry.dx"). Also refuses a time step beyond the stability limit, giving the limit.
+void validate(const RunParams& p);
+
+// The Weibull shape of the paper's scheme n = 1..4; throws InputError("scheme") otherwise.
+double scheme_shape(int scheme);
+
+}  // namespace rocksph

@@ -1,0 +1,27 @@
+# Unit tests and RapidCheck properties: one *_test.cpp per source file, all in one GoogleTest binary.
+file(GLOB ROCKSPH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(rocksph_tests ${ROCKSPH_TEST_SOURCES})
+target_link_libraries(rocksph_tests PRIVATE rocksph_verification rapidcheck rapidcheck_gtest GTest::gtest GTest::gtest_main)
+target_compile_definitions(rocksph_tests PRIVATE ROCKSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+include(GoogleTest)
+# A fixed RapidCheck seed in CI (README: how to replay a counterexample); overridable from the environment.
+if(DEFINED ENV{RC_PARAMS})
+  set(ROCKSPH_RC_PARAMS "$ENV{RC_PARAMS}")
+else()
+  set(ROCKSPH_RC_PARAMS "seed=20200077 max_success=1000")
+endif()
+gtest_discover_tests(rocksph_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "RC_PARAMS=${ROCKSPH_RC_PARAMS};ROCKSPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}" LABELS unit)
+
+# Command-line tests: tests/cli/NAME.sh runs against the built binary; NAME.long.sh gets the label 'long'.
+file(GLOB ROCKSPH_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(script ${ROCKSPH_CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli.${name} COMMAND bash ${script})
+  set(label cli)
+  if(script MATCHES "\\.long\\.sh$")
+    set(label long)
+  endif()
+  set_tests_properties(cli.${name} PROPERTIES LABELS ${label} TIMEOUT 1500
+    ENVIRONMENT "ROCKSPH=$<TARGET_FILE:rocksph>;ROCKSPH_SOURCE_DIR=${CMAKE_SOURCE_DIR};ROCKSPH_BUILD_DIR=${CMAKE_BINARY_DIR}")
+endforeach()
