@@ -21,6 +21,7 @@ struct Geometry {
   double dx = 1.0e-3;     // lattice spacing, m
   double h_over_dx = 1.2; // smoothing length h = h_over_dx * dx
   double skin_over_dx = 1.0; // neighbour-list skin (SPEC.md §3: displacements stay < 0.5 mm)
+  bool lateral_roller = false; // mirror walls on the lateral faces (the confined p_wave_speed column)
 };
 
 struct Material {

@@ -1,10 +1,94 @@
 #include "solver/run.hpp"
 
-#include <stdexcept>
+#include <algorithm>
+#include <chrono>
+
+#include "solver/fingerprint.hpp"
+#include "solver/specimen.hpp"
+#include "solver/sph.hpp"
 
 namespace rocksph {
-// Placeholder while the integrator is written (issue 3).
-RunResult run_specimen(const RunParams&, int, const RunObserver&) {
-  throw std::runtime_error("run_specimen: not built yet");
+
+namespace {
+// sigma_a: minus the mean sigma_yy of the top two layers (compression-positive, signed), summed
+// serially in particle order so that it is the same on any thread count.
+double axial_stress(const Particles& p) {
+  double sum = 0;
+  int count = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!in_top_two_layers(p, i)) continue;
+    sum += p.syy[i];
+    ++count;
+  }
+  return -sum / count;
 }
+}  // namespace
+
+RunResult run_specimen(const RunParams& params, int threads, const RunObserver& observer) {
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  RunResult out;
+  out.params = params;
+  SphSolver solver(params, make_specimen(params), BoundaryConfig{true, true, params.geometry.lateral_roller},
+                   threads);
+  out.threads = solver.threads();
+  const auto& nm = params.numerics;
+  const double strain_rate = params.loading.platen_velocity / params.geometry.height;  // eps_a = t v / H
+  const auto n = solver.particles().size();
+
+  StepEvents ev;
+  std::vector<unsigned char> capped(n, 0);
+  int ae_total = 0, bin_events = 0;
+  auto& s = out.summary;
+  s.peak_stress = axial_stress(solver.particles());
+  out.curve.push_back({0, 0.0, s.peak_stress});
+  for (int step = 1; step <= nm.steps; ++step) {
+    solver.step(ev);
+    const double strain = solver.time() * strain_rate;
+    const double sigma = axial_stress(solver.particles());
+    for (std::int32_t i : ev.ae_particles)
+      out.events.push_back({i, step, strain, solver.particles().state[i], solver.particles().cohesion[i]});
+    ae_total += static_cast<int>(ev.ae_particles.size());
+    bin_events += static_cast<int>(ev.ae_particles.size());
+    s.mode_changes += ev.mode_changes;
+    s.capped_events += static_cast<long>(ev.capped_particles.size());
+    for (std::int32_t i : ev.capped_particles) capped[i] = 1;
+    if (sigma > s.peak_stress) {
+      s.peak_stress = sigma;
+      s.peak_strain = strain;
+      s.peak_step = step;
+    }
+    if (step % nm.curve_every == 0 || step == nm.steps) out.curve.push_back({step, strain, sigma});
+    if (step % nm.ae_bin == 0 || step == nm.steps) {
+      out.ae.push_back({step, strain, bin_events, ae_total});
+      if (bin_events > s.ae_rate_max) {
+        s.ae_rate_max = bin_events;
+        s.ae_rate_max_strain = strain;
+      }
+      bin_events = 0;
+    }
+    if (observer.progress && (step % std::max(1, observer.progress_every) == 0 || step == nm.steps)) {
+      const double elapsed = std::chrono::duration<double>(clock::now() - start).count();
+      observer.progress({step, nm.steps, strain, sigma, ae_total, elapsed});
+    }
+    if (observer.snapshot && observer.snapshot_every > 0 && step % observer.snapshot_every == 0)
+      observer.snapshot(step, solver.particles());
+  }
+  out.final_state = solver.particles();
+  s.ae_total = ae_total;
+  s.ae_before_peak = static_cast<int>(
+      std::count_if(out.events.begin(), out.events.end(), [&](const AeRecord& e) { return e.step <= s.peak_step; }));
+  for (auto st : out.final_state.state) {
+    if (st == FailureState::shear) ++s.failed_shear;
+    if (st == FailureState::tensile) ++s.failed_tensile;
+  }
+  s.capped_particles = static_cast<int>(std::count(capped.begin(), capped.end(), 1));
+  s.final_strain = solver.time() * strain_rate;
+  s.fingerprint = fingerprint(out.final_state);
+  out.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
+  out.particle_steps_per_second =
+      out.wall_seconds > 0 ? static_cast<double>(n) * nm.steps / out.wall_seconds : 0.0;
+  return out;
+}
+
 }  // namespace rocksph

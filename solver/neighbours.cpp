@@ -1,0 +1,112 @@
+#include "solver/neighbours.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rocksph {
+
+namespace {
+struct Point {
+  double x, y;
+  std::int32_t entry;
+};
+}  // namespace
+
+NeighbourList build_neighbours(const Particles& p, const Walls& walls, const BoundaryConfig& b,
+                               double support, double skin) {
+  const auto n = static_cast<std::int32_t>(p.size());
+  NeighbourList list;
+  list.radius = support + skin;
+  list.skin = skin;
+  list.x_built = p.x;
+  list.y_built = p.y;
+  list.platen_built = walls.platen_y;
+  const double reach = list.radius;
+
+  // Every point that can be a partner: the real particles and the images of those within reach
+  // of a wall (combinations of one lateral and one horizontal wall give the corner images).
+  std::vector<Point> pts;
+  pts.reserve(static_cast<std::size_t>(n) * 2);
+  for (std::int32_t j = 0; j < n; ++j) {
+    const double x = p.x[j], y = p.y[j];
+    int xs[2] = {mx_none, -1}, ys[2] = {my_none, -1};
+    if (b.lateral && x < reach) xs[1] = mx_left;
+    if (b.lateral && walls.width - x < reach) xs[1] = mx_right;
+    if (b.bottom && y < reach) ys[1] = my_bottom;
+    if (b.top && walls.platen_y - y < reach) ys[1] = my_top;
+    for (int xm : xs) {
+      if (xm < 0) continue;
+      for (int ym : ys) {
+        if (ym < 0) continue;
+        const int kind = image_kind(xm, ym);
+        const Image g = mirror(kind, x, y, 0, 0, walls);
+        pts.push_back({g.x, g.y, j + kind * n});
+      }
+    }
+  }
+
+  // Cell grid over all points, cell side = reach: candidates lie in the 3x3 block around a cell.
+  double xmin = pts[0].x, xmax = xmin, ymin = pts[0].y, ymax = ymin;
+  for (const auto& q : pts) {
+    xmin = std::min(xmin, q.x), xmax = std::max(xmax, q.x);
+    ymin = std::min(ymin, q.y), ymax = std::max(ymax, q.y);
+  }
+  const int cx = static_cast<int>((xmax - xmin) / reach) + 1;
+  const int cy = static_cast<int>((ymax - ymin) / reach) + 1;
+  auto cell_of = [&](double x, double y) {
+    const int i = std::min(cx - 1, static_cast<int>((x - xmin) / reach));
+    const int j = std::min(cy - 1, static_cast<int>((y - ymin) / reach));
+    return std::pair{i, j};
+  };
+  std::vector<std::int32_t> cell_start(static_cast<std::size_t>(cx) * cy + 1, 0), cell_pts(pts.size());
+  for (const auto& q : pts) {
+    auto [i, j] = cell_of(q.x, q.y);
+    ++cell_start[static_cast<std::size_t>(j) * cx + i + 1];
+  }
+  for (std::size_t c = 1; c < cell_start.size(); ++c) cell_start[c] += cell_start[c - 1];
+  {
+    std::vector<std::int32_t> fill(cell_start.begin(), cell_start.end() - 1);
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      auto [i, j] = cell_of(pts[k].x, pts[k].y);
+      cell_pts[fill[static_cast<std::size_t>(j) * cx + i]++] = static_cast<std::int32_t>(k);
+    }
+  }
+
+  const double r2max = reach * reach;
+  list.offset.assign(static_cast<std::size_t>(n) + 1, 0);
+  std::vector<std::int32_t> mine;
+  for (std::int32_t i = 0; i < n; ++i) {
+    mine.clear();
+    auto [ci, cj] = cell_of(p.x[i], p.y[i]);
+    for (int dj = -1; dj <= 1; ++dj) {
+      for (int di = -1; di <= 1; ++di) {
+        const int a = ci + di, c = cj + dj;
+        if (a < 0 || c < 0 || a >= cx || c >= cy) continue;
+        const std::size_t cell = static_cast<std::size_t>(c) * cx + a;
+        for (std::int32_t k = cell_start[cell]; k < cell_start[cell + 1]; ++k) {
+          const Point& q = pts[cell_pts[k]];
+          if (q.entry == i) continue;
+          const double dx = p.x[i] - q.x, dy = p.y[i] - q.y;
+          if (dx * dx + dy * dy < r2max) mine.push_back(q.entry);
+        }
+      }
+    }
+    std::sort(mine.begin(), mine.end());  // a fixed gather order, independent of the grid
+    list.entry.insert(list.entry.end(), mine.begin(), mine.end());
+    list.offset[i + 1] = static_cast<std::int32_t>(list.entry.size());
+  }
+  return list;
+}
+
+bool needs_rebuild(const NeighbourList& list, const Particles& p, const Walls& walls) {
+  double d2max = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double dx = p.x[i] - list.x_built[i], dy = p.y[i] - list.y_built[i];
+    d2max = std::max(d2max, dx * dx + dy * dy);
+  }
+  // A top image moves by 2 dy_w - dy_j: bounded by the real displacement plus twice the platen's.
+  const double dmax = std::sqrt(d2max) + 2.0 * std::abs(walls.platen_y - list.platen_built);
+  return 2.0 * dmax > list.skin;
+}
+
+}  // namespace rocksph

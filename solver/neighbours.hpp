@@ -1,0 +1,38 @@
+#pragma once
+// Verlet neighbour list with a skin: every real particle's candidates (real particles and ghost
+// images) within 2h + skin, in a fixed order, so that each particle's sums are gathered in the same
+// order on any thread count. Built once and rebuilt only when particles have moved more than the
+// skin allows.
+#include <cstdint>
+#include <vector>
+
+#include "solver/boundary.hpp"
+#include "solver/particles.hpp"
+
+namespace rocksph {
+
+struct NeighbourList {
+  // Candidates of particle i: entries [offset[i], offset[i+1]); entry = partner + kind * n.
+  std::vector<std::int32_t> offset;
+  std::vector<std::int32_t> entry;
+  // Positions and platen line at the build, to decide when to rebuild.
+  std::vector<double> x_built, y_built;
+  double platen_built = 0;
+  double radius = 0;  // 2h + skin
+  double skin = 0;
+
+  std::size_t pairs() const { return entry.size(); }
+};
+
+struct BoundaryConfig {
+  bool bottom = true, top = true, lateral = false;
+};
+
+NeighbourList build_neighbours(const Particles& p, const Walls& walls, const BoundaryConfig& b,
+                               double support, double skin);
+
+// True when some pair may have come closer than the list radius allows: twice the largest
+// displacement of any real or ghost point since the build exceeds the skin.
+bool needs_rebuild(const NeighbourList& list, const Particles& p, const Walls& walls);
+
+}  // namespace rocksph
