@@ -9,7 +9,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 # Bit-identical results need the same rounding everywhere: no contraction into FMAs, no fast-math.
 set(CMAKE_CXX_FLAGS_RELEASE "-O2")
-add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
+# -fno-math-errno only drops errno writes from sqrt; it changes no result.
+add_compile_options(-ffp-contract=off -fno-fast-math -fno-math-errno -Wall -Wextra)
 
 option(ROCKSPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ROCKSPH_MPI "Build the MPI ensemble driver (OpenMPI)" OFF)

@@ -32,12 +32,11 @@ class HyperbolicKernel {
     return 0.0;
   }
   static double dphi(double q) {
-    if (q < 1.0) return 3.0 * q * q - 6.0;
-    if (q < 2.0) {
-      const double t = 2.0 - q;
-      return -3.0 * t * t;
-    }
-    return 0.0;
+    // Both branches computed and selected: the solver calls this for every candidate pair, and a
+    // data-dependent branch there mispredicts often.
+    const double t = q < 2.0 ? 2.0 - q : 0.0;
+    const double inner = 3.0 * q * q - 6.0, outer = -3.0 * t * t;
+    return q < 1.0 ? inner : outer;
   }
 
  private:

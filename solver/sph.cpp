@@ -39,43 +39,61 @@ SphSolver::SphSolver(const RunParams& params, Particles particles, BoundaryConfi
   pair_gy_.resize(list_.pairs());
   pair_rx_.resize(list_.pairs());
   pair_ry_.resize(list_.pairs());
+    pair_mu_.resize(list_.pairs());
   correction_.assign(4 * n, 0.0);
   ax_.assign(n, 0.0);
   ay_.assign(n, 0.0);
   ae_flag_.assign(n, 0);
+  volume_.assign(n, 0.0);
+  inv_rho_.assign(n, 0.0);
+  refresh_density_terms();
   update_geometry();
+}
+
+void SphSolver::refresh_density_terms() {
+  const auto n = static_cast<std::int32_t>(p_.size());
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::int32_t i = 0; i < n; ++i) {
+    inv_rho_[i] = 1.0 / p_.rho[i];
+    volume_[i] = p_.mass * inv_rho_[i];
+  }
 }
 
 void SphSolver::update_geometry() {
   const auto n = static_cast<std::int32_t>(p_.size());
   const double support2 = kernel_.support() * kernel_.support();
+  const double eta2h2 = params_.numerics.av_eta * params_.numerics.av_eta * h_ * h_;
   const bool correct = params_.numerics.gradient_correction;
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::int32_t i = 0; i < n; ++i) {
     const std::int32_t begin = list_.offset[i], end = list_.offset[i + 1];
+    const double xi = p_.x[i], yi = p_.y[i];
     std::int32_t slot = begin;
     double m00 = 0, m01 = 0, m10 = 0, m11 = 0;
     for (std::int32_t e = begin; e < end; ++e) {
       const std::int32_t code = list_.entry[e];
-      const std::int32_t j = code < n ? code : code % n, kind = code < n ? 0 : code / n;
-      double xj = p_.x[j], yj = p_.y[j];
-      if (kind != 0) {
-        const Image g = mirror(kind, xj, yj, 0.0, 0.0, walls_);
-        xj = g.x;
-        yj = g.y;
+      double xj, yj;
+      if (code < n) {
+        xj = p_.x[code], yj = p_.y[code];
+      } else {
+        const Image g = mirror(code / n, p_.x[code % n], p_.y[code % n], 0.0, 0.0, walls_);
+        xj = g.x, yj = g.y;
       }
-      const double rx = p_.x[i] - xj, ry = p_.y[i] - yj;
+      const double rx = xi - xj, ry = yi - yj;
       const double r2 = rx * rx + ry * ry;
-      if (r2 >= support2) continue;
+      // Branch-free compaction: every candidate is written to the next slot, which only advances
+      // for a pair inside the support (about 20 of the 36 candidates on the lattice).
       const double f = kernel_.gradW_factor(std::sqrt(r2));
       pair_entry_[slot] = code;
       pair_gx_[slot] = f * rx;
       pair_gy_[slot] = f * ry;
       pair_rx_[slot] = rx;
       pair_ry_[slot] = ry;
-      ++slot;
-      if (correct) {  // M^{ab} = sum_j V_j dW/dx^a (x_j - x_i)^b
-        const double vol = p_.mass / p_.rho[j];
+      pair_mu_[slot] = h_ / (r2 + eta2h2);
+      const bool inside = r2 < support2;
+      slot += inside;
+      if (correct && inside) {  // M^{ab} = sum_j V_j dW/dx^a (x_j - x_i)^b
+        const double vol = volume_[code < n ? code : code % n];
         m00 -= vol * f * rx * rx;
         m01 -= vol * f * rx * ry;
         m10 -= vol * f * ry * rx;
@@ -95,67 +113,78 @@ void SphSolver::update_geometry() {
 
 void SphSolver::compute_acceleration() {
   const auto n = static_cast<std::int32_t>(p_.size());
-  const double alpha = params_.numerics.av_alpha, beta = params_.numerics.av_beta;
-  const double eta2h2 = params_.numerics.av_eta * params_.numerics.av_eta * h_ * h_;
+  const double av_c = params_.numerics.av_alpha * c_sound_, beta = params_.numerics.av_beta;
   const double m = p_.mass;
+  // Raw pointers so that the compiler keeps them in registers across the pair loop.
+  const double *vx = p_.vx.data(), *vy = p_.vy.data(), *rho = p_.rho.data(), *inv_rho = inv_rho_.data();
+  const double *sxx = p_.sxx.data(), *syy = p_.syy.data(), *sxy = p_.sxy.data();
+  const double *gxs = pair_gx_.data(), *gys = pair_gy_.data(), *rxs = pair_rx_.data(), *rys = pair_ry_.data();
+  const double* mus = pair_mu_.data();
+  const std::int32_t* entries = pair_entry_.data();
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::int32_t i = 0; i < n; ++i) {
-    const double rho_i = p_.rho[i];
-    const double sxx_i = p_.sxx[i], syy_i = p_.syy[i], sxy_i = p_.sxy[i];
+    const double rho_i = rho[i], inv_rho_i = inv_rho[i], vxi = vx[i], vyi = vy[i];
+    const double sxx_i = sxx[i], syy_i = syy[i], sxy_i = sxy[i];
     double ax = 0, ay = 0;
     const std::int32_t begin = list_.offset[i], end = begin + count_[i];
     for (std::int32_t e = begin; e < end; ++e) {
-      const std::int32_t code = pair_entry_[e];
-      const std::int32_t j = code < n ? code : code % n, kind = code < n ? 0 : code / n;
-      double vxj = p_.vx[j], vyj = p_.vy[j], sign = 1.0;
-      if (kind != 0) {
-        const Image g = mirror(kind, p_.x[j], p_.y[j], vxj, vyj, walls_);
+      const std::int32_t code = entries[e];
+      std::int32_t j = code;
+      double vxj, vyj, sign = 1.0;
+      if (code < n) {
+        vxj = vx[j], vyj = vy[j];
+      } else {
+        j = code % n;
+        const Image g = mirror(code / n, p_.x[j], p_.y[j], vx[j], vy[j], walls_);
         vxj = g.vx, vyj = g.vy, sign = g.sxy_sign;
       }
-      const double rho_j = p_.rho[j];
-      const double rx = pair_rx_[e], ry = pair_ry_[e];
-      const double vr = (p_.vx[i] - vxj) * rx + (p_.vy[i] - vyj) * ry;
-      double visc = 0;
-      if (vr < 0) {  // approaching pair only (Monaghan)
-        const double mu = h_ * vr / (rx * rx + ry * ry + eta2h2);
-        visc = (-alpha * c_sound_ * mu + beta * mu * mu) / (0.5 * (rho_i + rho_j));
-      }
-      const double inv = 1.0 / (rho_i * rho_j);
-      const double txx = (sxx_i + p_.sxx[j]) * inv - visc;
-      const double tyy = (syy_i + p_.syy[j]) * inv - visc;
-      const double txy = (sxy_i + sign * p_.sxy[j]) * inv;
-      const double gx = pair_gx_[e], gy = pair_gy_[e];
-      ax += m * (txx * gx + txy * gy);
-      ay += m * (txy * gx + tyy * gy);
+      const double rx = rxs[e], ry = rys[e];
+      const double vr = (vxi - vxj) * rx + (vyi - vyj) * ry;
+      // Monaghan viscosity acts on approaching pairs only; a select, not a branch.
+      const double mu = vr * mus[e];
+      const double pi_ij = (-av_c * mu + beta * mu * mu) * 2.0 / (rho_i + rho[j]);
+      const double visc = vr < 0 ? pi_ij : 0.0;
+      const double inv = inv_rho_i * inv_rho[j];
+      const double txx = (sxx_i + sxx[j]) * inv - visc;
+      const double tyy = (syy_i + syy[j]) * inv - visc;
+      const double txy = (sxy_i + sign * sxy[j]) * inv;
+      const double gx = gxs[e], gy = gys[e];
+      ax += txx * gx + txy * gy;
+      ay += txy * gx + tyy * gy;
     }
-    ax_[i] = ax;
-    ay_[i] = ay;
+    ax_[i] = m * ax;
+    ay_[i] = m * ay;
   }
 }
 
 void SphSolver::update_stress(StepEvents& events) {
   const auto n = static_cast<std::int32_t>(p_.size());
-  const double m = p_.mass;
   const bool jaumann = params_.numerics.jaumann;
   const bool failure = params_.material.failure;
   const double k1 = params_.material.k1, k2 = params_.material.k2;
+  const double *vx = p_.vx.data(), *vy = p_.vy.data(), *volume = volume_.data();
+  const double *gxs = pair_gx_.data(), *gys = pair_gy_.data();
+  const std::int32_t* entries = pair_entry_.data();
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::int32_t i = 0; i < n; ++i) {
     // Velocity gradient L^{ab} = sum_j V_j (v_j - v_i)^a dW/dx^b.
     double lxx = 0, lxy = 0, lyx = 0, lyy = 0;
-    const double vxi = p_.vx[i], vyi = p_.vy[i];
+    const double vxi = vx[i], vyi = vy[i];
     const std::int32_t begin = list_.offset[i], end = begin + count_[i];
     for (std::int32_t e = begin; e < end; ++e) {
-      const std::int32_t code = pair_entry_[e];
-      const std::int32_t j = code < n ? code : code % n, kind = code < n ? 0 : code / n;
-      double vxj = p_.vx[j], vyj = p_.vy[j];
-      if (kind != 0) {
-        const Image g = mirror(kind, p_.x[j], p_.y[j], vxj, vyj, walls_);
+      const std::int32_t code = entries[e];
+      std::int32_t j = code;
+      double vxj, vyj;
+      if (code < n) {
+        vxj = vx[j], vyj = vy[j];
+      } else {
+        j = code % n;
+        const Image g = mirror(code / n, p_.x[j], p_.y[j], vx[j], vy[j], walls_);
         vxj = g.vx, vyj = g.vy;
       }
-      const double vol = m / p_.rho[j];
+      const double vol = volume[j];
       const double dvx = vol * (vxj - vxi), dvy = vol * (vyj - vyi);
-      const double gx = pair_gx_[e], gy = pair_gy_[e];
+      const double gx = gxs[e], gy = gys[e];
       lxx += dvx * gx;
       lxy += dvx * gy;
       lyx += dvy * gx;
@@ -208,6 +237,7 @@ void SphSolver::update_stress(StepEvents& events) {
     if (f & flag_mode_change) ++events.mode_changes;
     if (f & flag_capped) events.capped_particles.push_back(i);
   }
+  refresh_density_terms();  // rho(n + 1) for the next step's sums; no thread reads a rho being written
 }
 
 void SphSolver::step(StepEvents& events) {
@@ -229,6 +259,7 @@ void SphSolver::step(StepEvents& events) {
     pair_gy_.resize(list_.pairs());
     pair_rx_.resize(list_.pairs());
     pair_ry_.resize(list_.pairs());
+    pair_mu_.resize(list_.pairs());
     ++rebuilds_;
   }
   update_geometry();

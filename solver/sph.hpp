@@ -39,6 +39,7 @@ class SphSolver {
   int threads() const { return threads_; }
 
  private:
+  void refresh_density_terms();   // volume_ and inv_rho_ from the current densities
   void update_geometry();         // active pairs and kernel gradients at the current positions
   void compute_acceleration();    // a(n) from sigma(n), viscosity with v(n - 1/2)
   void update_stress(StepEvents& events);  // rates from v(n + 1/2), sigma(n + 1), rho(n + 1), failure
@@ -59,9 +60,11 @@ class SphSolver {
   std::vector<std::int32_t> count_;
   std::vector<std::int32_t> pair_entry_;
   std::vector<double> pair_gx_, pair_gy_, pair_rx_, pair_ry_;
+  std::vector<double> pair_mu_;  // h / (r^2 + eta^2 h^2) of the viscosity
   // Inverse of the kernel-gradient moment matrix (gradient correction), per particle, row-major 2x2.
   std::vector<double> correction_;
   std::vector<double> ax_, ay_;
+  std::vector<double> volume_, inv_rho_;  // m/rho_j and 1/rho_j at the start of a pass
   std::vector<unsigned char> ae_flag_;
 };
 
