@@ -1,0 +1,192 @@
+#include "verification/config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <unistd.h>
+
+namespace rocksph {
+namespace {
+
+// Counts the fields of an aggregate, so that a field added to params.hpp without a JSON key fails here.
+struct AnyField {
+  template <class T>
+  operator T() const;
+};
+template <class T, class... A>
+constexpr std::size_t field_count() {
+  if constexpr (requires { T{A{}..., AnyField{}}; }) return field_count<T, A..., AnyField>();
+  else return sizeof...(A);
+}
+
+// The field that a config throws on, or "" if it is accepted.
+std::string field_of(const std::string& json_text) {
+  try {
+    params_from_json(nlohmann::json::parse(json_text));
+    return "";
+  } catch (const InputError& e) {
+    return e.field;
+  }
+}
+
+RunParams unusual() {
+  RunParams p;
+  p.geometry.width = 0.02;
+  p.geometry.height = 0.04;
+  p.geometry.dx = 1.0e-3;
+  p.geometry.h_over_dx = 1.0 + 1.0 / 3.0;
+  p.geometry.skin_over_dx = 0.1 + 0.2;  // 0.30000000000000004
+  p.geometry.lateral_roller = true;
+  p.material.density = 2700.0000000000005;
+  p.material.youngs = 25e9 * (1 + 1e-15);
+  p.material.poisson = 0.2999999999999999;
+  p.material.phi0_deg = 30.000000000000004;
+  p.material.phi1_deg = std::nextafter(5.0, 6.0);
+  p.material.k1 = 1.0 / 1.8;
+  p.material.k2 = 1.0 / 3.0;
+  p.material.failure = false;
+  p.heterogeneity.weibull_m = M_PI;
+  p.heterogeneity.weibull_x0 = 33e6 / std::tgamma(1 + 1 / M_PI);
+  p.heterogeneity.mean_matched = true;
+  p.heterogeneity.seed = std::numeric_limits<std::uint64_t>::max();
+  p.heterogeneity.uniform_cohesion = 1.2345678901234567e7;
+  p.loading.platen_velocity = 0.1 * 3;
+  p.loading.platen = Platen::bonded;
+  p.numerics.dt = 1.0e-7 / 3.0;
+  p.numerics.steps = 12345;
+  p.numerics.av_alpha = 0.7;
+  p.numerics.av_beta = 2.0 / 3.0;
+  p.numerics.av_eta = 0.01;
+  p.numerics.gradient_correction = true;
+  p.numerics.jaumann = true;
+  p.numerics.curve_every = 7;
+  p.numerics.ae_bin = 11;
+  return p;
+}
+
+TEST(Config, EveryParamsFieldHasAKey) {
+  // If one of these fails, a field was added to solver/params.hpp: give it a key in config.cpp
+  // (params_to_json, params_from_json, params_equal) and set it in unusual() above.
+  EXPECT_EQ(field_count<Geometry>(), 6u);
+  EXPECT_EQ(field_count<Material>(), 8u);
+  EXPECT_EQ(field_count<Heterogeneity>(), 5u);
+  EXPECT_EQ(field_count<Loading>(), 2u);
+  EXPECT_EQ(field_count<Numerics>(), 9u);
+  EXPECT_EQ(field_count<RunParams>(), 5u);
+  const auto j = params_to_json(RunParams{});
+  std::size_t keys = 0;
+  for (const auto& [group, obj] : j.items()) keys += obj.size();
+  EXPECT_EQ(keys, 6u + 8u + 5u + 2u + 9u);
+}
+
+TEST(Config, RoundTripIsExact) {
+  const RunParams p = unusual();
+  ASSERT_NO_THROW(validate(p));
+  ASSERT_FALSE(params_equal(p, RunParams{}));
+  const auto j = params_to_json(p);
+  // Through the text, as a config file would go.
+  const RunParams q = params_from_json(nlohmann::json::parse(j.dump()));
+  EXPECT_TRUE(params_equal(p, q));
+  EXPECT_EQ(params_to_json(q).dump(), j.dump());
+  EXPECT_EQ(q.heterogeneity.seed, std::numeric_limits<std::uint64_t>::max());
+  EXPECT_EQ(q.geometry.skin_over_dx, 0.1 + 0.2);
+  // Defaults, too, and into a different base.
+  EXPECT_TRUE(params_equal(params_from_json(params_to_json(RunParams{}), p), RunParams{}));
+}
+
+TEST(Config, LayoutAndUnits) {
+  const auto j = params_to_json(RunParams{});
+  EXPECT_EQ(j.at("loading").at("platen"), "frictionless");
+  EXPECT_EQ(j.at("geometry").at("dx").get<double>(), 1.0e-3);
+  EXPECT_EQ(j.at("material").at("youngs").get<double>(), 25.0e9);
+  EXPECT_TRUE(j.at("heterogeneity").at("seed").is_number_unsigned());
+  EXPECT_TRUE(j.at("numerics").at("steps").is_number_integer());
+  EXPECT_TRUE(j.at("material").at("failure").is_boolean());
+}
+
+TEST(Config, PartialObjectsKeepTheBase) {
+  RunParams base;
+  base.numerics.steps = 77;
+  const RunParams p = params_from_json(nlohmann::json::parse(R"({"material":{"poisson":0.25}})"), base);
+  EXPECT_EQ(p.material.poisson, 0.25);
+  EXPECT_EQ(p.numerics.steps, 77);
+  EXPECT_EQ(p.material.youngs, 25.0e9);
+  EXPECT_TRUE(params_equal(params_from_json(nlohmann::json::object()), RunParams{}));
+  // An integer where a double is expected is a number, not a type error.
+  EXPECT_EQ(params_from_json(nlohmann::json::parse(R"({"material":{"density":2700}})")).material.density, 2700.0);
+}
+
+TEST(Config, UnknownKeysAreNamed) {
+  try {
+    params_from_json(nlohmann::json::parse(R"({"material":{"phii0":30}})"));
+    FAIL() << "unknown key accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field, "material.phii0");
+    EXPECT_EQ(std::string(e.what()).rfind("material.phii0: unknown key", 0), 0u) << e.what();
+  }
+  EXPECT_EQ(field_of(R"({"numerix":{}})"), "numerix");
+  EXPECT_EQ(field_of(R"({"loading":{"velocity":0.1}})"), "loading.velocity");
+}
+
+TEST(Config, WrongTypesAreNamed) {
+  EXPECT_EQ(field_of(R"({"numerics":{"steps":1.5}})"), "numerics.steps");
+  EXPECT_EQ(field_of(R"({"numerics":{"steps":"100"}})"), "numerics.steps");
+  EXPECT_EQ(field_of(R"({"numerics":{"steps":1e12}})"), "numerics.steps");
+  EXPECT_EQ(field_of(R"({"numerics":{"steps":99999999999}})"), "numerics.steps");
+  EXPECT_EQ(field_of(R"({"geometry":{"dx":"1mm"}})"), "geometry.dx");
+  EXPECT_EQ(field_of(R"({"material":{"failure":1}})"), "material.failure");
+  EXPECT_EQ(field_of(R"({"heterogeneity":{"seed":-1}})"), "heterogeneity.seed");
+  EXPECT_EQ(field_of(R"({"heterogeneity":{"seed":2.5}})"), "heterogeneity.seed");
+  EXPECT_EQ(field_of(R"({"geometry":[1,2]})"), "geometry");
+  EXPECT_EQ(field_of(R"([1,2])"), "config");
+}
+
+TEST(Config, OutOfRangeValuesAreNamedByValidate) {
+  EXPECT_EQ(field_of(R"({"geometry":{"dx":-1}})"), "geometry.dx");
+  EXPECT_EQ(field_of(R"({"numerics":{"dt":1e-6}})"), "numerics.dt");
+  EXPECT_EQ(field_of(R"({"numerics":{"steps":-5}})"), "numerics.steps");
+  EXPECT_EQ(field_of(R"({"material":{"poisson":0.5}})"), "material.poisson");
+  EXPECT_EQ(field_of(R"({"heterogeneity":{"weibull_m":0}})"), "heterogeneity.weibull_m");
+}
+
+TEST(Config, PlatenMustBeNamed) {
+  EXPECT_EQ(field_of(R"({"loading":{"platen":"glued"}})"), "loading.platen");
+  EXPECT_EQ(field_of(R"({"loading":{"platen":1}})"), "loading.platen");
+  EXPECT_EQ(params_from_json(nlohmann::json::parse(R"({"loading":{"platen":"bonded"}})")).loading.platen,
+            Platen::bonded);
+}
+
+TEST(Config, FilesMissingOrMalformed) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("rocksph_config_test." + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  try {
+    load_config(dir / "absent.json");
+    FAIL() << "missing file accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field, "config");
+    EXPECT_NE(std::string(e.what()).find("cannot read"), std::string::npos) << e.what();
+  }
+  {
+    std::ofstream(dir / "bad.json") << R"({"numerics": {"steps": 10,}})";
+  }
+  try {
+    load_config(dir / "bad.json");
+    FAIL() << "malformed JSON accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field, "config");
+    EXPECT_NE(std::string(e.what()).find("malformed JSON at byte 27"), std::string::npos) << e.what();
+  }
+  {
+    std::ofstream(dir / "good.json") << params_to_json(unusual()).dump(2);
+  }
+  EXPECT_TRUE(params_equal(load_config(dir / "good.json"), unusual()));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace rocksph
