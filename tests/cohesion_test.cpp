@@ -1,0 +1,89 @@
+#include "solver/cohesion.hpp"
+
+#include <gsl/gsl_cdf.h>
+#include <gsl/gsl_sf_gamma.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace rocksph {
+
+namespace {
+Heterogeneity shape(double m) {
+  Heterogeneity h;
+  h.weibull_m = m;
+  return h;
+}
+}  // namespace
+
+TEST(Cohesion, UniformFieldIsOpenAndReproducible) {
+  const auto a = uniform_field(5000, 2020), b = uniform_field(5000, 2020), c = uniform_field(5000, 2021);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  for (double u : a) {
+    EXPECT_GT(u, 0.0);
+    EXPECT_LT(u, 1.0);
+  }
+}
+
+TEST(Cohesion, GeneratorIsGslMt19937) {
+  // mt19937 seeded with 5489 (the reference seed): its first 32-bit output is 3499211612, so
+  // GSL's uniform (x / 2^32) is 0.8147236863931789. A different engine would not give it.
+  const auto u = uniform_field(1, 5489);
+  EXPECT_DOUBLE_EQ(u[0], 3499211612.0 / 4294967296.0);
+}
+
+TEST(Cohesion, EmpiricalDistributionMatchesWeibullCdf) {
+  for (double m : {2.5, 3.0, 4.0, 5.0}) {
+    auto c = weibull_cohesion(uniform_field(5000, 7), shape(m));
+    std::sort(c.begin(), c.end());
+    // Kolmogorov-Smirnov distance against p(c) = 1 - exp(-(c/x0)^m) (Eq. 12).
+    double d = 0;
+    const double n = static_cast<double>(c.size());
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      const double p = 1.0 - std::exp(-std::pow(c[i] / 33e6, m));
+      d = std::max({d, std::abs(p - i / n), std::abs(p - (i + 1) / n)});
+    }
+    // 1.63 / sqrt(n) is the 1% critical value: a correct sampler fails this one time in a hundred
+    // seeds, and this seed is fixed.
+    EXPECT_LT(d, 1.63 / std::sqrt(n)) << "m = " << m;
+    const double mean = std::accumulate(c.begin(), c.end(), 0.0) / n;
+    const double expected = 33e6 * gsl_sf_gamma(1 + 1 / m);  // 29.28, 29.47, 29.91, 30.30 MPa
+    EXPECT_NEAR(mean, expected, 0.02 * expected) << "m = " << m;
+  }
+}
+
+TEST(Cohesion, SpecMeans) {
+  const double means[] = {29.28e6, 29.47e6, 29.91e6, 30.30e6};
+  const double ms[] = {2.5, 3.0, 4.0, 5.0};
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(33e6 * gsl_sf_gamma(1 + 1 / ms[k]), means[k], 0.01e6);
+}
+
+TEST(Cohesion, SameProbabilityAtTheSamePositionInEveryScheme) {
+  const auto u = uniform_field(5000, 2020);
+  const auto c1 = weibull_cohesion(u, shape(2.5)), c4 = weibull_cohesion(u, shape(5.0));
+  std::vector<std::size_t> r1(u.size()), r4(u.size());
+  std::iota(r1.begin(), r1.end(), 0);
+  std::iota(r4.begin(), r4.end(), 0);
+  std::sort(r1.begin(), r1.end(), [&](auto a, auto b) { return c1[a] < c1[b]; });
+  std::sort(r4.begin(), r4.end(), [&](auto a, auto b) { return c4[a] < c4[b]; });
+  EXPECT_EQ(r1, r4);  // rank-identical
+  // Where u = 1 - 1/e every scheme has c = x0.
+  const std::vector<double> pivot{1.0 - std::exp(-1.0)};
+  for (double m : {2.5, 3.0, 4.0, 5.0}) EXPECT_NEAR(weibull_cohesion(pivot, shape(m))[0], 33e6, 1e-6);
+  // The smaller m, the wider the spread (paper Section 4).
+  EXPECT_GT(*std::max_element(c1.begin(), c1.end()), *std::max_element(c4.begin(), c4.end()));
+  EXPECT_LT(*std::min_element(c1.begin(), c1.end()), *std::min_element(c4.begin(), c4.end()));
+}
+
+TEST(Cohesion, MeanMatchedScale) {
+  Heterogeneity h = shape(3.0);
+  h.mean_matched = true;
+  EXPECT_NEAR(weibull_scale(h), 33e6 / gsl_sf_gamma(4.0 / 3.0), 1e-3);
+  auto c = weibull_cohesion(uniform_field(20000, 3), h);
+  EXPECT_NEAR(std::accumulate(c.begin(), c.end(), 0.0) / c.size(), 33e6, 0.01 * 33e6);
+}
+
+}  // namespace rocksph

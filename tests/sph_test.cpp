@@ -1,0 +1,90 @@
+#include "solver/sph.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "solver/fingerprint.hpp"
+#include "solver/run.hpp"
+#include "solver/specimen.hpp"
+
+namespace rocksph {
+
+namespace {
+RunParams small_failure_run() {
+  RunParams p;
+  p.geometry.width = 12e-3;
+  p.geometry.height = 24e-3;
+  p.numerics.steps = 1500;
+  p.loading.platen_velocity = 2.0;  // ten times the paper's, to fail particles within the short run
+  p.heterogeneity.weibull_m = 2.5;
+  return p;
+}
+
+template <class T>
+bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+}  // namespace
+
+TEST(Sph, BitIdenticalOnOneAndTwoThreads) {
+  const RunParams p = small_failure_run();
+  const RunResult one = run_specimen(p, 1), two = run_specimen(p, 2);
+  ASSERT_GT(one.summary.ae_total, 0) << "the test must exercise the failure map";
+  const Particles &a = one.final_state, &b = two.final_state;
+  for (auto field : {&Particles::x, &Particles::y, &Particles::vx, &Particles::vy, &Particles::rho, &Particles::sxx,
+                     &Particles::syy, &Particles::sxy})
+    EXPECT_TRUE(same_bytes(a.*field, b.*field));
+  EXPECT_TRUE(same_bytes(a.state, b.state));
+  EXPECT_TRUE(same_bytes(a.fail_step, b.fail_step));
+  EXPECT_EQ(one.summary.fingerprint, two.summary.fingerprint);
+  EXPECT_EQ(one.events.size(), two.events.size());
+}
+
+TEST(Sph, FingerprintSeesOneBit) {
+  const Particles p = make_specimen(small_failure_run());
+  Particles q = p;
+  q.sxx[7] = std::nextafter(q.sxx[7], 1.0);
+  EXPECT_NE(fingerprint(p), fingerprint(q));
+  EXPECT_EQ(fingerprint_hex(0x1234abcdull), "000000001234abcd");
+}
+
+TEST(Sph, RestStaysAtRest) {
+  // No load, no stress: nothing moves (the mirror boundaries add no spurious force).
+  RunParams p = small_failure_run();
+  p.loading.platen_velocity = 0;
+  p.numerics.steps = 200;
+  const RunResult r = run_specimen(p, 1);
+  for (std::size_t i = 0; i < r.final_state.size(); ++i) {
+    ASSERT_EQ(r.final_state.vx[i], 0.0);
+    ASSERT_EQ(r.final_state.vy[i], 0.0);
+    ASSERT_EQ(r.final_state.syy[i], 0.0);
+  }
+}
+
+TEST(Sph, UniformCompressionOfTheLatticeGivesTheLatticeFactor) {
+  // A linear velocity field v_y = -e y with mirrored ghosts: the SPH strain rate of every particle
+  // not at a lateral face is 0.9452 e (SPEC.md §4), and exactly e with the gradient correction.
+  for (bool corrected : {false, true}) {
+    RunParams p = small_failure_run();
+    p.material.failure = false;
+    p.numerics.gradient_correction = corrected;
+    Particles part = make_specimen(p);
+    const double e = 1.0;  // 1/s
+    const double v = e * p.geometry.height;
+    p.loading.platen_velocity = v;
+    for (std::size_t i = 0; i < part.size(); ++i) part.vy[i] = -e * part.y[i];
+    // Solver at v(n-1/2) = field; one step's stress increment is dt * (lambda+2G) * strain rate.
+    SphSolver s(p, part, BoundaryConfig{}, 1);
+    StepEvents ev;
+    s.step(ev);
+    const Elastic el(p.material);
+    const Particles& q = s.particles();
+    const std::size_t i = static_cast<std::size_t>(q.ny / 2) * q.nx + q.nx / 2;
+    const double rate = -q.syy[i] / ((el.lambda + 2 * el.shear) * p.numerics.dt);
+    EXPECT_NEAR(rate / e, corrected ? 1.0 : 0.9452, 2e-3) << (corrected ? "corrected" : "plain");
+  }
+}
+
+}  // namespace rocksph
