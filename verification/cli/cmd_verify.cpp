@@ -1,0 +1,56 @@
+// rocksph verify: run the verification checks, print a table, optionally write them as JSON.
+// Exit 0 when every check passes, 1 otherwise. Each suite of checks is one option-gated block in
+// collect_checks(); a new suite (e.g. --trends) adds its option to Opts and one block there.
+#include <algorithm>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "solver/params.hpp"
+#include "verification/analytic_checks.hpp"
+#include "verification/atomic_file.hpp"
+#include "verification/check_report.hpp"
+#include "verification/cli/command.hpp"
+#include "verification/elastic_checks.hpp"
+
+namespace {
+
+struct Opts {
+  std::string json_path;  // empty: no JSON file
+  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  bool analytic_only = false;
+};
+
+std::vector<rocksph::Check> collect_checks(const Opts& o) {
+  std::vector<rocksph::Check> checks = rocksph::analytic_checks();
+  if (!o.analytic_only) {
+    std::vector<rocksph::Check> elastic = rocksph::elastic_checks(o.threads);
+    checks.insert(checks.end(), elastic.begin(), elastic.end());
+  }
+  return checks;
+}
+
+int run_verify(const Opts& o) {
+  if (o.threads < 1) throw rocksph::InputError("threads", "must be >= 1");
+  const std::vector<rocksph::Check> checks = collect_checks(o);
+  std::cout << rocksph::format_check_table(checks) << std::flush;
+  if (!o.json_path.empty())
+    rocksph::write_file_atomic(o.json_path, rocksph::checks_to_json(checks).dump(2) + "\n");
+  return rocksph::all_pass(checks) ? 0 : 1;
+}
+
+const bool registered = rocksph::cli::register_command(
+    "verify", "Run the verification checks (analytic stress-drop cases, elastic wave and modulus checks)",
+    [](CLI::App& sub) {
+      auto opts = std::make_shared<Opts>();
+      sub.add_option("--json", opts->json_path, "Also write the checks as JSON to FILE (atomically)")
+          ->type_name("FILE");
+      sub.add_option("--threads", opts->threads, "Threads for the SPH runs of the elastic checks")
+          ->capture_default_str();
+      sub.add_flag("--analytic-only", opts->analytic_only, "Run only the analytic (hand-derived) checks");
+      return std::function<int()>([opts] { return run_verify(*opts); });
+    });
+
+}  // namespace
