@@ -127,6 +127,9 @@ std::string fp_flags() {
 #else
   s += ", no -ffast-math";
 #endif
+#ifdef __NO_MATH_ERRNO__
+  s += ", -fno-math-errno";
+#endif
   s += ", FLT_EVAL_METHOD=" + std::to_string(__FLT_EVAL_METHOD__);
   s += std::string(", rounding=") + rounding_name();
 #ifdef __FP_FAST_FMA

@@ -20,6 +20,8 @@ expect() {
   local name=$1 field=$2
   shift 2
   local out="$work/out-$name"
+  # A short run, so that a wrongly accepted input costs seconds, not a full 9000-step run.
+  case " $* " in *" --steps "*) ;; *) set -- "$@" --steps 2 ;; esac
   "$ROCKSPH" run "$@" --out "$out" --quiet >"$work/$name.stdout" 2>"$work/$name.stderr"
   local rc=$?
   local lines bad=0

@@ -201,7 +201,7 @@ const bool registered = register_command(
       sub.add_option("--m", o->m, "Weibull shape m (instead of --scheme)");
       sub.add_option("--steps", o->steps, "Number of time steps (default 9000)");
       sub.add_option("--threads", o->threads, "OpenMP threads (default: all cores)");
-      sub.add_option("--seed", o->seed, "Seed of the cohesion field (default 2020)");
+      sub.add_option("--seed", o->seed, "Seed of the cohesion field, 0..2^64-1 (default 2020)")->type_name("UINT");
       sub.add_option("--out", o->out, "Output folder (default out/run-scheme<N> or out/run-m<M>)");
       sub.add_option("--config", o->config, "JSON parameters file (applied first; options override it)");
       sub.add_option("--vtk-every", o->vtk_every, "Write DIR/vtk/step_NNNNNN.vtk every N steps (0: never)");
