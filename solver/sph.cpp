@@ -240,6 +240,17 @@ void SphSolver::update_stress(StepEvents& events) {
   refresh_density_terms();  // rho(n + 1) for the next step's sums; no thread reads a rho being written
 }
 
+std::size_t SphSolver::memory_bytes() const {
+  std::size_t b = 0;
+  auto add = [&](const auto& v) { b += v.capacity() * sizeof(v[0]); };
+  for (const auto* v : {&p_.x, &p_.y, &p_.x0, &p_.y0, &p_.vx, &p_.vy, &p_.rho, &p_.sxx, &p_.syy, &p_.sxy,
+                        &p_.cohesion, &pair_gx_, &pair_gy_, &pair_rx_, &pair_ry_, &pair_mu_, &correction_, &ax_,
+                        &ay_, &volume_, &inv_rho_, &list_.x_built, &list_.y_built})
+    add(*v);
+  add(p_.state), add(p_.fail_step), add(list_.offset), add(list_.entry), add(count_), add(pair_entry_), add(ae_flag_);
+  return b;
+}
+
 void SphSolver::step(StepEvents& events) {
   compute_acceleration();
   const auto n = static_cast<std::int32_t>(p_.size());

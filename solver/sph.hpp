@@ -37,6 +37,7 @@ class SphSolver {
   int rebuilds() const { return rebuilds_; }
   const NeighbourList& neighbours() const { return list_; }
   int threads() const { return threads_; }
+  std::size_t memory_bytes() const;  // the solver's arrays: particles, list, pair data
 
  private:
   void refresh_density_terms();   // volume_ and inv_rho_ from the current densities
