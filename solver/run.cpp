@@ -46,8 +46,10 @@ RunResult run_specimen(const RunParams& params, int threads, const RunObserver& 
     solver.step(ev);
     const double strain = solver.time() * strain_rate;
     const double sigma = axial_stress(solver.particles());
-    for (std::int32_t i : ev.ae_particles)
-      out.events.push_back({i, step, strain, solver.particles().state[i], solver.particles().cohesion[i]});
+    for (std::size_t k = 0; k < ev.ae_particles.size(); ++k) {
+      const std::int32_t i = ev.ae_particles[k];
+      out.events.push_back({i, step, strain, ev.ae_modes[k], solver.particles().cohesion[i]});
+    }
     ae_total += static_cast<int>(ev.ae_particles.size());
     bin_events += static_cast<int>(ev.ae_particles.size());
     s.mode_changes += ev.mode_changes;

@@ -10,7 +10,9 @@
 namespace rocksph {
 
 namespace {
-constexpr unsigned char flag_ae = 1, flag_mode_change = 2, flag_capped = 4;
+// Per-particle outcome of one step's failure check; the AE mode comes from the event, not the
+// state (a particle failing in tension and shear in one call is shear-failed with a tensile event).
+constexpr unsigned char flag_ae_tensile = 1, flag_ae_shear = 2, flag_mode_change = 4, flag_capped = 8;
 double radians(double deg) { return deg * std::numbers::pi / 180.0; }
 }  // namespace
 
@@ -29,6 +31,7 @@ SphSolver::SphSolver(const RunParams& params, Particles particles, BoundaryConfi
   height_ = p_.ny * params.geometry.dx;
   phi0_ = radians(params.material.phi0_deg);
   phi1_ = radians(params.material.phi1_deg);
+  trig_ = friction_trig(phi0_, phi1_);
   walls_ = {p_.nx * params.geometry.dx, height_, params.loading.platen_velocity,
             params.loading.platen == Platen::bonded};
   list_ = build_neighbours(p_, walls_, boundaries_, kernel_.support(), params.geometry.skin_over_dx * params.geometry.dx);
@@ -213,10 +216,11 @@ void SphSolver::update_stress(StepEvents& events) {
     unsigned char flag = 0;
     if (failure) {
       const Strength s{p_.cohesion[i], phi0_, phi1_, k1, k2};
-      const DropResult r = stress_drop_unchecked(Stress2{sxx, syy, sxy}, s, p_.state[i]);
+      const DropResult r = stress_drop_unchecked(Stress2{sxx, syy, sxy}, s, p_.state[i], trig_);
       sxx = r.stress.sx, syy = r.stress.sy, sxy = r.stress.txy;
       p_.state[i] = r.state;
-      if (r.event == FailureEvent::tensile || r.event == FailureEvent::shear) flag |= flag_ae;
+      if (r.event == FailureEvent::tensile) flag |= flag_ae_tensile;
+      if (r.event == FailureEvent::shear) flag |= flag_ae_shear;
       if (r.event == FailureEvent::mode_change) flag |= flag_mode_change;
       if (r.capped) flag |= flag_capped;
     }
@@ -225,13 +229,15 @@ void SphSolver::update_stress(StepEvents& events) {
   }
   // Serial sweep in particle order: the event list is the same on any thread count.
   events.ae_particles.clear();
+  events.ae_modes.clear();
   events.mode_changes = 0;
   events.capped_particles.clear();
   for (std::int32_t i = 0; i < n; ++i) {
     const unsigned char f = ae_flag_[i];
     if (f == 0) continue;
-    if (f & flag_ae) {
+    if (f & (flag_ae_tensile | flag_ae_shear)) {
       events.ae_particles.push_back(i);
+      events.ae_modes.push_back((f & flag_ae_tensile) ? FailureState::tensile : FailureState::shear);
       p_.fail_step[i] = step_;
     }
     if (f & flag_mode_change) ++events.mode_changes;

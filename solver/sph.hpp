@@ -12,12 +12,14 @@
 #include "solver/neighbours.hpp"
 #include "solver/params.hpp"
 #include "solver/particles.hpp"
+#include "solver/stress_drop.hpp"
 
 namespace rocksph {
 
 // What the failure check of one step produced.
 struct StepEvents {
   std::vector<std::int32_t> ae_particles;  // particles with an AE event this step, ascending
+  std::vector<FailureState> ae_modes;      // the mode of each of those events (tensile or shear)
   int mode_changes = 0;
   std::vector<std::int32_t> capped_particles;  // particles where the edge cap applied this step
 };
@@ -56,6 +58,7 @@ class SphSolver {
   int rebuilds_ = 0;
   double dt_, lambda_, shear_, c_sound_, h_, height_;
   double phi0_, phi1_;
+  FrictionTrig trig_;
 
   // Active pairs (r < 2h) of each particle, stored in the candidate slots [offset[i], offset[i]+count[i]).
   std::vector<std::int32_t> count_;

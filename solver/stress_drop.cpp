@@ -80,10 +80,10 @@ struct Derived {
   double sin1;  // sinφ1
 };
 
-Derived derive(const Strength& m) {
-  const double rt = m.cohesion / std::tan(m.phi0);
+Derived derive(const Strength& m, const FrictionTrig& t) {
+  const double rt = m.cohesion / t.tan_phi0;
   const double rt0 = m.k1 * rt;
-  return Derived{rt, rt0, m.k2 * rt0, std::sin(m.phi0), std::sin(m.phi1)};
+  return Derived{rt, rt0, m.k2 * rt0, t.sin_phi0, t.sin_phi1};
 }
 
 // The initial Mohr-Coulomb line (Rt + C) sinφ0.
@@ -128,11 +128,19 @@ bool finite_bounded(double v) { return std::isfinite(v) && std::abs(v) <= max_ma
 }  // namespace
 
 double yield_radius(FailureState state, double centre, const Strength& m) {
-  return radius(state, centre, derive(m));
+  return radius(state, centre, derive(m, friction_trig(m.phi0, m.phi1)));
+}
+
+FrictionTrig friction_trig(double phi0, double phi1) {
+  return FrictionTrig{std::tan(phi0), std::sin(phi0), std::sin(phi1)};
 }
 
 DropResult stress_drop_unchecked(const Stress2& s, const Strength& m, FailureState state) {
-  const Derived d = derive(m);
+  return stress_drop_unchecked(s, m, state, friction_trig(m.phi0, m.phi1));
+}
+
+DropResult stress_drop_unchecked(const Stress2& s, const Strength& m, FailureState state, const FrictionTrig& trig) {
+  const Derived d = derive(m, trig);
   const Mohr mc = mohr_of(s);
   DropResult out{s, state, FailureEvent::none, 1.0, mc.radius, mc.radius, false};
   transition(mc.centre, mc.radius, d, out.state, out.event);

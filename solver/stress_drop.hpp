@@ -44,6 +44,14 @@ DropResult stress_drop(const Stress2& s, const Strength& m, FailureState state);
 // The same map without validation, for the solver's inner loop (inputs already validated once).
 DropResult stress_drop_unchecked(const Stress2& s, const Strength& m, FailureState state);
 
+// The friction angles' trigonometry, computed once per material rather than once per call: the
+// solver calls the map for every particle at every step.
+struct FrictionTrig {
+  double tan_phi0, sin_phi0, sin_phi1;
+};
+FrictionTrig friction_trig(double phi0, double phi1);
+DropResult stress_drop_unchecked(const Stress2& s, const Strength& m, FailureState state, const FrictionTrig& trig);
+
 // Yield radius R(C) of a state (SPEC.md §5), C compression-positive centre.
 double yield_radius(FailureState state, double centre, const Strength& m);
 
