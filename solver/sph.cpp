@@ -16,6 +16,14 @@ constexpr unsigned char flag_ae_tensile = 1, flag_ae_shear = 2, flag_mode_change
 double radians(double deg) { return deg * std::numbers::pi / 180.0; }
 }  // namespace
 
+// The per-pair lambdas run inside OpenMP-outlined loops; inlined, their captures stay in registers.
+#define ROCKSPH_INLINE __attribute__((always_inline))
+
+void SphSolver::PairGeometry::resize(std::size_t n) {
+  i.resize(n), j.resize(n);
+  for (auto* v : {&gx, &gy, &rx, &ry, &mu, &tx, &ty, &txy, &tyx}) v->resize(n);
+}
+
 SphSolver::SphSolver(const RunParams& params, Particles particles, BoundaryConfig boundaries, int threads)
     : params_(params),
       p_(std::move(particles)),
@@ -28,29 +36,58 @@ SphSolver::SphSolver(const RunParams& params, Particles particles, BoundaryConfi
   shear_ = e.shear;
   c_sound_ = e.p_wave;
   h_ = kernel_.h();
+  eta2h2_ = params.numerics.av_eta * params.numerics.av_eta * h_ * h_;
   height_ = p_.ny * params.geometry.dx;
   phi0_ = radians(params.material.phi0_deg);
   phi1_ = radians(params.material.phi1_deg);
   trig_ = friction_trig(phi0_, phi1_);
   walls_ = {p_.nx * params.geometry.dx, height_, params.loading.platen_velocity,
             params.loading.platen == Platen::bonded};
-  list_ = build_neighbours(p_, walls_, boundaries_, kernel_.support(), params.geometry.skin_over_dx * params.geometry.dx);
   const std::size_t n = p_.size();
-  count_.assign(n, 0);
-  pair_entry_.resize(list_.pairs());
-  pair_gx_.resize(list_.pairs());
-  pair_gy_.resize(list_.pairs());
-  pair_rx_.resize(list_.pairs());
-  pair_ry_.resize(list_.pairs());
-    pair_mu_.resize(list_.pairs());
   correction_.assign(4 * n, 0.0);
   ax_.assign(n, 0.0);
   ay_.assign(n, 0.0);
   ae_flag_.assign(n, 0);
   volume_.assign(n, 0.0);
   inv_rho_.assign(n, 0.0);
+  list_ = build_neighbours(p_, walls_, boundaries_, kernel_.support(), params.geometry.skin_over_dx * params.geometry.dx);
+  rebuild_pairs();
   refresh_density_terms();
   update_geometry();
+}
+
+void SphSolver::rebuild_pairs() {
+  const auto n = static_cast<std::int32_t>(p_.size());
+  pairs_.i.clear(), pairs_.j.clear(), ghosts_.i.clear(), ghosts_.j.clear();
+  first_.assign(n + 1, 0);
+  ghost_.assign(n + 1, 0);
+  std::vector<std::vector<std::int32_t>> seconds(n);
+  for (std::int32_t i = 0; i < n; ++i) {
+    for (std::int32_t e = list_.offset[i]; e < list_.offset[i + 1]; ++e) {
+      const std::int32_t code = list_.entry[e];
+      if (code >= n) continue;
+      if (code > i) {  // ascending i, so each particle's second-side list is ascending too
+        seconds[code].push_back(static_cast<std::int32_t>(pairs_.i.size()));
+        pairs_.i.push_back(i);
+        pairs_.j.push_back(code);
+      }
+    }
+    first_[i + 1] = static_cast<std::int32_t>(pairs_.i.size());
+    for (std::int32_t e = list_.offset[i]; e < list_.offset[i + 1]; ++e) {
+      if (list_.entry[e] < n) continue;
+      ghosts_.i.push_back(i);
+      ghosts_.j.push_back(list_.entry[e]);
+    }
+    ghost_[i + 1] = static_cast<std::int32_t>(ghosts_.i.size());
+  }
+  second_.assign(n + 1, 0);
+  second_ref_.clear();
+  for (std::int32_t k = 0; k < n; ++k) {
+    second_ref_.insert(second_ref_.end(), seconds[k].begin(), seconds[k].end());
+    second_[k + 1] = static_cast<std::int32_t>(second_ref_.size());
+  }
+  pairs_.resize(pairs_.i.size());
+  ghosts_.resize(ghosts_.i.size());
 }
 
 void SphSolver::refresh_density_terms() {
@@ -64,50 +101,43 @@ void SphSolver::refresh_density_terms() {
 
 void SphSolver::update_geometry() {
   const auto n = static_cast<std::int32_t>(p_.size());
-  const double support2 = kernel_.support() * kernel_.support();
-  const double eta2h2 = params_.numerics.av_eta * params_.numerics.av_eta * h_ * h_;
-  const bool correct = params_.numerics.gradient_correction;
+  const double *x = p_.x.data(), *y = p_.y.data();
+  // A pair beyond the support gets a zero gradient (dphi = 0 for q >= 2), so every term it
+  // feeds is zero: no branch, no compaction.
+  auto geometry = [&](const PairView& g, std::int32_t k, double xj, double yj) ROCKSPH_INLINE {
+    const std::int32_t i = g.i[k];
+    const double rx = x[i] - xj, ry = y[i] - yj, r2 = rx * rx + ry * ry;
+    const double f = kernel_.gradW_factor(std::sqrt(r2));
+    g.gx[k] = f * rx, g.gy[k] = f * ry, g.rx[k] = rx, g.ry[k] = ry;
+    g.mu[k] = h_ / (r2 + eta2h2_);
+  };
+  const PairView pv(pairs_), gv(ghosts_);
+  const auto np = static_cast<std::int32_t>(pairs_.i.size());
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::int32_t k = 0; k < np; ++k) geometry(pv, k, x[pv.j[k]], y[pv.j[k]]);
+  const auto ng = static_cast<std::int32_t>(ghosts_.i.size());
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::int32_t k = 0; k < ng; ++k) {
+    const std::int32_t code = gv.j[k], j = code % n;
+    const Image im = mirror(code / n, x[j], y[j], 0.0, 0.0, walls_);
+    geometry(gv, k, im.x, im.y);
+  }
+  if (!params_.numerics.gradient_correction) return;
+  // M^{ab} = sum_j V_j dW_ij/dx_i^a (x_j - x_i)^b = -sum_j V_j g^a r^b for either side of a pair.
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::int32_t i = 0; i < n; ++i) {
-    const std::int32_t begin = list_.offset[i], end = list_.offset[i + 1];
-    const double xi = p_.x[i], yi = p_.y[i];
-    std::int32_t slot = begin;
-    double m00 = 0, m01 = 0, m10 = 0, m11 = 0;
-    for (std::int32_t e = begin; e < end; ++e) {
-      const std::int32_t code = list_.entry[e];
-      double xj, yj;
-      if (code < n) {
-        xj = p_.x[code], yj = p_.y[code];
-      } else {
-        const Image g = mirror(code / n, p_.x[code % n], p_.y[code % n], 0.0, 0.0, walls_);
-        xj = g.x, yj = g.y;
-      }
-      const double rx = xi - xj, ry = yi - yj;
-      const double r2 = rx * rx + ry * ry;
-      // Branch-free compaction: every candidate is written to the next slot, which only advances
-      // for a pair inside the support (about 20 of the 36 candidates on the lattice).
-      const double f = kernel_.gradW_factor(std::sqrt(r2));
-      pair_entry_[slot] = code;
-      pair_gx_[slot] = f * rx;
-      pair_gy_[slot] = f * ry;
-      pair_rx_[slot] = rx;
-      pair_ry_[slot] = ry;
-      pair_mu_[slot] = h_ / (r2 + eta2h2);
-      const bool inside = r2 < support2;
-      slot += inside;
-      if (correct && inside) {  // M^{ab} = sum_j V_j dW/dx^a (x_j - x_i)^b
-        const double vol = volume_[code < n ? code : code % n];
-        m00 -= vol * f * rx * rx;
-        m01 -= vol * f * rx * ry;
-        m10 -= vol * f * ry * rx;
-        m11 -= vol * f * ry * ry;
-      }
-    }
-    count_[i] = slot - begin;
+    double m[4] = {0, 0, 0, 0};
+    auto add = [&](const PairGeometry& g, std::int32_t k, double vol) {
+      m[0] -= vol * g.gx[k] * g.rx[k], m[1] -= vol * g.gx[k] * g.ry[k];
+      m[2] -= vol * g.gy[k] * g.rx[k], m[3] -= vol * g.gy[k] * g.ry[k];
+    };
+    for (std::int32_t k = first_[i]; k < first_[i + 1]; ++k) add(pairs_, k, volume_[pairs_.j[k]]);
+    for (std::int32_t s = second_[i]; s < second_[i + 1]; ++s) add(pairs_, second_ref_[s], volume_[pairs_.i[second_ref_[s]]]);
+    for (std::int32_t k = ghost_[i]; k < ghost_[i + 1]; ++k) add(ghosts_, k, volume_[ghosts_.j[k] % n]);
     double* c = &correction_[4 * static_cast<std::size_t>(i)];
-    const double det = m00 * m11 - m01 * m10;
-    if (correct && std::abs(det) > 1e-12) {
-      c[0] = m11 / det, c[1] = -m01 / det, c[2] = -m10 / det, c[3] = m00 / det;
+    const double det = m[0] * m[3] - m[1] * m[2];
+    if (std::abs(det) > 1e-12) {
+      c[0] = m[3] / det, c[1] = -m[1] / det, c[2] = -m[2] / det, c[3] = m[0] / det;
     } else {
       c[0] = 1, c[1] = 0, c[2] = 0, c[3] = 1;
     }
@@ -117,44 +147,47 @@ void SphSolver::update_geometry() {
 void SphSolver::compute_acceleration() {
   const auto n = static_cast<std::int32_t>(p_.size());
   const double av_c = params_.numerics.av_alpha * c_sound_, beta = params_.numerics.av_beta;
-  const double m = p_.mass;
-  // Raw pointers so that the compiler keeps them in registers across the pair loop.
   const double *vx = p_.vx.data(), *vy = p_.vy.data(), *rho = p_.rho.data(), *inv_rho = inv_rho_.data();
   const double *sxx = p_.sxx.data(), *syy = p_.syy.data(), *sxy = p_.sxy.data();
-  const double *gxs = pair_gx_.data(), *gys = pair_gy_.data(), *rxs = pair_rx_.data(), *rys = pair_ry_.data();
-  const double* mus = pair_mu_.data();
-  const std::int32_t* entries = pair_entry_.data();
+  // [(sigma_i + sigma_j)/(rho_i rho_j) - Pi_ij I] . grad_i W_ij (Eq. 4 without m_j): antisymmetric.
+  auto term = [&](const PairView& g, std::int32_t k, std::int32_t j, double vxj, double vyj, double sign) ROCKSPH_INLINE {
+    const std::int32_t i = g.i[k];
+    const double vr = (vx[i] - vxj) * g.rx[k] + (vy[i] - vyj) * g.ry[k];
+    // Monaghan viscosity acts on approaching pairs only; a select, not a branch.
+    const double mu = vr * g.mu[k];
+    const double pi_ij = (-av_c * mu + beta * mu * mu) * 2.0 / (rho[i] + rho[j]);
+    const double visc = vr < 0 ? pi_ij : 0.0;
+    const double inv = inv_rho[i] * inv_rho[j];
+    const double txx = (sxx[i] + sxx[j]) * inv - visc;
+    const double tyy = (syy[i] + syy[j]) * inv - visc;
+    const double txy = (sxy[i] + sign * sxy[j]) * inv;
+    g.tx[k] = txx * g.gx[k] + txy * g.gy[k];
+    g.ty[k] = txy * g.gx[k] + tyy * g.gy[k];
+  };
+  const PairView pv(pairs_), gv(ghosts_);
+  const auto np = static_cast<std::int32_t>(pairs_.i.size());
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::int32_t k = 0; k < np; ++k) {
+    const std::int32_t j = pv.j[k];
+    term(pv, k, j, vx[j], vy[j], 1.0);
+  }
+  const auto ng = static_cast<std::int32_t>(ghosts_.i.size());
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::int32_t k = 0; k < ng; ++k) {
+    const std::int32_t code = gv.j[k], j = code % n;
+    const Image im = mirror(code / n, p_.x[j], p_.y[j], vx[j], vy[j], walls_);
+    term(gv, k, j, im.vx, im.vy, im.sxy_sign);
+  }
+  const double m = p_.mass;
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::int32_t i = 0; i < n; ++i) {
-    const double rho_i = rho[i], inv_rho_i = inv_rho[i], vxi = vx[i], vyi = vy[i];
-    const double sxx_i = sxx[i], syy_i = syy[i], sxy_i = sxy[i];
     double ax = 0, ay = 0;
-    const std::int32_t begin = list_.offset[i], end = begin + count_[i];
-    for (std::int32_t e = begin; e < end; ++e) {
-      const std::int32_t code = entries[e];
-      std::int32_t j = code;
-      double vxj, vyj, sign = 1.0;
-      if (code < n) {
-        vxj = vx[j], vyj = vy[j];
-      } else {
-        j = code % n;
-        const Image g = mirror(code / n, p_.x[j], p_.y[j], vx[j], vy[j], walls_);
-        vxj = g.vx, vyj = g.vy, sign = g.sxy_sign;
-      }
-      const double rx = rxs[e], ry = rys[e];
-      const double vr = (vxi - vxj) * rx + (vyi - vyj) * ry;
-      // Monaghan viscosity acts on approaching pairs only; a select, not a branch.
-      const double mu = vr * mus[e];
-      const double pi_ij = (-av_c * mu + beta * mu * mu) * 2.0 / (rho_i + rho[j]);
-      const double visc = vr < 0 ? pi_ij : 0.0;
-      const double inv = inv_rho_i * inv_rho[j];
-      const double txx = (sxx_i + sxx[j]) * inv - visc;
-      const double tyy = (syy_i + syy[j]) * inv - visc;
-      const double txy = (sxy_i + sign * sxy[j]) * inv;
-      const double gx = gxs[e], gy = gys[e];
-      ax += txx * gx + txy * gy;
-      ay += txy * gx + tyy * gy;
+    for (std::int32_t k = first_[i]; k < first_[i + 1]; ++k) ax += pv.tx[k], ay += pv.ty[k];
+    for (std::int32_t s = second_[i]; s < second_[i + 1]; ++s) {
+      const std::int32_t k = second_ref_[s];
+      ax -= pv.tx[k], ay -= pv.ty[k];
     }
+    for (std::int32_t k = ghost_[i]; k < ghost_[i + 1]; ++k) ax += gv.tx[k], ay += gv.ty[k];
     ax_[i] = m * ax;
     ay_[i] = m * ay;
   }
@@ -164,36 +197,39 @@ void SphSolver::update_stress(StepEvents& events) {
   const auto n = static_cast<std::int32_t>(p_.size());
   const bool jaumann = params_.numerics.jaumann;
   const bool failure = params_.material.failure;
+  const bool correct = params_.numerics.gradient_correction;
   const double k1 = params_.material.k1, k2 = params_.material.k2;
   const double *vx = p_.vx.data(), *vy = p_.vy.data(), *volume = volume_.data();
-  const double *gxs = pair_gx_.data(), *gys = pair_gy_.data();
-  const std::int32_t* entries = pair_entry_.data();
+  // (v_j - v_i) (x) grad_i W_ij: the same for both particles of a pair (both factors flip sign).
+  auto term = [](const PairView& g, std::int32_t k, double dvx, double dvy) ROCKSPH_INLINE {
+    g.tx[k] = dvx * g.gx[k], g.txy[k] = dvx * g.gy[k];
+    g.tyx[k] = dvy * g.gx[k], g.ty[k] = dvy * g.gy[k];
+  };
+  const PairView pv(pairs_), gv(ghosts_);
+  const auto np = static_cast<std::int32_t>(pairs_.i.size());
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::int32_t k = 0; k < np; ++k) {
+    const std::int32_t i = pv.i[k], j = pv.j[k];
+    term(pv, k, vx[j] - vx[i], vy[j] - vy[i]);
+  }
+  const auto ng = static_cast<std::int32_t>(ghosts_.i.size());
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (std::int32_t k = 0; k < ng; ++k) {
+    const std::int32_t i = gv.i[k], code = gv.j[k], j = code % n;
+    const Image im = mirror(code / n, p_.x[j], p_.y[j], vx[j], vy[j], walls_);
+    term(gv, k, im.vx - vx[i], im.vy - vy[i]);
+  }
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::int32_t i = 0; i < n; ++i) {
     // Velocity gradient L^{ab} = sum_j V_j (v_j - v_i)^a dW/dx^b.
     double lxx = 0, lxy = 0, lyx = 0, lyy = 0;
-    const double vxi = vx[i], vyi = vy[i];
-    const std::int32_t begin = list_.offset[i], end = begin + count_[i];
-    for (std::int32_t e = begin; e < end; ++e) {
-      const std::int32_t code = entries[e];
-      std::int32_t j = code;
-      double vxj, vyj;
-      if (code < n) {
-        vxj = vx[j], vyj = vy[j];
-      } else {
-        j = code % n;
-        const Image g = mirror(code / n, p_.x[j], p_.y[j], vx[j], vy[j], walls_);
-        vxj = g.vx, vyj = g.vy;
-      }
-      const double vol = volume[j];
-      const double dvx = vol * (vxj - vxi), dvy = vol * (vyj - vyi);
-      const double gx = gxs[e], gy = gys[e];
-      lxx += dvx * gx;
-      lxy += dvx * gy;
-      lyx += dvy * gx;
-      lyy += dvy * gy;
-    }
-    if (params_.numerics.gradient_correction) {  // L <- L (M^-1)^T
+    auto add = [&](const PairView& g, std::int32_t k, double vol) ROCKSPH_INLINE {
+      lxx += vol * g.tx[k], lxy += vol * g.txy[k], lyx += vol * g.tyx[k], lyy += vol * g.ty[k];
+    };
+    for (std::int32_t k = first_[i]; k < first_[i + 1]; ++k) add(pv, k, volume[pv.j[k]]);
+    for (std::int32_t s = second_[i]; s < second_[i + 1]; ++s) add(pv, second_ref_[s], volume[pv.i[second_ref_[s]]]);
+    for (std::int32_t k = ghost_[i]; k < ghost_[i + 1]; ++k) add(gv, k, volume[gv.j[k] % n]);
+    if (correct) {  // L <- L (M^-1)^T
       const double* c = &correction_[4 * static_cast<std::size_t>(i)];
       const double a = lxx * c[0] + lxy * c[1], b = lxx * c[2] + lxy * c[3];
       const double d = lyx * c[0] + lyy * c[1], f = lyx * c[2] + lyy * c[3];
@@ -209,6 +245,7 @@ void SphSolver::update_stress(StepEvents& events) {
       dsyy -= 2 * p_.sxy[i] * w;
       dsxy += w * (p_.syy[i] - p_.sxx[i]);
     }
+    // Continuity (Eq. 3): d rho / dt = -rho div v, with the same gradient as the strain rate.
     p_.rho[i] -= dt_ * p_.rho[i] * (lxx + lyy);
     double sxx = p_.sxx[i] + dt_ * dsxx;
     double syy = p_.syy[i] + dt_ * dsyy;
@@ -250,10 +287,14 @@ std::size_t SphSolver::memory_bytes() const {
   std::size_t b = 0;
   auto add = [&](const auto& v) { b += v.capacity() * sizeof(v[0]); };
   for (const auto* v : {&p_.x, &p_.y, &p_.x0, &p_.y0, &p_.vx, &p_.vy, &p_.rho, &p_.sxx, &p_.syy, &p_.sxy,
-                        &p_.cohesion, &pair_gx_, &pair_gy_, &pair_rx_, &pair_ry_, &pair_mu_, &correction_, &ax_,
-                        &ay_, &volume_, &inv_rho_, &list_.x_built, &list_.y_built})
+                        &p_.cohesion, &correction_, &ax_, &ay_, &volume_, &inv_rho_, &list_.x_built, &list_.y_built})
     add(*v);
-  add(p_.state), add(p_.fail_step), add(list_.offset), add(list_.entry), add(count_), add(pair_entry_), add(ae_flag_);
+  for (const PairGeometry* g : {&pairs_, &ghosts_}) {
+    add(g->i), add(g->j);
+    for (const auto* v : {&g->gx, &g->gy, &g->rx, &g->ry, &g->mu, &g->tx, &g->ty, &g->txy, &g->tyx}) add(*v);
+  }
+  add(p_.state), add(p_.fail_step), add(list_.offset), add(list_.entry), add(first_), add(second_), add(second_ref_);
+  add(ghost_), add(ae_flag_);
   return b;
 }
 
@@ -271,12 +312,7 @@ void SphSolver::step(StepEvents& events) {
   walls_.platen_y = height_ - params_.loading.platen_velocity * time();
   if (needs_rebuild(list_, p_, walls_)) {
     list_ = build_neighbours(p_, walls_, boundaries_, kernel_.support(), list_.skin);
-    pair_entry_.resize(list_.pairs());
-    pair_gx_.resize(list_.pairs());
-    pair_gy_.resize(list_.pairs());
-    pair_rx_.resize(list_.pairs());
-    pair_ry_.resize(list_.pairs());
-    pair_mu_.resize(list_.pairs());
+    rebuild_pairs();
     ++rebuilds_;
   }
   update_geometry();

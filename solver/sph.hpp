@@ -42,8 +42,9 @@ class SphSolver {
   std::size_t memory_bytes() const;  // the solver's arrays: particles, list, pair data
 
  private:
+  void rebuild_pairs();           // unique pairs and ghost links from the neighbour list
   void refresh_density_terms();   // volume_ and inv_rho_ from the current densities
-  void update_geometry();         // active pairs and kernel gradients at the current positions
+  void update_geometry();         // kernel gradients of every pair at the current positions
   void compute_acceleration();    // a(n) from sigma(n), viscosity with v(n - 1/2)
   void update_stress(StepEvents& events);  // rates from v(n + 1/2), sigma(n + 1), rho(n + 1), failure
 
@@ -56,17 +57,37 @@ class SphSolver {
   int threads_;
   int step_ = 0;
   int rebuilds_ = 0;
-  double dt_, lambda_, shear_, c_sound_, h_, height_;
+  double dt_, lambda_, shear_, c_sound_, h_, height_, eta2h2_;
   double phi0_, phi1_;
   FrictionTrig trig_;
 
-  // Active pairs (r < 2h) of each particle, stored in the candidate slots [offset[i], offset[i]+count[i]).
-  std::vector<std::int32_t> count_;
-  std::vector<std::int32_t> pair_entry_;
-  std::vector<double> pair_gx_, pair_gy_, pair_rx_, pair_ry_;
-  std::vector<double> pair_mu_;  // h / (r^2 + eta^2 h^2) of the viscosity
-  // Inverse of the kernel-gradient moment matrix (gradient correction), per particle, row-major 2x2.
-  std::vector<double> correction_;
+  // Each real pair (i < j) is evaluated once per pass, into per-pair terms that both particles
+  // then gather: the force term is antisymmetric, the velocity-gradient term symmetric. Every
+  // particle gathers its pairs in a fixed order, so no sum depends on the thread count.
+  struct PairGeometry {
+    std::vector<std::int32_t> i, j;        // the pair, i < j
+    std::vector<double> gx, gy;            // grad_i W_ij (zero beyond the support)
+    std::vector<double> rx, ry;            // x_i - x_j
+    std::vector<double> mu;                // h / (r^2 + eta^2 h^2), the viscosity's factor
+    std::vector<double> tx, ty, txy, tyx;  // per-pair terms of the current pass
+    void resize(std::size_t n);
+  };
+  // Raw views of one PairGeometry for the hot loops: restrict-qualified so that the compiler keeps
+  // the array bases in registers across the stores of the per-pair terms.
+  struct PairView {
+    const std::int32_t *__restrict i, *__restrict j;
+    double *__restrict gx, *__restrict gy, *__restrict rx, *__restrict ry, *__restrict mu;
+    double *__restrict tx, *__restrict ty, *__restrict txy, *__restrict tyx;
+    explicit PairView(PairGeometry& g)
+        : i(g.i.data()), j(g.j.data()), gx(g.gx.data()), gy(g.gy.data()), rx(g.rx.data()), ry(g.ry.data()),
+          mu(g.mu.data()), tx(g.tx.data()), ty(g.ty.data()), txy(g.txy.data()), tyx(g.tyx.data()) {}
+  };
+  PairGeometry pairs_;   // real-real pairs
+  PairGeometry ghosts_;  // real-ghost links: i the real particle, j the ghost's entry code
+  // Particle k gathers pairs [first_[k], first_[k+1]) as i, second_ref_[second_[k]..second_[k+1])
+  // as j, and ghost links [ghost_[k], ghost_[k+1]).
+  std::vector<std::int32_t> first_, second_, second_ref_, ghost_;
+  std::vector<double> correction_;  // inverse kernel-gradient moment matrix per particle (option)
   std::vector<double> ax_, ay_;
   std::vector<double> volume_, inv_rho_;  // m/rho_j and 1/rho_j at the start of a pass
   std::vector<unsigned char> ae_flag_;
