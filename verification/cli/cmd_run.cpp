@@ -5,8 +5,6 @@
 // has finished; a run that fails leaves nothing behind.
 #include <omp.h>
 
-#include <cctype>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -28,6 +26,7 @@
 #include "verification/config.hpp"
 #include "verification/provenance.hpp"
 #include "verification/result_io.hpp"
+#include "verification/run_options.hpp"
 
 namespace rocksph::cli {
 namespace {
@@ -35,13 +34,8 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RunOpts {
-  std::optional<int> scheme;
-  std::optional<double> m;
-  std::optional<int> steps;
-  std::optional<int> threads;
-  std::optional<std::string> seed;  // parsed by hand: CLI11 wraps "-3" into 2^64 - 3
+  RunOptions run;  // --scheme, --m, --steps, --threads, --seed, --config (shared with `ensemble`)
   std::string out;
-  std::string config;
   int vtk_every = 0;
   bool quiet = false;
 };
@@ -51,27 +45,6 @@ std::string short_number(double v) {
   os.precision(15);
   os << v;
   return os.str();
-}
-
-// A validate() error on a field the command line set is reported under the option's name.
-[[noreturn]] void rethrow_as_option(const InputError& e, const RunOpts& o) {
-  struct Map {
-    const char* field;
-    const char* option;
-    bool set;
-  };
-  const Map maps[] = {{"numerics.steps", "--steps", o.steps.has_value()},
-                      {"heterogeneity.weibull_m", "--m", o.m.has_value()},
-                      {"heterogeneity.seed", "--seed", o.seed.has_value()}};
-  for (const auto& m : maps) {
-    if (m.set && e.field == m.field) {
-      std::string msg = e.what();
-      const std::string prefix = e.field + ": ";
-      if (msg.rfind(prefix, 0) == 0) msg = msg.substr(prefix.size());
-      throw InputError(m.option, msg + " (" + m.field + ")");
-    }
-  }
-  throw e;
 }
 
 // Removes the staging folder (and the output folder, if this run made it and left it empty) unless
@@ -88,48 +61,14 @@ struct Staging {
 };
 
 int run_command(const RunOpts& o) {
-  // --- 2. Build the parameters and validate them. -------------------------------------------------
-  RunParams params;
-  bool config_sets_shape = false;
-  if (!o.config.empty()) {
-    nlohmann::json cfg = read_json_file(o.config, "config");
-    params = params_from_json(cfg);
-    if (cfg.is_object()) {
-      auto h = cfg.find("heterogeneity");
-      config_sets_shape = h != cfg.end() && h->is_object() &&
-                          (h->contains("weibull_m") || h->value("uniform_cohesion", 0.0) > 0.0);
-    }
-  }
-  if (o.scheme && o.m) throw InputError("scheme", "give either --scheme or --m, not both");
-  if (!o.scheme && !o.m && !config_sets_shape)
-    throw InputError("scheme", "give --scheme 1..4 or --m VALUE (or heterogeneity.weibull_m in --config)");
-  if (o.scheme) params.heterogeneity.weibull_m = scheme_shape(*o.scheme);
-  if (o.m) params.heterogeneity.weibull_m = *o.m;
-  if (o.steps) {
-    if (*o.steps < 0) throw InputError("--steps", "must be >= 0, not " + std::to_string(*o.steps));
-    params.numerics.steps = *o.steps;
-  }
-  if (o.seed) {
-    std::uint64_t v = 0;
-    const char* b = o.seed->data();
-    const char* e = b + o.seed->size();
-    auto [ptr, ec] = std::from_chars(b, e, v);
-    if (o.seed->empty() || !std::isdigit(static_cast<unsigned char>(*b)) || ec != std::errc{} || ptr != e)
-      throw InputError("--seed", "must be an integer in [0, 2^64), not \"" + *o.seed + "\"");
-    params.heterogeneity.seed = v;
-  }
-  if (o.threads && *o.threads < 0) throw InputError("--threads", "must be >= 1 (0: all cores)");
+  // --- 2. Build the parameters and validate them (verification/run_options.cpp). -----------------
   if (o.vtk_every < 0) throw InputError("--vtk-every", "must be >= 0 (0: no snapshots)");
-  try {
-    validate(params);
-  } catch (const InputError& e) {
-    rethrow_as_option(e, o);
-  }
-  const int threads = o.threads && *o.threads > 0 ? *o.threads : omp_get_max_threads();
+  const RunParams params = run_params(o.run);
+  const int threads = resolve_threads(o.run, omp_get_max_threads());
 
   fs::path out = o.out;
   if (out.empty()) {
-    out = o.scheme ? fs::path("out") / ("run-scheme" + std::to_string(*o.scheme))
+    out = o.run.scheme ? fs::path("out") / ("run-scheme" + std::to_string(*o.run.scheme))
                    : fs::path("out") / ("run-m" + short_number(params.heterogeneity.weibull_m));
   }
 
@@ -197,13 +136,10 @@ const bool registered = register_command(
     "run", "Run one specimen (scheme 1-4 or Weibull shape m) and write result.json, curve.csv, ae.csv",
     [](CLI::App& sub) {
       auto o = std::make_shared<RunOpts>();
-      sub.add_option("--scheme", o->scheme, "The paper's scheme: 1..4 (m = 2.5, 3, 4, 5)");
-      sub.add_option("--m", o->m, "Weibull shape m (instead of --scheme)");
-      sub.add_option("--steps", o->steps, "Number of time steps (default 9000)");
-      sub.add_option("--threads", o->threads, "OpenMP threads (default: all cores)");
-      sub.add_option("--seed", o->seed, "Seed of the cohesion field, 0..2^64-1 (default 2020)")->type_name("UINT");
+      add_shape_seed_options(sub, o->run);
+      add_config_options(sub, o->run);
+      add_threads_option(sub, o->run, "OpenMP threads (default: all cores)");
       sub.add_option("--out", o->out, "Output folder (default out/run-scheme<N> or out/run-m<M>)");
-      sub.add_option("--config", o->config, "JSON parameters file (applied first; options override it)");
       sub.add_option("--vtk-every", o->vtk_every, "Write DIR/vtk/step_NNNNNN.vtk every N steps (0: never)");
       sub.add_flag("--quiet", o->quiet, "No progress lines (errors are still reported)");
       return std::function<int()>([o] { return run_command(*o); });

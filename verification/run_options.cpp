@@ -1,0 +1,84 @@
+#include "verification/run_options.hpp"
+
+#include <cctype>
+#include <charconv>
+#include <system_error>
+
+#include "verification/config.hpp"
+
+namespace rocksph {
+
+std::uint64_t parse_seed(const std::string& text, const std::string& option) {
+  std::uint64_t v = 0;
+  const char* b = text.data();
+  const char* e = b + text.size();
+  auto [ptr, ec] = std::from_chars(b, e, v);
+  if (text.empty() || !std::isdigit(static_cast<unsigned char>(*b)) || ec != std::errc{} || ptr != e)
+    throw InputError(option, "must be an integer in [0, 2^64), not \"" + text + "\"");
+  return v;
+}
+
+RunParams config_params(const RunOptions& o, bool* config_sets_shape) {
+  RunParams params;
+  bool sets_shape = false;
+  if (!o.config.empty()) {
+    nlohmann::json cfg = read_json_file(o.config, "config");
+    params = params_from_json(cfg);
+    if (cfg.is_object()) {
+      auto h = cfg.find("heterogeneity");
+      sets_shape = h != cfg.end() && h->is_object() &&
+                   (h->contains("weibull_m") || h->value("uniform_cohesion", 0.0) > 0.0);
+    }
+  }
+  if (config_sets_shape) *config_sets_shape = sets_shape;
+  if (o.steps) {
+    if (*o.steps < 0) throw InputError("--steps", "must be >= 0, not " + std::to_string(*o.steps));
+    params.numerics.steps = *o.steps;
+  }
+  if (o.seed) params.heterogeneity.seed = parse_seed(*o.seed, "--seed");
+  return params;
+}
+
+void validate_options(const RunParams& p, const RunOptions& o) {
+  try {
+    validate(p);
+  } catch (const InputError& e) {
+    struct Map {
+      const char* field;
+      const char* option;
+      bool set;
+    };
+    const Map maps[] = {{"numerics.steps", "--steps", o.steps.has_value()},
+                        {"heterogeneity.weibull_m", "--m", o.m.has_value()},
+                        {"heterogeneity.seed", "--seed", o.seed.has_value()}};
+    for (const auto& m : maps) {
+      if (m.set && e.field == m.field) {
+        std::string msg = e.what();
+        const std::string prefix = e.field + ": ";
+        if (msg.rfind(prefix, 0) == 0) msg = msg.substr(prefix.size());
+        throw InputError(m.option, msg + " (" + m.field + ")");
+      }
+    }
+    throw;
+  }
+}
+
+RunParams run_params(const RunOptions& o) {
+  bool config_sets_shape = false;
+  RunParams params = config_params(o, &config_sets_shape);
+  if (o.scheme && o.m) throw InputError("scheme", "give either --scheme or --m, not both");
+  if (!o.scheme && !o.m && !config_sets_shape)
+    throw InputError("scheme", "give --scheme 1..4 or --m VALUE (or heterogeneity.weibull_m in --config)");
+  if (o.scheme) params.heterogeneity.weibull_m = scheme_shape(*o.scheme);
+  if (o.m) params.heterogeneity.weibull_m = *o.m;
+  if (o.threads && *o.threads < 0) throw InputError("--threads", "must be >= 1 (0: all cores)");
+  validate_options(params, o);
+  return params;
+}
+
+int resolve_threads(const RunOptions& o, int default_threads) {
+  if (o.threads && *o.threads < 0) throw InputError("--threads", "must be >= 1 (0: all cores)");
+  return o.threads && *o.threads > 0 ? *o.threads : default_threads;
+}
+
+}  // namespace rocksph
