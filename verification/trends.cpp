@@ -152,18 +152,21 @@ std::vector<Check> run_sanity_checks(const json& r, const std::string& label) {
   out.push_back(make_check(label + ".ae_within_particles", 1, ae_total <= particles ? 1 : 0, 0, "bool",
                            "AE total " + std::to_string(ae_total) + " <= " + std::to_string(particles) + " particles"));
 
-  // The pre-peak slope: the first half of the loading up to the peak, against E' times the
-  // lattice factor (the elastic_modulus check's expectation, SPEC.md §4).
+  // The pre-peak slope over [0, eps_c/2], against E' times the lattice factor (the elastic_modulus
+  // check's expectation, SPEC.md §4). The loading wave (period about 380 steps, 1.1e-4 in strain)
+  // biases a slope over so short a window: with failure off, windows [0, 0.6e-3 .. 1e-3] give
+  // 25.2-25.6 GPa against 25.97, i.e. up to 3% low; early AE events soften it by 1-2% more.
   RunParams p;
   p.material.youngs = r.at("parameters").at("material").at("youngs").get<double>();
   p.material.poisson = r.at("parameters").at("material").at("poisson").get<double>();
   const bool corrected = r.at("parameters").at("numerics").at("gradient_correction").get<bool>();
   const double e_lattice = Elastic(p.material).bar_modulus * (corrected ? 1.0 : 0.9452);
   const double peak_strain = s.at("peak_strain").get<double>();
-  const double pre = curve_slope(r, 0.3e-3, 0.5 * peak_strain);
+  const double pre = curve_slope(r, 0.0, 0.5 * peak_strain);
   out.push_back(make_check(label + ".pre_peak_modulus", e_lattice / 1e9, pre / 1e9, 0.05 * e_lattice / 1e9, "GPa",
-                           "slope of sigma_a-eps_a over [0.3e-3, eps_c/2] against the discretised modulus "
-                           "(E' x 0.9452); tolerance 5%: early AE events soften the curve slightly"));
+                           "slope of sigma_a-eps_a over [0, eps_c/2] against the discretised modulus "
+                           "(E' x 0.9452); tolerance 5%: the loading wave biases a short-window slope by up to "
+                           "3% (measured with failure off) and early AE events soften it by 1-2%"));
   const double peak = s.at("peak_stress_MPa").get<double>();
   const double bound = 0.945 * Elastic(p.material).bar_modulus * peak_strain / 1e6;
   out.push_back(make_check(label + ".peak_below_elastic_line", 1, peak < bound ? 1 : 0, 0, "bool",

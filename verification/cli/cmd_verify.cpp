@@ -2,6 +2,8 @@
 // Exit 0 when every check passes, 1 otherwise. Each suite of checks is one option-gated block in
 // collect_checks(); a new suite (e.g. --trends) adds its option to Opts and one block there.
 #include <algorithm>
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -14,6 +16,8 @@
 #include "verification/check_report.hpp"
 #include "verification/cli/command.hpp"
 #include "verification/elastic_checks.hpp"
+#include "verification/result_io.hpp"
+#include "verification/trends.hpp"
 
 namespace {
 
@@ -21,13 +25,34 @@ struct Opts {
   std::string json_path;  // empty: no JSON file
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool analytic_only = false;
+  std::vector<std::string> trends;  // result.json files (or folders holding one) of the schemes
 };
+
+// A result given as its file or as the run folder that holds it.
+nlohmann::json load_result(const std::string& path) {
+  std::filesystem::path p(path);
+  if (std::filesystem::is_directory(p)) p /= "result.json";
+  return rocksph::read_result(p);
+}
 
 std::vector<rocksph::Check> collect_checks(const Opts& o) {
   std::vector<rocksph::Check> checks = rocksph::analytic_checks();
-  if (!o.analytic_only) {
+  if (!o.analytic_only && o.trends.empty()) {
     std::vector<rocksph::Check> elastic = rocksph::elastic_checks(o.threads);
     checks.insert(checks.end(), elastic.begin(), elastic.end());
+  }
+  if (!o.trends.empty()) {
+    std::vector<nlohmann::json> results;
+    for (const auto& path : o.trends) results.push_back(load_result(path));
+    for (const auto& r : results) {
+      const double m = r.at("parameters").at("heterogeneity").at("weibull_m").get<double>();
+      char label[32];
+      std::snprintf(label, sizeof label, "m%g", m);
+      auto sanity = rocksph::run_sanity_checks(r, label);
+      checks.insert(checks.end(), sanity.begin(), sanity.end());
+    }
+    auto trends = rocksph::trend_checks(results);
+    checks.insert(checks.end(), trends.begin(), trends.end());
   }
   return checks;
 }
@@ -35,7 +60,13 @@ std::vector<rocksph::Check> collect_checks(const Opts& o) {
 int run_verify(const Opts& o) {
   if (o.threads < 1) throw rocksph::InputError("threads", "must be >= 1");
   const std::vector<rocksph::Check> checks = collect_checks(o);
-  std::cout << rocksph::format_check_table(checks) << std::flush;
+  std::cout << rocksph::format_check_table(checks);
+  if (!o.trends.empty()) {  // the trend and sanity checks carry the measured numbers beside the paper's
+    std::cout << "\nnotes:\n";
+    for (const auto& c : checks)
+      if (c.name.rfind("trend.", 0) == 0 || c.name.rfind("m", 0) == 0) std::cout << "  " << c.name << ": " << c.note << "\n";
+  }
+  std::cout << std::flush;
   if (!o.json_path.empty())
     rocksph::write_file_atomic(o.json_path, rocksph::checks_to_json(checks).dump(2) + "\n");
   return rocksph::all_pass(checks) ? 0 : 1;
@@ -50,6 +81,11 @@ const bool registered = rocksph::cli::register_command(
       sub.add_option("--threads", opts->threads, "Threads for the SPH runs of the elastic checks")
           ->capture_default_str();
       sub.add_flag("--analytic-only", opts->analytic_only, "Run only the analytic (hand-derived) checks");
+      sub.add_option("--trends", opts->trends,
+                     "Check the paper's trends (and each run's sanity) on these scheme results: result.json "
+                     "files or run folders; the elastic checks are then skipped")
+          ->type_name("RESULT...")
+          ->expected(1, -1);
       return std::function<int()>([opts] { return run_verify(*opts); });
     });
 
