@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# rocksph bless refuses under CI and without a reason, and then writes nothing.
+set -u
+: "${ROCKSPH:?set ROCKSPH to the rocksph binary}"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+out=$(CI=true "$ROCKSPH" bless --reason x --out-dir "$tmp/golden" 2>&1); rc=$?
+[ $rc -ne 0 ] || fail "CI=true: bless ran (exit 0)"
+[ $rc -eq 2 ] || fail "CI=true: exit $rc, expected 2: $out"
+grep -qi "CI" <<<"$out" || fail "CI=true: message does not say why: $out"
+
+out=$(env -u CI "$ROCKSPH" bless --reason "" --out-dir "$tmp/golden" 2>&1); rc=$?
+[ $rc -eq 2 ] || fail "empty reason: exit $rc, expected 2: $out"
+grep -q -- "--reason" <<<"$out" || fail "empty reason: message does not name --reason: $out"
+
+out=$(env -u CI "$ROCKSPH" bless --reason "   " --out-dir "$tmp/golden" 2>&1); rc=$?
+[ $rc -eq 2 ] || fail "blank reason: exit $rc, expected 2: $out"
+
+out=$(env -u CI "$ROCKSPH" bless --out-dir "$tmp/golden" 2>&1); rc=$?
+[ $rc -eq 2 ] || fail "no --reason: exit $rc, expected 2: $out"
+
+out=$(env -u CI "$ROCKSPH" bless --reason x --schemes 7 --out-dir "$tmp/golden" 2>&1); rc=$?
+[ $rc -eq 2 ] || fail "scheme 7: exit $rc, expected 2: $out"
+
+[ ! -e "$tmp/golden" ] || fail "a refused bless wrote $tmp/golden"
+echo "cli.bless: ok"

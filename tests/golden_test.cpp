@@ -1,0 +1,329 @@
+// Golden comparison: identical results pass bit for bit, moved metrics fail by name, curves are
+// compared on step (interpolated where the samplings differ), parameters are compared key by key, and
+// each tolerance kind does what reference/tolerances.json says.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "solver/params.hpp"
+#include "verification/golden.hpp"
+
+namespace rocksph {
+namespace {
+
+using nlohmann::json;
+
+// A small result.json ("rocksph.result/1"): the parts the golden comparison reads.
+json small_result(double m = 5.0) {
+  json r;
+  r["schema"] = "rocksph.result/1";
+  r["parameters"] = {{"geometry", {{"width", 0.01}, {"height", 0.02}, {"dx", 1e-3}}},
+                     {"material", {{"phi0_deg", 30.0}, {"phi1_deg", 5.0}, {"k1", 1.0 / 1.8}, {"k2", 0.5}}},
+                     {"heterogeneity", {{"weibull_m", m}, {"weibull_x0", 33e6}, {"seed", 2020}}},
+                     {"loading", {{"platen_velocity", 0.2}, {"platen", "frictionless"}}},
+                     {"numerics", {{"dt", 1.5e-7}, {"steps", 900}, {"curve_every", 20}, {"ae_bin", 20}}}};
+  r["provenance"] = {{"version", "0.1.0"}, {"compiler", "GNU 12.2.0"}, {"cxx_flags", "-O2 -ffp-contract=off"},
+                     {"build_type", "Release"}, {"threads", 2}, {"date_utc", "2024-01-01T00:00:00Z"}};
+  json curve = {{"step", json::array()}, {"strain", json::array()}, {"stress_MPa", json::array()}};
+  json ae = {{"bin_steps", 20}, {"step_end", json::array()}, {"strain", json::array()}, {"events", json::array()},
+             {"cumulative", json::array()}};
+  double peak = 0;
+  int cum = 0;
+  for (int k = 20; k <= 900; k += 20) {
+    double e = k * 3e-6;
+    double s = k <= 600 ? 27470.0 * e * (1 - 0.2 * k / 600.0) : 39.552 * std::exp(-(k - 600) / 200.0);
+    peak = std::max(peak, s);
+    curve["step"].push_back(k);
+    curve["strain"].push_back(e);
+    curve["stress_MPa"].push_back(s);
+    int ev = k > 400 ? (k % 60 == 0 ? 3 : 1) : 0;
+    cum += ev;
+    ae["step_end"].push_back(k);
+    ae["strain"].push_back(e);
+    ae["events"].push_back(ev);
+    ae["cumulative"].push_back(cum);
+  }
+  r["curve"] = curve;
+  r["ae"] = ae;
+  r["summary"] = {{"peak_stress_MPa", peak}, {"peak_strain", 1.8e-3}, {"peak_step", 600}, {"ae_before_peak", 20},
+                  {"ae_total", cum},        {"ae_rate_max", 3},      {"ae_rate_max_strain", 1.26e-3},
+                  {"failed_shear", 60},     {"failed_tensile", 2},   {"mode_changes", 1},
+                  {"capped_events", 0},     {"capped_particles", 0}, {"final_strain", 2.7e-3},
+                  {"fingerprint", "00c0ffee12345678"}};
+  r["performance"] = {{"wall_seconds", 0.5}, {"particle_steps_per_second", 1e6}, {"threads", 2}};
+  return r;
+}
+
+json tolerances() {
+  return load_json_file(std::filesystem::path(ROCKSPH_SOURCE_DIR) / "reference" / "tolerances.json");
+}
+
+const GoldenRow& row(const GoldenComparison& c, const std::string& metric) {
+  for (const auto& r : c.rows)
+    if (r.metric == metric) return r;
+  throw std::runtime_error("no row " + metric);
+}
+
+bool moved(const GoldenComparison& c, const std::string& metric) {
+  return std::find(c.moved.begin(), c.moved.end(), metric) != c.moved.end();
+}
+
+TEST(Golden, ToleranceFileIsValidAndCoversEverySummaryMetric) {
+  json t = tolerances();
+  ASSERT_NO_THROW(validate_tolerances_json(t));
+  std::set<std::string> rules;
+  for (const auto& r : t["rules"]) rules.insert(r["metric"].get<std::string>());
+  json summary = small_result()["summary"];
+  for (auto it = summary.begin(); it != summary.end(); ++it) EXPECT_TRUE(rules.count("summary." + it.key())) << it.key();
+  EXPECT_TRUE(rules.count("curve.stress_MPa"));
+  EXPECT_TRUE(rules.count("ae.cumulative"));
+  for (const auto& r : t["rules"]) {
+    if (r["metric"] == "summary.fingerprint") {
+      EXPECT_TRUE(r.value("informational", false));
+    }
+  }
+}
+
+TEST(Golden, IdenticalResultPassesBitwiseIdentical) {
+  json r = small_result();
+  json g = make_golden(r, 4, "first blessing");
+  EXPECT_EQ(g["schema"], "rocksph.golden/1");
+  EXPECT_EQ(g["scheme"], 4);
+  EXPECT_EQ(g["weibull_m"], 5.0);
+  EXPECT_EQ(g["fingerprint"], "00c0ffee12345678");
+  EXPECT_EQ(g["provenance"]["reason"], "first blessing");
+  EXPECT_TRUE(g["provenance"].contains("blessed_utc"));
+  GoldenComparison c = compare_to_golden(r, g, tolerances());
+  EXPECT_TRUE(c.pass) << format_comparison(c);
+  EXPECT_TRUE(c.fingerprints_match);
+  EXPECT_TRUE(c.worst.empty());
+  std::string text = format_comparison(c);
+  EXPECT_NE(text.find("bitwise identical"), std::string::npos) << text;
+  EXPECT_NE(text.find("verdict: PASS"), std::string::npos) << text;
+  // Another thread count and date change nothing.
+  json r2 = r;
+  r2["provenance"]["threads"] = 1;
+  r2["provenance"]["date_utc"] = "2025-01-01T00:00:00Z";
+  r2["performance"]["wall_seconds"] = 9.0;
+  EXPECT_TRUE(compare_to_golden(r2, g, tolerances()).pass);
+}
+
+TEST(Golden, ChangedPeakStressFailsNamingTheMetric) {
+  json r = small_result();
+  json g = make_golden(r, 4, "x");
+  r["summary"]["peak_stress_MPa"] = r["summary"]["peak_stress_MPa"].get<double>() * (1 + 1e-6);
+  r["summary"]["fingerprint"] = "00c0ffee12345679";
+  GoldenComparison c = compare_to_golden(r, g, tolerances());
+  EXPECT_FALSE(c.pass);
+  EXPECT_TRUE(moved(c, "summary.peak_stress_MPa"));
+  EXPECT_EQ(c.moved.size(), 1u) << format_comparison(c);  // the fingerprint is informational
+  EXPECT_FALSE(c.fingerprints_match);
+  std::string text = format_comparison(c);
+  EXPECT_NE(text.find("verdict: FAIL: moved beyond tolerance: summary.peak_stress_MPa"), std::string::npos) << text;
+  EXPECT_NE(text.find("fingerprint: differs"), std::string::npos) << text;
+}
+
+TEST(Golden, FingerprintAloneDiffersButPasses) {
+  json r = small_result();
+  json g = make_golden(r, 4, "x");
+  r["summary"]["fingerprint"] = "ffffffffffffffff";
+  GoldenComparison c = compare_to_golden(r, g, tolerances());
+  EXPECT_TRUE(c.pass) << format_comparison(c);
+  EXPECT_FALSE(c.fingerprints_match);
+  EXPECT_TRUE(row(c, "summary.fingerprint").informational);
+  EXPECT_NE(format_comparison(c).find("differs"), std::string::npos);
+}
+
+TEST(Golden, CurveChangeShowsInWorstPoints) {
+  json r = small_result();
+  json g = make_golden(r, 4, "x");
+  // Post-peak softening changed at three samples; the largest first.
+  r["curve"]["stress_MPa"][35] = r["curve"]["stress_MPa"][35].get<double>() - 2.0;
+  r["curve"]["stress_MPa"][36] = r["curve"]["stress_MPa"][36].get<double>() - 0.5;
+  r["curve"]["stress_MPa"][10] = r["curve"]["stress_MPa"][10].get<double>() + 1e-3;
+  GoldenComparison c = compare_to_golden(r, g, tolerances());
+  EXPECT_TRUE(moved(c, "curve.stress_MPa"));
+  ASSERT_EQ(c.worst.size(), 3u);
+  EXPECT_EQ(c.worst[0].step, 720);
+  EXPECT_DOUBLE_EQ(c.worst[0].difference, -2.0);
+  EXPECT_DOUBLE_EQ(c.worst[0].strain, 720 * 3e-6);
+  EXPECT_EQ(c.worst[1].step, 740);
+  EXPECT_EQ(c.worst[2].step, 220);
+  double peak = g["summary"]["peak_stress_MPa"].get<double>();
+  EXPECT_NEAR(row(c, "curve.stress_MPa").difference, 2.0 / peak, 1e-12);
+  std::string text = format_comparison(c);
+  EXPECT_NE(text.find("worst curve points"), std::string::npos) << text;
+  EXPECT_NE(text.find("720"), std::string::npos) << text;
+}
+
+TEST(Golden, CurvesOnDifferentSamplingsAreInterpolatedOnStep) {
+  json g = make_golden(small_result(), 4, "x");
+  // The actual curve sampled every 10 steps, linear between the golden samples, and shorter.
+  json r = small_result();
+  json c10 = {{"step", json::array()}, {"strain", json::array()}, {"stress_MPa", json::array()}};
+  const json& gc = g["curve"];
+  for (std::size_t i = 0; i + 1 < gc["step"].size() - 5; ++i) {
+    for (int half = 0; half < 2; ++half) {
+      double s0 = gc["stress_MPa"][i].get<double>(), s1 = gc["stress_MPa"][i + 1].get<double>();
+      int step = gc["step"][i].get<int>() + 10 * half;
+      c10["step"].push_back(step);
+      c10["strain"].push_back(step * 3e-6);
+      c10["stress_MPa"].push_back(half ? 0.5 * (s0 + s1) : s0);
+    }
+  }
+  r["curve"] = c10;
+  GoldenComparison c = compare_to_golden(r, g, tolerances());
+  EXPECT_TRUE(row(c, "curve.stress_MPa").pass) << format_comparison(c);
+  EXPECT_LT(c.curve_samples, static_cast<int>(gc["step"].size()));
+  // Golden sampled finer than the actual: interpolated points are counted.
+  json g2 = g;
+  g2["curve"] = c10;
+  GoldenComparison c2 = compare_to_golden(small_result(), g2, tolerances());
+  EXPECT_NE(row(c2, "curve.stress_MPa").note.find("interpolated"), std::string::npos);
+  EXPECT_EQ(row(c2, "curve.stress_MPa").note.find(" 0 interpolated"), std::string::npos) << row(c2, "curve.stress_MPa").note;
+  // No overlap at all fails.
+  json r3 = small_result();
+  for (auto& s : r3["curve"]["step"]) s = s.get<int>() + 10000;
+  EXPECT_FALSE(row(compare_to_golden(r3, g, tolerances()), "curve.stress_MPa").pass);
+}
+
+TEST(Golden, ParameterChangeFailsNamingTheKey) {
+  json g = make_golden(small_result(), 4, "x");
+  json r = small_result();
+  r["parameters"]["material"]["phi1_deg"] = 6.0;
+  r["curve"]["stress_MPa"][40] = 20.0;  // and the run moved
+  GoldenComparison c = compare_to_golden(r, g, tolerances());
+  EXPECT_FALSE(c.pass);
+  EXPECT_TRUE(moved(c, "parameters"));
+  EXPECT_TRUE(moved(c, "curve.stress_MPa"));
+  const GoldenRow& p = row(c, "parameters");
+  EXPECT_NE(p.note.find("material.phi1_deg"), std::string::npos) << p.note;
+  EXPECT_NE(p.golden.find("material.phi1_deg=5"), std::string::npos) << p.golden;
+  EXPECT_NE(p.actual.find("material.phi1_deg=6"), std::string::npos) << p.actual;
+  EXPECT_NE(format_comparison(c).find("material.phi1_deg"), std::string::npos);
+  // Integer and float spellings of one value are the same parameter; the seed is a parameter.
+  json r2 = small_result();
+  r2["parameters"]["numerics"]["steps"] = 900.0;
+  EXPECT_TRUE(compare_to_golden(r2, g, tolerances()).pass);
+  r2["parameters"]["heterogeneity"]["seed"] = 7;
+  EXPECT_TRUE(moved(compare_to_golden(r2, g, tolerances()), "parameters"));
+}
+
+TEST(Golden, ProvenanceDifferenceIsInformational) {
+  json g = make_golden(small_result(), 4, "x");
+  json r = small_result();
+  r["provenance"]["cxx_flags"] = "-O0 -ffp-contract=off";
+  GoldenComparison c = compare_to_golden(r, g, tolerances());
+  EXPECT_TRUE(c.pass);
+  EXPECT_FALSE(row(c, "provenance").pass);
+  EXPECT_TRUE(row(c, "provenance").informational);
+  EXPECT_NE(row(c, "provenance").note.find("cxx_flags"), std::string::npos);
+}
+
+json one_rule(const std::string& metric, const std::string& kind, double value, double floor) {
+  return {{"schema", "rocksph.tolerances/1"},
+          {"rules", {{{"metric", metric}, {"kind", kind}, {"value", value}, {"floor", floor}, {"why", "test"}}}}};
+}
+
+bool passes(const std::string& metric, const std::string& kind, double value, double floor, const json& golden_value,
+            const json& actual_value) {
+  json r = small_result();
+  json g = make_golden(r, 4, "x");
+  const auto dot = metric.find('.');
+  g[metric.substr(0, dot)][metric.substr(dot + 1)] = golden_value;
+  r[metric.substr(0, dot)][metric.substr(dot + 1)] = actual_value;
+  return row(compare_to_golden(r, g, one_rule(metric, kind, value, floor)), metric).pass;
+}
+
+TEST(Golden, ToleranceKinds) {
+  // exact
+  EXPECT_TRUE(passes("summary.peak_stress_MPa", "exact", 0, 0, 40.0, 40.0));
+  EXPECT_FALSE(passes("summary.peak_stress_MPa", "exact", 0, 0, 40.0, std::nextafter(40.0, 41.0)));
+  EXPECT_FALSE(passes("summary.fingerprint", "exact", 0, 0, "a", "b"));
+  // absolute
+  EXPECT_TRUE(passes("summary.ae_total", "absolute", 2, 0, 100, 102));
+  EXPECT_FALSE(passes("summary.ae_total", "absolute", 2, 0, 100, 103));
+  EXPECT_TRUE(passes("summary.ae_total", "absolute", 0, 0, 100, 100));
+  EXPECT_FALSE(passes("summary.ae_total", "absolute", 0, 0, 100, 101));
+  // relative: of |golden|, or of the floor when the golden is smaller
+  EXPECT_TRUE(passes("summary.peak_stress_MPa", "relative", 1e-3, 1, 40.0, 40.039));
+  EXPECT_FALSE(passes("summary.peak_stress_MPa", "relative", 1e-3, 1, 40.0, 40.041));
+  EXPECT_TRUE(passes("summary.peak_stress_MPa", "relative", 1e-3, 1, 0.0, 9e-4));
+  EXPECT_FALSE(passes("summary.peak_stress_MPa", "relative", 1e-3, 1, 0.0, 1.1e-3));
+  // relative with a zero floor: a golden of 0 admits only 0
+  EXPECT_TRUE(passes("summary.capped_events", "relative", 1e-3, 0, 0, 0));
+  EXPECT_FALSE(passes("summary.capped_events", "relative", 1e-3, 0, 0, 1));
+  EXPECT_TRUE(passes("summary.capped_events", "relative", 1e-3, 0, 10000, 10010));
+  EXPECT_FALSE(passes("summary.capped_events", "relative", 1e-3, 0, 10000, 10011));
+  // not finite never passes
+  EXPECT_FALSE(passes("summary.peak_stress_MPa", "absolute", 1e300, 0, 40.0, std::numeric_limits<double>::quiet_NaN()));
+  // curve: max |Δ| relative to the golden peak (AE: to the final AE), with a floor
+  {
+    json r = small_result();
+    json g = make_golden(r, 4, "x");
+    double peak = g["summary"]["peak_stress_MPa"].get<double>();
+    r["curve"]["stress_MPa"][20] = r["curve"]["stress_MPa"][20].get<double>() + 0.01 * peak;
+    EXPECT_TRUE(row(compare_to_golden(r, g, one_rule("curve.stress_MPa", "curve", 0.0101, 1)), "curve.stress_MPa").pass);
+    EXPECT_FALSE(row(compare_to_golden(r, g, one_rule("curve.stress_MPa", "curve", 0.0099, 1)), "curve.stress_MPa").pass);
+    json r2 = small_result();
+    r2["ae"]["cumulative"][30] = r2["ae"]["cumulative"][30].get<int>() + 1;
+    double total = g["summary"]["ae_total"].get<double>();
+    EXPECT_TRUE(row(compare_to_golden(r2, g, one_rule("ae.cumulative", "curve", 1.0 / total, 1)), "ae.cumulative").pass);
+    EXPECT_FALSE(row(compare_to_golden(r2, g, one_rule("ae.cumulative", "curve", 0.99 / total, 1)), "ae.cumulative").pass);
+    EXPECT_FALSE(row(compare_to_golden(r2, g, tolerances()), "ae.cumulative").pass);
+  }
+}
+
+TEST(Golden, SummaryMetricWithoutRuleIsComparedExactly) {
+  json r = small_result();
+  r["summary"]["new_metric"] = 1.5;
+  json g = make_golden(r, 4, "x");
+  r["summary"]["new_metric"] = 1.5000001;
+  GoldenComparison c = compare_to_golden(r, g, tolerances());
+  EXPECT_TRUE(moved(c, "summary.new_metric"));
+  EXPECT_NE(row(c, "summary.new_metric").note.find("no rule"), std::string::npos);
+}
+
+TEST(Golden, MalformedInputNamesTheField) {
+  json r = small_result();
+  json g = make_golden(r, 4, "x");
+  json bad = r;
+  bad["schema"] = "rocksph.result/0";
+  try {
+    compare_to_golden(bad, g, tolerances());
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field, "result.schema");
+  }
+  json bad_g = g;
+  bad_g["curve"].erase("stress_MPa");
+  try {
+    compare_to_golden(r, bad_g, tolerances());
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field, "golden.curve.stress_MPa");
+  }
+  json bad_t = tolerances();
+  bad_t["rules"][0]["kind"] = "roughly";
+  try {
+    compare_to_golden(r, g, bad_t);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field, "tolerances.rules[0].kind");
+  }
+  json no_why = one_rule("summary.ae_total", "absolute", 1, 0);
+  no_why["rules"][0].erase("why");
+  EXPECT_THROW(validate_tolerances_json(no_why), InputError);
+  EXPECT_THROW(make_golden(r, 1, "x"), InputError);   // m = 5 is scheme 4, not 1
+  EXPECT_THROW(make_golden(r, 4, "  "), InputError);  // no reason
+}
+
+}  // namespace
+}  // namespace rocksph

@@ -1,0 +1,110 @@
+// rocksph bless --reason "..." [--schemes 1,2,3,4] [--threads N] [--out-dir DIR]
+// Re-runs the paper's schemes in-process and writes DIR/scheme<N>.json (schema rocksph.golden/1).
+// A person blesses, with a reason: refused under CI (CI=true) and without a reason. Every run
+// finishes before any file is written, so a failed run leaves the old goldens in place. The
+// tolerance rules (reference/tolerances.json) are never touched here.
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "solver/params.hpp"
+#include "solver/run.hpp"
+#include "verification/atomic_file.hpp"
+#include "verification/cli/command.hpp"
+#include "verification/golden.hpp"
+#include "verification/provenance.hpp"
+#include "verification/result_io.hpp"
+
+namespace rocksph::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BlessOpts {
+  std::string reason;
+  std::vector<int> schemes{1, 2, 3, 4};
+  int threads = 0;
+  std::string out_dir;
+};
+
+int bless(const BlessOpts& o) {
+  const char* ci = std::getenv("CI");
+  if (ci && std::string(ci) == "true")
+    throw InputError("CI", "bless refuses to run under CI (CI=true): goldens are blessed by a person, with a reason");
+  if (o.reason.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InputError("--reason", "a golden needs a non-empty reason (what changed and why the new result is right)");
+  if (o.schemes.empty()) throw InputError("--schemes", "no scheme given");
+  for (int n : o.schemes) {
+    try {
+      scheme_shape(n);
+    } catch (const InputError&) {
+      throw InputError("--schemes", std::to_string(n) + " is not a scheme (1-4)");
+    }
+  }
+  fs::path dir = o.out_dir.empty() ? source_dir() / "reference" / "golden" : fs::path(o.out_dir);
+
+  // All runs first.
+  std::vector<nlohmann::json> goldens;
+  for (int n : o.schemes) {
+    RunParams p;
+    p.heterogeneity.weibull_m = scheme_shape(n);
+    std::cerr << "bless: running scheme " << n << " (m = " << p.heterogeneity.weibull_m << ")\n";
+    RunResult r = run_specimen(p, o.threads);
+    nlohmann::json result = result_to_json(r, provenance(r.threads, process_command_line()));
+    goldens.push_back(make_golden(result, n, o.reason));
+  }
+
+  // What changed against the goldens being replaced (for the person blessing; never a refusal).
+  nlohmann::json tolerances;
+  try {
+    tolerances = load_json_file(default_tolerances_path());
+    validate_tolerances_json(tolerances);
+  } catch (const std::exception&) {
+    tolerances = nullptr;
+  }
+  for (std::size_t i = 0; i < goldens.size(); ++i) {
+    fs::path file = dir / ("scheme" + std::to_string(o.schemes[i]) + ".json");
+    if (!fs::exists(file) || tolerances.is_null()) continue;
+    try {
+      nlohmann::json old = load_json_file(file);
+      nlohmann::json as_result = goldens[i];
+      as_result["schema"] = result_schema;
+      GoldenComparison c = compare_to_golden(as_result, old, tolerances);
+      std::cerr << "bless: scheme " << o.schemes[i] << " against the old golden: "
+                << (c.pass ? std::string("unchanged within tolerance")
+                           : "moved: " + [&] {
+                               std::string s;
+                               for (const auto& m : c.moved) s += (s.empty() ? "" : ", ") + m;
+                               return s;
+                             }())
+                << (c.fingerprints_match ? " (bitwise identical)" : "") << "\n";
+    } catch (const std::exception& e) {
+      std::cerr << "bless: scheme " << o.schemes[i] << ": old golden not comparable (" << e.what() << ")\n";
+    }
+  }
+
+  // Then all writes.
+  for (std::size_t i = 0; i < goldens.size(); ++i) {
+    fs::path file = dir / ("scheme" + std::to_string(o.schemes[i]) + ".json");
+    write_file_atomic(file, result_json_text(goldens[i]));
+    std::cout << "blessed " << file.string() << "\n";
+  }
+  return 0;
+}
+
+const bool registered = register_command(
+    "bless", "Re-run the paper's schemes and write their goldens (a person, with a reason; refused under CI)",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto o = std::make_shared<BlessOpts>();
+      sub.add_option("--reason", o->reason, "why the goldens change (recorded in each golden)")->required();
+      sub.add_option("--schemes", o->schemes, "schemes to bless, comma-separated (default 1,2,3,4)")->delimiter(',');
+      sub.add_option("--threads", o->threads, "OpenMP threads (0: default; results are identical for any count)");
+      sub.add_option("--out-dir", o->out_dir, "where scheme<N>.json go (default: <source dir>/reference/golden)");
+      return [o]() { return bless(*o); };
+    });
+
+}  // namespace
+}  // namespace rocksph::cli
