@@ -4,13 +4,26 @@
 #include <gsl/gsl_statistics_double.h>
 
 #include <algorithm>
+#include <atomic>
 #include <charconv>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <exception>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
+#include <thread>
+#include <unistd.h>
 
+#include "solver/run.hpp"
+#include "verification/atomic_file.hpp"
 #include "verification/config.hpp"
+#include "verification/provenance.hpp"
 #include "verification/result_io.hpp"
 #include "verification/trends.hpp"
 
@@ -509,6 +522,346 @@ std::string ensemble_json_text(const ojson& ensemble) {
   pretty(out, ensemble, 0);
   out += "\n";
   return out;
+}
+
+// ------------------------------------------------------------------------------------ running
+namespace {
+
+using clock_type = std::chrono::steady_clock;
+
+long particles_of(const RunParams& p) {
+  return std::lround(p.geometry.width / p.geometry.dx) * std::lround(p.geometry.height / p.geometry.dx);
+}
+
+// The files of one finished run, as text, with what the progress line shows.
+struct Finished {
+  std::size_t todo = 0;  // index into the to-do list
+  int rank = 0;
+  std::string host;
+  double wall = 0, peak_MPa = 0;
+  long ae = 0;
+  std::string result, curve, ae_csv;
+};
+
+// For MPI: a JSON header line, then the three texts back to back.
+std::string pack(const Finished& f) {
+  nlohmann::json h = {{"todo", f.todo}, {"rank", f.rank}, {"host", f.host}, {"wall", f.wall},
+                      {"peak_MPa", f.peak_MPa}, {"ae", f.ae},
+                      {"sizes", {f.result.size(), f.curve.size(), f.ae_csv.size()}}};
+  return h.dump() + "\n" + f.result + f.curve + f.ae_csv;
+}
+
+Finished unpack(const std::string& s) {
+  const auto nl = s.find('\n');
+  if (nl == std::string::npos) throw std::runtime_error("malformed result message from a rank");
+  const auto h = nlohmann::json::parse(s.substr(0, nl));
+  Finished f;
+  f.todo = h.at("todo").get<std::size_t>();
+  f.rank = h.at("rank").get<int>();
+  f.host = h.at("host").get<std::string>();
+  f.wall = h.at("wall").get<double>();
+  f.peak_MPa = h.at("peak_MPa").get<double>();
+  f.ae = h.at("ae").get<long>();
+  const auto sizes = h.at("sizes").get<std::vector<std::size_t>>();
+  const std::size_t pos = nl + 1;
+  if (sizes.size() != 3 || pos + sizes[0] + sizes[1] + sizes[2] != s.size())
+    throw std::runtime_error("truncated result message from rank " + std::to_string(f.rank));
+  f.result = s.substr(pos, sizes[0]);
+  f.curve = s.substr(pos + sizes[0], sizes[1]);
+  f.ae_csv = s.substr(pos + sizes[0] + sizes[1], sizes[2]);
+  return f;
+}
+
+struct Cancelled {};
+
+// One rank's runs on `jobs` worker threads. Workers only compute and format: finished runs queue up
+// for the calling thread, which writes or sends them.
+class Pool {
+ public:
+  Pool(std::vector<std::size_t> mine, const std::vector<EnsembleTodo>& todo, const EnsembleExecution& exec, int rank)
+      : mine_(std::move(mine)), todo_(todo), exec_(exec), rank_(rank),
+        progress_(static_cast<std::size_t>(std::max(1, exec.jobs))) {
+    const int n = std::min<int>(std::max(1, exec.jobs), static_cast<int>(mine_.size()));
+    for (int w = 0; w < n; ++w) workers_.emplace_back([this, w] { work(w); });
+  }
+  ~Pool() {
+    stop_ = true;
+    for (auto& t : workers_)
+      if (t.joinable()) t.join();
+  }
+  Pool(const Pool&) = delete;
+  Pool& operator=(const Pool&) = delete;
+
+  // Waits up to `wait` for a finished run; rethrows a worker's error.
+  std::optional<Finished> next(std::chrono::milliseconds wait) {
+    std::unique_lock lock(mutex_);
+    cv_.wait_for(lock, wait, [&] { return !done_.empty() || error_; });
+    if (error_) std::rethrow_exception(error_);
+    if (done_.empty()) return std::nullopt;
+    Finished f = std::move(done_.front());
+    done_.pop_front();
+    return f;
+  }
+  long partial_work() const {  // particle-steps of the runs in progress
+    long s = 0;
+    for (const auto& p : progress_) s += p.load();
+    return s;
+  }
+  std::size_t count() const { return mine_.size(); }
+
+ private:
+  void work(int w) {
+    try {
+      while (!stop_) {
+        const std::size_t k = next_.fetch_add(1);
+        if (k >= mine_.size()) return;
+        const EnsembleTodo& t = todo_[mine_[k]];
+        if (const char* f = std::getenv("ROCKSPH_ENSEMBLE_FAIL_RANK"); f && *f && std::atoi(f) == rank_)
+          throw std::runtime_error("injected failure (ROCKSPH_ENSEMBLE_FAIL_RANK=" + std::string(f) + ")");
+        const long np = particles_of(t.params);
+        auto& slot = progress_[static_cast<std::size_t>(w)];
+        RunObserver obs;
+        obs.progress_every = 20;
+        obs.progress = [&](const Progress& p) {
+          if (stop_) throw Cancelled{};
+          slot = static_cast<long>(p.step) * np;
+        };
+        RunResult r = run_specimen(t.params, exec_.threads, obs);
+        nlohmann::json prov = exec_.provenance.is_object() ? exec_.provenance : nlohmann::json::object();
+        prov["threads"] = r.threads;
+        prov["ensemble_run"] = {{"dir", t.dir}, {"rank", rank_}, {"host", exec_.host}};
+        Finished f;
+        f.todo = mine_[k];
+        f.rank = rank_;
+        f.host = exec_.host;
+        f.wall = r.wall_seconds;
+        f.peak_MPa = r.summary.peak_stress / 1e6;
+        f.ae = r.summary.ae_total;
+        f.result = result_json_text(result_to_json(r, prov));
+        f.curve = curve_csv(r);
+        f.ae_csv = ae_csv(r);
+        slot = 0;
+        std::lock_guard lock(mutex_);
+        done_.push_back(std::move(f));
+        cv_.notify_all();
+      }
+    } catch (const Cancelled&) {
+    } catch (...) {
+      std::lock_guard lock(mutex_);
+      if (!error_) error_ = std::current_exception();
+      stop_ = true;
+      cv_.notify_all();
+    }
+  }
+
+  std::vector<std::size_t> mine_;
+  const std::vector<EnsembleTodo>& todo_;
+  const EnsembleExecution& exec_;
+  int rank_;
+  std::vector<std::atomic<long>> progress_;
+  std::atomic<std::size_t> next_{0};
+  std::atomic<bool> stop_{false};
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::deque<Finished> done_;
+  std::exception_ptr error_;
+  std::vector<std::thread> workers_;  // last: started once everything above exists
+};
+
+std::string duration(double s) {
+  char b[64];
+  if (!std::isfinite(s) || s < 0) return "?";
+  const long t = std::lround(s);
+  if (t >= 3600) std::snprintf(b, sizeof b, "%ldh%02ldm%02lds", t / 3600, t / 60 % 60, t % 60);
+  else if (t >= 60) std::snprintf(b, sizeof b, "%ldm%02lds", t / 60, t % 60);
+  else std::snprintf(b, sizeof b, "%.1fs", s);
+  return b;
+}
+
+void write_run_files(const fs::path& dir, const Finished& f) {
+  write_file_atomic(dir / "curve.csv", f.curve);
+  write_file_atomic(dir / "ae.csv", f.ae_csv);
+  write_file_atomic(dir / "result.json", f.result);  // last: its presence means a complete set
+}
+
+// Temporary files an interrupted writer left in a run folder that is about to be redone.
+void remove_stale_temporaries(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(e.path(), ec);
+}
+
+}  // namespace
+
+std::string host_name() {
+  char buf[256] = {};
+  if (::gethostname(buf, sizeof buf - 1) != 0) return "unknown";
+  return buf;
+}
+
+std::vector<EnsembleTodo> ensemble_todo(const EnsemblePlan& plan, const fs::path& out,
+                                        std::vector<std::string>* redo_reasons) {
+  std::vector<EnsembleTodo> todo;
+  for (std::size_t i : runs_to_do(plan, out, redo_reasons)) {
+    const auto& r = plan.runs[i];
+    todo.push_back({i, r.dir, r.params, particles_of(r.params) * r.params.numerics.steps});
+  }
+  return todo;
+}
+
+std::string todo_to_text(const std::vector<EnsembleTodo>& todo) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& t : todo) a.push_back({{"run", t.run}, {"dir", t.dir}, {"params", params_to_json(t.params)}});
+  return a.dump();
+}
+
+std::vector<EnsembleTodo> todo_from_text(const std::string& text) {
+  std::vector<EnsembleTodo> out;
+  for (const auto& e : nlohmann::json::parse(text)) {
+    EnsembleTodo t;
+    t.run = e.at("run").get<std::size_t>();
+    t.dir = e.at("dir").get<std::string>();
+    t.params = params_from_json(e.at("params"));
+    t.work = particles_of(t.params) * t.params.numerics.steps;
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+nlohmann::json execute_ensemble(const std::vector<EnsembleTodo>& todo, const fs::path& out,
+                                const EnsembleExecution& exec, const EnsembleTransport& transport) {
+  const auto start = clock_type::now();
+  const bool root = transport.rank == 0;
+  const bool remote = transport.size > 1;
+  std::vector<std::size_t> mine;
+  for (std::size_t k = 0; k < todo.size(); ++k)
+    if (static_cast<int>(k % static_cast<std::size_t>(std::max(1, transport.size))) == transport.rank)
+      mine.push_back(k);
+  if (root)  // rank 0 writes every run's files
+    for (const auto& t : todo) remove_stale_temporaries(out / t.dir);
+
+  Pool pool(mine, todo, exec, transport.rank);
+  nlohmann::json done = nlohmann::json::array();
+  if (!root) {
+    for (std::size_t sent = 0; sent < pool.count();) {
+      if (auto f = pool.next(std::chrono::milliseconds(200))) {
+        transport.send(pack(*f));
+        ++sent;
+      }
+    }
+    return done;
+  }
+  long total_work = 0, done_work = 0;
+  for (const auto& t : todo) total_work += t.work;
+  std::size_t received = 0;
+  auto last_line = clock_type::now();
+  while (received < todo.size()) {
+    std::optional<Finished> f = pool.next(std::chrono::milliseconds(remote ? 50 : 200));
+    if (!f && remote && transport.receive) {
+      if (auto msg = transport.receive()) f = unpack(*msg);
+    }
+    const auto now = clock_type::now();
+    const double elapsed = std::chrono::duration<double>(now - start).count();
+    const long partial = pool.partial_work();
+    if (f) {
+      if (f->todo >= todo.size()) throw std::runtime_error("a result message for an unknown run");
+      const EnsembleTodo& t = todo[f->todo];
+      write_run_files(out / t.dir, *f);
+      ++received;
+      done_work += t.work;
+      done.push_back({{"dir", t.dir}, {"rank", f->rank}, {"host", f->host}, {"wall_seconds", f->wall}});
+      if (exec.say) {
+        const double rate = elapsed > 0 ? (done_work + partial) / elapsed : 0;
+        const double eta = rate > 0 ? (total_work - done_work - partial) / rate : NAN;
+        char line[512];
+        std::snprintf(line, sizeof line, "run %zu of %zu done: %s (%s%.1f s; peak %.3f MPa, AE %ld); elapsed %s, ETA %s",
+                      received, todo.size(), t.dir.c_str(),
+                      remote ? ("rank " + std::to_string(f->rank) + ", ").c_str() : "", f->wall, f->peak_MPa, f->ae,
+                      duration(elapsed).c_str(), received == todo.size() ? "0s" : duration(eta).c_str());
+        exec.say(line);
+      }
+      last_line = now;
+    } else if (exec.say && now - last_line >= std::chrono::seconds(std::max(1, exec.progress_every_s))) {
+      last_line = now;
+      const double rate = elapsed > 0 ? (done_work + partial) / elapsed : 0;
+      const double eta = rate > 0 ? (total_work - done_work - partial) / rate : NAN;
+      char line[256];
+      std::snprintf(line, sizeof line, "%zu of %zu runs done, %.0f%% of the work; %.3g M particle-steps/s; elapsed %s, ETA %s",
+                    received, todo.size(), total_work > 0 ? 100.0 * (done_work + partial) / total_work : 100.0,
+                    rate * 1e-6, duration(elapsed).c_str(), duration(eta).c_str());
+      exec.say(line);
+    }
+  }
+  return done;
+}
+
+std::string write_ensemble_json(const EnsemblePlan& plan, const fs::path& out, nlohmann::json* hashes) {
+  std::vector<RunMetrics> per_run;
+  for (const auto& r : plan.runs) {
+    const fs::path file = out / r.dir / "result.json";
+    const ExistingRun e = check_existing_run(file, r.params);
+    if (!e.keep) throw std::runtime_error(file.string() + ": " + e.reason);
+    per_run.push_back(run_metrics(read_result(file)));
+    if (hashes) (*hashes)[r.dir] = sha256_file(file);
+  }
+  const std::string text = ensemble_json_text(ensemble_json(plan, per_run));
+  write_file_atomic(out / "ensemble.json", text);
+  return text;
+}
+
+void write_ensemble_provenance(const fs::path& out, const nlohmann::json& provenance, const EnsembleRecord& rec,
+                               const std::string& ensemble_text, const nlohmann::json& hashes) {
+  nlohmann::json prov = provenance.is_object() ? provenance : nlohmann::json::object();
+  prov["threads"] = rec.threads;
+  std::vector<std::string> hosts;
+  for (const auto& d : rec.done) {
+    const std::string h = d.value("host", "");
+    if (!h.empty() && std::find(hosts.begin(), hosts.end(), h) == hosts.end()) hosts.push_back(h);
+  }
+  prov["ensemble"] = {{"mode", rec.mode},
+                      {"ranks", rec.ranks},
+                      {"jobs_per_rank", rec.jobs},
+                      {"threads_per_run", rec.threads},
+                      {"hosts", hosts},
+                      {"runs", rec.runs},
+                      {"kept", rec.runs - rec.done_now},
+                      {"done_now", rec.done_now},
+                      {"wall_seconds", rec.wall_seconds},
+                      {"particle_steps_done_now", rec.work_done},
+                      {"particle_steps_per_second", rec.wall_seconds > 0 ? rec.work_done / rec.wall_seconds : 0.0},
+                      {"done", rec.done},
+                      {"ensemble_json_sha256", sha256_hex(ensemble_text)},
+                      {"result_json_sha256", hashes}};
+  write_file_atomic(out / "provenance.json", prov.dump(2) + "\n");
+}
+
+nlohmann::json run_local_ensemble(const EnsemblePlan& plan, const fs::path& out, int jobs,
+                                  const nlohmann::json& provenance, const std::function<void(const std::string&)>& say) {
+  const auto start = clock_type::now();
+  std::vector<std::string> reasons;
+  const std::vector<EnsembleTodo> todo = ensemble_todo(plan, out, &reasons);
+  if (say) {
+    say(std::to_string(plan.runs.size()) + " runs, " + std::to_string(plan.runs.size() - todo.size()) +
+        " complete, " + std::to_string(todo.size()) + " to do on " + std::to_string(jobs) + " job(s)");
+    for (const auto& r : reasons) say("redo " + r);
+  }
+  EnsembleExecution exec;
+  exec.jobs = std::max(1, jobs);
+  exec.provenance = provenance;
+  exec.host = host_name();
+  exec.say = say;
+  EnsembleRecord rec;
+  rec.jobs = exec.jobs;
+  rec.runs = plan.runs.size();
+  rec.done_now = todo.size();
+  rec.done = execute_ensemble(todo, out, exec);
+  for (const auto& t : todo) rec.work_done += t.work;
+  nlohmann::json hashes = nlohmann::json::object();
+  const std::string text = write_ensemble_json(plan, out, &hashes);
+  rec.wall_seconds = std::chrono::duration<double>(clock_type::now() - start).count();
+  write_ensemble_provenance(out, provenance, rec, text, hashes);
+  return nlohmann::json::parse(text);
 }
 
 }  // namespace rocksph

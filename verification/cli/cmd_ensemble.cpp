@@ -13,22 +13,17 @@
 // list), each rank sends its result files' text to rank 0 with MPI, and rank 0 writes every file:
 // the ranks need no shared filesystem. All MPI calls are made by each rank's main thread. An error on
 // any rank ends every rank (MPI_Abort) after one line on stderr; the tests inject one with
-// ROCKSPH_ENSEMBLE_FAIL_RANK=R (rank R fails its first run).
-#include <unistd.h>
-
+// ROCKSPH_ENSEMBLE_FAIL_RANK=R (rank R fails its first run). The work itself (worker threads, file
+// writing, statistics) lives in verification/ensemble.cpp; this file adds the options and MPI.
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
-#include <deque>
 #include <exception>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
@@ -39,13 +34,9 @@
 #endif
 
 #include "solver/params.hpp"
-#include "solver/run.hpp"
-#include "verification/atomic_file.hpp"
 #include "verification/cli/command.hpp"
-#include "verification/config.hpp"
 #include "verification/ensemble.hpp"
 #include "verification/provenance.hpp"
-#include "verification/result_io.hpp"
 #include "verification/run_options.hpp"
 
 namespace rocksph::cli {
@@ -156,194 +147,18 @@ class Comm {
   int rank_ = 0, size_ = 1;
 };
 
-// ------------------------------------------------------------------------------------ runs
-struct Todo {
-  std::size_t run = 0;  // index into plan.runs
-  std::string dir;      // relative to DIR
-  RunParams params;
-  long work = 0;        // particle-steps
-};
-
-long particles_of(const RunParams& p) {
-  return std::lround(p.geometry.width / p.geometry.dx) * std::lround(p.geometry.height / p.geometry.dx);
-}
-
-// The files of one finished run, as text, with what the progress line shows.
-struct Finished {
-  std::size_t todo = 0;  // index into the to-do list
-  int rank = 0;
-  std::string host;
-  double wall = 0, peak_MPa = 0;
-  long ae = 0;
-  std::string result, curve, ae_csv;
-};
-
-// Packed for MPI: a JSON header line, then the three texts back to back.
-std::string pack(const Finished& f) {
-  nlohmann::json h = {{"todo", f.todo}, {"rank", f.rank}, {"host", f.host}, {"wall", f.wall},
-                      {"peak_MPa", f.peak_MPa}, {"ae", f.ae},
-                      {"sizes", {f.result.size(), f.curve.size(), f.ae_csv.size()}}};
-  return h.dump() + "\n" + f.result + f.curve + f.ae_csv;
-}
-
-Finished unpack(const std::string& s) {
-  const auto nl = s.find('\n');
-  if (nl == std::string::npos) throw std::runtime_error("malformed result message from a rank");
-  const auto h = nlohmann::json::parse(s.substr(0, nl));
-  Finished f;
-  f.todo = h.at("todo").get<std::size_t>();
-  f.rank = h.at("rank").get<int>();
-  f.host = h.at("host").get<std::string>();
-  f.wall = h.at("wall").get<double>();
-  f.peak_MPa = h.at("peak_MPa").get<double>();
-  f.ae = h.at("ae").get<long>();
-  const auto sizes = h.at("sizes").get<std::vector<std::size_t>>();
-  std::size_t pos = nl + 1;
-  if (sizes.size() != 3 || pos + sizes[0] + sizes[1] + sizes[2] != s.size())
-    throw std::runtime_error("truncated result message from rank " + std::to_string(f.rank));
-  f.result = s.substr(pos, sizes[0]);
-  f.curve = s.substr(pos + sizes[0], sizes[1]);
-  f.ae_csv = s.substr(pos + sizes[0] + sizes[1], sizes[2]);
-  return f;
-}
-
-struct Cancelled {};
-
-// This rank's runs on `jobs` worker threads. Workers make no MPI calls: finished runs queue up for
-// the main thread.
-class Pool {
- public:
-  Pool(std::vector<std::size_t> mine, const std::vector<Todo>& todo, int jobs, int threads, int rank,
-       std::string host, nlohmann::json prov)
-      : mine_(std::move(mine)), todo_(todo), threads_(threads), rank_(rank), host_(std::move(host)),
-        prov_(std::move(prov)), progress_(static_cast<std::size_t>(std::max(1, jobs))) {
-    const int n = std::min<int>(std::max(1, jobs), static_cast<int>(mine_.size()));
-    for (int w = 0; w < n; ++w) workers_.emplace_back([this, w] { work(w); });
-  }
-  ~Pool() {
-    stop_ = true;
-    for (auto& t : workers_)
-      if (t.joinable()) t.join();
-  }
-
-  // Waits up to `wait` for a finished run.
-  std::optional<Finished> next(std::chrono::milliseconds wait) {
-    std::unique_lock lock(mutex_);
-    cv_.wait_for(lock, wait, [&] { return !done_.empty() || error_; });
-    if (error_) std::rethrow_exception(error_);
-    if (done_.empty()) return std::nullopt;
-    Finished f = std::move(done_.front());
-    done_.pop_front();
-    return f;
-  }
-  // Particle-steps of the runs in progress.
-  long partial_work() const {
-    long s = 0;
-    for (const auto& p : progress_) s += p.load();
-    return s;
-  }
-  std::size_t count() const { return mine_.size(); }
-
- private:
-  void work(int w) {
-    try {
-      while (!stop_) {
-        const std::size_t k = next_.fetch_add(1);
-        if (k >= mine_.size()) return;
-        const Todo& t = todo_[mine_[k]];
-        if (const char* f = std::getenv("ROCKSPH_ENSEMBLE_FAIL_RANK"); f && *f && std::atoi(f) == rank_)
-          throw std::runtime_error("injected failure (ROCKSPH_ENSEMBLE_FAIL_RANK=" + std::string(f) + ")");
-        const long np = particles_of(t.params);
-        RunObserver obs;
-        obs.progress_every = 20;
-        obs.progress = [&](const Progress& p) {
-          if (stop_) throw Cancelled{};
-          progress_[static_cast<std::size_t>(w)] = static_cast<long>(p.step) * np;
-        };
-        RunResult r = run_specimen(t.params, threads_, obs);
-        nlohmann::json prov = prov_;
-        prov["threads"] = r.threads;
-        prov["ensemble_run"] = {{"dir", t.dir}, {"rank", rank_}, {"host", host_}};
-        Finished f;
-        f.todo = mine_[k];
-        f.rank = rank_;
-        f.host = host_;
-        f.wall = r.wall_seconds;
-        f.peak_MPa = r.summary.peak_stress / 1e6;
-        f.ae = r.summary.ae_total;
-        f.result = result_json_text(result_to_json(r, prov));
-        f.curve = curve_csv(r);
-        f.ae_csv = ae_csv(r);
-        progress_[static_cast<std::size_t>(w)] = 0;
-        std::lock_guard lock(mutex_);
-        done_.push_back(std::move(f));
-        cv_.notify_all();
-      }
-    } catch (const Cancelled&) {
-    } catch (...) {
-      std::lock_guard lock(mutex_);
-      if (!error_) error_ = std::current_exception();
-      stop_ = true;
-      cv_.notify_all();
-    }
-  }
-
-  std::vector<std::size_t> mine_;
-  const std::vector<Todo>& todo_;
-  int threads_, rank_;
-  std::string host_;
-  nlohmann::json prov_;
-  std::vector<std::atomic<long>> progress_;
-  std::atomic<std::size_t> next_{0};
-  std::atomic<bool> stop_{false};
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  std::deque<Finished> done_;
-  std::exception_ptr error_;
-  std::vector<std::thread> workers_;
-};
-
-std::string hostname() {
-  char buf[256] = {};
-  if (::gethostname(buf, sizeof buf - 1) != 0) return "unknown";
-  return buf;
-}
-
-std::string duration(double s) {
-  char b[64];
-  if (!std::isfinite(s) || s < 0) return "?";
-  const long t = std::lround(s);
-  if (t >= 3600) std::snprintf(b, sizeof b, "%ldh%02ldm%02lds", t / 3600, t / 60 % 60, t % 60);
-  else if (t >= 60) std::snprintf(b, sizeof b, "%ldm%02lds", t / 60, t % 60);
-  else std::snprintf(b, sizeof b, "%.1fs", s);
-  return b;
-}
-
-void write_run_files(const fs::path& dir, const Finished& f) {
-  write_file_atomic(dir / "curve.csv", f.curve);
-  write_file_atomic(dir / "ae.csv", f.ae_csv);
-  write_file_atomic(dir / "result.json", f.result);  // last: its presence means a complete set
-}
-
-// Temporary files an interrupted writer left in a run folder that is about to be redone.
-void remove_stale_temporaries(const fs::path& dir) {
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) return;
-  for (const auto& e : fs::directory_iterator(dir, ec))
-    if (e.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(e.path(), ec);
-}
-
 // ------------------------------------------------------------------------------------ the command
 struct Plan {
   EnsemblePlan plan;
-  std::vector<Todo> todo;
+  std::vector<EnsembleTodo> todo;
   std::vector<std::string> redo_reasons;
 };
 
 Plan make_plan(const EnsembleOpts& o) {
   if (o.jobs && *o.jobs < 1) throw InputError("--jobs", "must be >= 1, not " + std::to_string(*o.jobs));
   resolve_threads(o.run, 1);
-  if (!o.seeds && o.seed_list.empty()) throw InputError("--seeds", "give --seeds N (seeds 1..N) or --seed-list S1,S2,...");
+  if (!o.seeds && o.seed_list.empty())
+    throw InputError("--seeds", "give --seeds N (seeds 1..N) or --seed-list S1,S2,...");
   std::vector<std::uint64_t> seeds = o.seeds ? seeds_up_to(*o.seeds) : parse_seed_list(o.seed_list);
   std::vector<EnsembleScheme> schemes =
       !o.shapes.empty() ? parse_shape_list(o.shapes) : parse_scheme_list(o.schemes.empty() ? "1,2,3,4" : o.schemes);
@@ -351,38 +166,17 @@ Plan make_plan(const EnsembleOpts& o) {
   validate_options(base, o.run);
   Plan p;
   p.plan = plan_ensemble(base, std::move(schemes), std::move(seeds));
-  for (std::size_t i : runs_to_do(p.plan, o.out, &p.redo_reasons)) {
-    const auto& r = p.plan.runs[i];
-    p.todo.push_back({i, r.dir, r.params, particles_of(r.params) * r.params.numerics.steps});
-  }
+  p.todo = ensemble_todo(p.plan, o.out, &p.redo_reasons);
   return p;
 }
 
-std::string todo_text(const std::vector<Todo>& todo) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const auto& t : todo) a.push_back({{"run", t.run}, {"dir", t.dir}, {"params", params_to_json(t.params)}});
-  return a.dump();
-}
-
-std::vector<Todo> todo_from_text(const std::string& s) {
-  std::vector<Todo> out;
-  for (const auto& e : nlohmann::json::parse(s)) {
-    Todo t;
-    t.run = e.at("run").get<std::size_t>();
-    t.dir = e.at("dir").get<std::string>();
-    t.params = params_from_json(e.at("params"));
-    t.work = particles_of(t.params) * t.params.numerics.steps;
-    out.push_back(std::move(t));
-  }
-  return out;
-}
+void say(const std::string& line) { std::cerr << "ensemble: " << line << "\n" << std::flush; }
 
 int ensemble_command(const EnsembleOpts& o) {
   const auto start = clock_type::now();
   // Provenance before MPI starts (it runs git through popen).
-  const int threads = std::max(1, o.run.threads && *o.run.threads > 0 ? *o.run.threads : 1);
-  const nlohmann::json run_prov = provenance(threads, process_command_line());
-  const std::string host = hostname();
+  const int threads = o.run.threads && *o.run.threads > 0 ? *o.run.threads : 1;
+  const nlohmann::json prov = provenance(threads, process_command_line());
   Comm comm;
   const bool root = comm.rank() == 0;
 
@@ -394,7 +188,7 @@ int ensemble_command(const EnsembleOpts& o) {
   if (root) {
     try {
       plan = make_plan(o);
-      message = todo_text(plan.todo);
+      if (comm.active()) message = todo_to_text(plan.todo);
     } catch (const InputError& e) {
       status = 2, message = e.what(), planning_error = std::current_exception();
     } catch (const std::exception& e) {
@@ -402,12 +196,12 @@ int ensemble_command(const EnsembleOpts& o) {
     }
   }
   comm.broadcast(status);
-  comm.broadcast(message);
   if (status != 0) {
     if (root) std::rethrow_exception(planning_error);
-    return status;
+    return status;  // rank 0 reports it
   }
-  std::vector<Todo> todo;
+  comm.broadcast(message);
+  std::vector<EnsembleTodo> todo;
   try {
     todo = root ? plan.todo : todo_from_text(message);
   } catch (const std::exception& e) {
@@ -415,135 +209,63 @@ int ensemble_command(const EnsembleOpts& o) {
   }
   const int jobs = o.jobs ? *o.jobs
                           : (comm.active() ? 1 : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
-
-  long total_work = 0;
-  for (const auto& t : todo) total_work += t.work;
   if (root && !o.quiet) {
     const auto& p = plan.plan;
-    const auto& b = p.base;
     char line[512];
-    std::snprintf(line, sizeof line,
-                  "ensemble: %zu schemes x %zu seeds = %zu runs of %ld particles x %d steps; %zu complete, %zu to do "
-                  "on %s\n",
-                  p.schemes.size(), p.seeds.size(), p.runs.size(), particles_of(b), b.numerics.steps,
-                  p.runs.size() - todo.size(), todo.size(),
+    std::snprintf(line, sizeof line, "%zu schemes x %zu seeds = %zu runs of %ld particles x %d steps; %zu complete, "
+                  "%zu to do on %s",
+                  p.schemes.size(), p.seeds.size(), p.runs.size(),
+                  std::lround(p.base.geometry.width / p.base.geometry.dx) *
+                      std::lround(p.base.geometry.height / p.base.geometry.dx),
+                  p.base.numerics.steps, p.runs.size() - todo.size(), todo.size(),
                   comm.active() ? (std::to_string(comm.size()) + " MPI ranks x " + std::to_string(jobs) + " job(s)").c_str()
                                 : (std::to_string(jobs) + " job(s)").c_str());
-    std::cerr << line;
-    for (const auto& r : plan.redo_reasons) std::cerr << "ensemble: redo " << r << "\n";
-    std::cerr << std::flush;
+    say(line);
+    for (const auto& r : plan.redo_reasons) say("redo " + r);
   }
 
-  // --- 2. This rank's share: round-robin over the sorted to-do list. ----------------------------
-  std::vector<std::size_t> mine;
-  for (std::size_t k = 0; k < todo.size(); ++k)
-    if (static_cast<int>(k % static_cast<std::size_t>(comm.size())) == comm.rank()) mine.push_back(k);
-  for (std::size_t k : mine)
-    if (root) remove_stale_temporaries(fs::path(o.out) / todo[k].dir);
-
-  nlohmann::json done_runs = nlohmann::json::array();
-  std::vector<std::string> hosts = {host};
+  // --- 2. The runs: this rank's share, round-robin over the sorted to-do list. ------------------
+  EnsembleExecution exec;
+  exec.jobs = jobs;
+  exec.threads = threads;
+  exec.provenance = prov;
+  exec.host = host_name();
+  if (root && !o.quiet) exec.say = say;
+  EnsembleTransport transport;
+  transport.rank = comm.rank();
+  transport.size = comm.size();
+  transport.send = [&](const std::string& s) { comm.send_to_root(s); };
+  transport.receive = [&] { return comm.try_receive(); };
+  EnsembleRecord rec;
   try {
-    Pool pool(mine, todo, jobs, threads, comm.rank(), host, run_prov);
-    if (!root) {
-      for (std::size_t sent = 0; sent < pool.count();) {
-        if (auto f = pool.next(std::chrono::milliseconds(200))) {
-          comm.send_to_root(pack(*f));
-          ++sent;
-        }
-      }
-      return 0;
-    }
-    std::size_t received = 0;
-    long done_work = 0;
-    auto last_line = clock_type::now();
-    while (received < todo.size()) {
-      std::optional<Finished> f = pool.next(std::chrono::milliseconds(comm.active() ? 50 : 200));
-      if (!f) {
-        if (auto msg = comm.try_receive()) f = unpack(*msg);
-      }
-      const auto now = clock_type::now();
-      const double elapsed = std::chrono::duration<double>(now - start).count();
-      if (f) {
-        if (f->todo >= todo.size()) throw std::runtime_error("result message for an unknown run");
-        const Todo& t = todo[f->todo];
-        write_run_files(fs::path(o.out) / t.dir, *f);
-        ++received;
-        done_work += t.work;
-        done_runs.push_back({{"dir", t.dir}, {"rank", f->rank}, {"host", f->host}, {"wall_seconds", f->wall}});
-        if (std::find(hosts.begin(), hosts.end(), f->host) == hosts.end()) hosts.push_back(f->host);
-        if (!o.quiet) {
-          const double rate = elapsed > 0 ? (done_work + pool.partial_work()) / elapsed : 0;
-          const double eta = rate > 0 ? (total_work - done_work - pool.partial_work()) / rate : NAN;
-          char line[512];
-          std::snprintf(line, sizeof line,
-                        "ensemble: run %zu of %zu done: %s (%s%.1f s; peak %.3f MPa, AE %ld); elapsed %s, ETA %s\n",
-                        received, todo.size(), t.dir.c_str(),
-                        comm.active() ? ("rank " + std::to_string(f->rank) + ", ").c_str() : "", f->wall,
-                        f->peak_MPa, f->ae,
-                        duration(elapsed).c_str(), received == todo.size() ? "0s" : duration(eta).c_str());
-          std::cerr << line << std::flush;
-        }
-        last_line = now;
-      } else if (!o.quiet && now - last_line >= std::chrono::seconds(5)) {
-        last_line = now;
-        const long partial = pool.partial_work();
-        const double rate = elapsed > 0 ? (done_work + partial) / elapsed : 0;
-        const double eta = rate > 0 ? (total_work - done_work - partial) / rate : NAN;
-        char line[256];
-        std::snprintf(line, sizeof line,
-                      "ensemble: %zu of %zu runs done, %.0f%% of the work; %.3g M particle-steps/s; elapsed %s, ETA %s\n",
-                      received, todo.size(), total_work > 0 ? 100.0 * (done_work + partial) / total_work : 100.0,
-                      rate * 1e-6, duration(elapsed).c_str(), duration(eta).c_str());
-        std::cerr << line << std::flush;
-      }
-    }
+    rec.done = execute_ensemble(todo, o.out, exec, transport);
   } catch (const std::exception& e) {
     if (comm.active()) comm.abort(e.what());
     throw;
   }
+  if (!root) return 0;
 
   // --- 3. Rank 0: the statistics, from the result.json files on disk. --------------------------
   try {
-    const double wall = std::chrono::duration<double>(clock_type::now() - start).count();
     const auto& p = plan.plan;
-    std::vector<RunMetrics> per_run;
     nlohmann::json hashes = nlohmann::json::object();
-    for (const auto& r : p.runs) {
-      const fs::path file = fs::path(o.out) / r.dir / "result.json";
-      const ExistingRun e = check_existing_run(file, r.params);
-      if (!e.keep) throw std::runtime_error(file.string() + ": " + e.reason);
-      per_run.push_back(run_metrics(read_result(file)));
-      hashes[r.dir] = sha256_file(file);
-    }
-    const std::string text = ensemble_json_text(ensemble_json(p, per_run));
-    write_file_atomic(fs::path(o.out) / "ensemble.json", text);
-
-    nlohmann::json prov = run_prov;
-    prov["threads"] = threads;
-    prov["ensemble"] = {{"mode", comm.active() ? "mpi" : "local"},
-                        {"ranks", comm.size()},
-                        {"jobs_per_rank", jobs},
-                        {"threads_per_run", threads},
-                        {"hosts", hosts},
-                        {"runs", p.runs.size()},
-                        {"kept", p.runs.size() - todo.size()},
-                        {"done_now", todo.size()},
-                        {"wall_seconds", wall},
-                        {"particle_steps_done_now", total_work},
-                        {"particle_steps_per_second", wall > 0 ? total_work / wall : 0.0},
-                        {"done", done_runs},
-                        {"ensemble_json_sha256", sha256_hex(text)},
-                        {"result_json_sha256", hashes}};
-    write_file_atomic(fs::path(o.out) / "provenance.json", prov.dump(2) + "\n");
+    const std::string text = write_ensemble_json(p, o.out, &hashes);
+    rec.mode = comm.active() ? "mpi" : "local";
+    rec.ranks = comm.size();
+    rec.jobs = jobs;
+    rec.threads = threads;
+    rec.runs = p.runs.size();
+    rec.done_now = todo.size();
+    for (const auto& t : todo) rec.work_done += t.work;
+    rec.wall_seconds = std::chrono::duration<double>(clock_type::now() - start).count();
+    write_ensemble_provenance(o.out, prov, rec, text, hashes);
 
     if (!o.quiet) {
       char line[512];
-      std::snprintf(line, sizeof line,
-                    "ensemble: %zu runs done in %s (%.3g M particle-steps/s), %zu kept; wrote %s\n", todo.size(),
-                    duration(wall).c_str(), wall > 0 ? total_work / wall * 1e-6 : 0.0, p.runs.size() - todo.size(),
-                    (fs::path(o.out) / "ensemble.json").c_str());
-      std::cerr << line;
+      std::snprintf(line, sizeof line, "%zu runs done in %.1f s (%.3g M particle-steps/s), %zu kept; wrote %s",
+                    todo.size(), rec.wall_seconds, rec.wall_seconds > 0 ? rec.work_done / rec.wall_seconds * 1e-6 : 0.0,
+                    p.runs.size() - todo.size(), (fs::path(o.out) / "ensemble.json").c_str());
+      say(line);
       const auto doc = nlohmann::json::parse(text);
       for (const auto& t : doc.at("trends")) {
         std::string pairs;
