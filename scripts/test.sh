@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The README's test command: set up, build, and run the whole default test suite twice, once in
 # the Release build and once under AddressSanitizer + UndefinedBehaviorSanitizer. Long studies
-# (CTest label 'long') are left out; run them with: ctest --test-dir build -L long
+# (CTest label 'long') are left out; run them with: ctest --test-dir build -L long. The golden
+# gate (label 'golden': the four schemes in full against reference/golden) runs in the Release
+# pass only: under the sanitizers the same bit-identical runs would only be slower.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/setup.sh"
@@ -9,4 +11,4 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 ctest --test-dir "$root/build" -LE long --output-on-failure -j2
 "$root/scripts/build.sh" "$root/build-sanitize" -DROCKSPH_SANITIZE=ON -DROCKSPH_BENCH=OFF
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir "$root/build-sanitize" -LE long --output-on-failure -j2
+  ctest --test-dir "$root/build-sanitize" -LE "long|golden" --output-on-failure -j2

@@ -13,14 +13,16 @@ endif()
 gtest_discover_tests(rocksph_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "RC_PARAMS=${ROCKSPH_RC_PARAMS};ROCKSPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}" LABELS unit)
 
-# Command-line tests: tests/cli/NAME.sh runs against the built binary; NAME.long.sh gets the label 'long'.
+# Command-line tests: tests/cli/NAME.sh runs against the built binary (label 'cli'); NAME.LABEL.sh
+# gets the label LABEL: 'long' for studies left out of the default suite, 'golden' for the full-run
+# golden gate (run in the Release pass of scripts/test.sh, not under the sanitizers).
 file(GLOB ROCKSPH_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(script ${ROCKSPH_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli.${name} COMMAND bash ${script})
   set(label cli)
-  if(script MATCHES "\\.long\\.sh$")
-    set(label long)
+  if(script MATCHES "\\.([a-z]+)\\.sh$")
+    set(label ${CMAKE_MATCH_1})
   endif()
   set_tests_properties(cli.${name} PROPERTIES LABELS ${label} TIMEOUT 1500
     ENVIRONMENT "ROCKSPH=$<TARGET_FILE:rocksph>;ROCKSPH_SOURCE_DIR=${CMAKE_SOURCE_DIR};ROCKSPH_BUILD_DIR=${CMAKE_BINARY_DIR}")

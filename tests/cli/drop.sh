@@ -85,7 +85,13 @@ if /usr/bin/time -v true >/dev/null 2>&1; then
   rss_big=$(awk -F: '/Maximum resident set size/ { print $2 + 0 }' big.time)
   echo "max RSS: 1,000 lines ${rss_small} kB, 100,000 lines ${rss_big} kB; 100,000 lines in $(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.2f", b - a }') s"
   # Streaming: 100x the input may not cost more than 2 MB over the small run (no accumulation).
-  [ "$rss_big" -le $((rss_small + 2048)) ] || fail "100,000 lines took ${rss_big} kB vs ${rss_small} kB for 1,000"
+  # Under AddressSanitizer freed memory sits in its quarantine, so resident memory grows with the
+  # input whatever the program does: the bound is asserted in the plain build only.
+  if grep -q "ROCKSPH_SANITIZE:BOOL=ON" "${ROCKSPH_BUILD_DIR:-/nonexistent}/CMakeCache.txt" 2>/dev/null; then
+    echo "sanitized build: memory bound not asserted (ASan quarantine)"
+  else
+    [ "$rss_big" -le $((rss_small + 2048)) ] || fail "100,000 lines took ${rss_big} kB vs ${rss_small} kB for 1,000"
+  fi
 else
   "$ROCKSPH" drop --batch < big.jsonl > big.out
 fi

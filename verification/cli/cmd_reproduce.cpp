@@ -1,0 +1,196 @@
+// rocksph reproduce [--out DIR]: the README's main job. Re-runs the paper, checks it, writes the report.
+//   1. parse options
+//   2. verify: the analytic and elastic checks
+//   3. run the four schemes, two at a time (one thread each: both cores, and results that cannot
+//      depend on the thread count)
+//   4. the trend and sanity checks on the four results
+//   5. the golden comparison of each scheme (reference/golden/scheme<N>.json)
+//   6. write the report (Markdown, HTML, figures, provenance.json)
+// Exit 0 when every check and comparison passes, 1 otherwise, with the failures listed at the end.
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "solver/fingerprint.hpp"
+#include "solver/params.hpp"
+#include "solver/run.hpp"
+#include "verification/analytic_checks.hpp"
+#include "verification/cli/command.hpp"
+#include "verification/elastic_checks.hpp"
+#include "verification/golden.hpp"
+#include "verification/provenance.hpp"
+#include "verification/report.hpp"
+#include "verification/reproduce_extras.hpp"
+#include "verification/result_io.hpp"
+#include "verification/trends.hpp"
+
+namespace rocksph::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using clock_type = std::chrono::steady_clock;
+
+struct Opts {
+  std::string out = "out/report";
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::string golden_dir;  // default: <source>/reference/golden
+  int ensemble_seeds = 8;
+  bool quiet = false;
+};
+
+class Stage {
+ public:
+  explicit Stage(bool quiet) : quiet_(quiet), start_(clock_type::now()) {}
+  void say(const std::string& what) {
+    if (quiet_) return;
+    const double t = std::chrono::duration<double>(clock_type::now() - start_).count();
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::cerr << "reproduce [" << static_cast<int>(t) << " s] " << what << "\n";
+  }
+
+ private:
+  bool quiet_;
+  clock_type::time_point start_;
+  std::mutex mutex_;
+};
+
+std::vector<RunResult> run_schemes(int jobs, Stage& stage) {
+  std::vector<RunResult> results(4);
+  std::vector<std::exception_ptr> errors(4);
+  std::mutex next_mutex;
+  int next = 0;
+  auto worker = [&] {
+    for (;;) {
+      int k;
+      {
+        std::lock_guard<std::mutex> lock(next_mutex);
+        if (next >= 4) return;
+        k = next++;
+      }
+      try {
+        RunParams p;
+        p.heterogeneity.weibull_m = scheme_shape(k + 1);
+        stage.say("scheme " + std::to_string(k + 1) + " (m = " + std::to_string(p.heterogeneity.weibull_m).substr(0, 3) +
+                  ") started");
+        results[k] = run_specimen(p, 1);
+        const auto& s = results[k].summary;
+        stage.say("scheme " + std::to_string(k + 1) + " done in " + std::to_string(static_cast<int>(results[k].wall_seconds)) +
+                  " s: peak " + std::to_string(s.peak_stress / 1e6).substr(0, 5) + " MPa, AE " + std::to_string(s.ae_total) +
+                  ", fingerprint " + fingerprint_hex(s.fingerprint));
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::min(jobs, 4); ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  return results;
+}
+
+int reproduce(const Opts& o) {
+  if (o.jobs < 1) throw InputError("--jobs", "must be >= 1");
+  if (o.ensemble_seeds < 0) throw InputError("--ensemble-seeds", "must be >= 0");
+  Stage stage(o.quiet);
+  const fs::path out(o.out);
+  const fs::path golden_dir = o.golden_dir.empty() ? source_dir() / "reference" / "golden" : fs::path(o.golden_dir);
+  ReportInputs in;
+  in.provenance = provenance(1, process_command_line());
+
+  // 2. verify
+  stage.say("step 2/6: analytic and elastic checks");
+  in.verify = analytic_checks();
+  for (auto& c : elastic_checks(o.jobs)) in.verify.push_back(std::move(c));
+
+  // 3. the four schemes
+  stage.say("step 3/6: the four schemes, " + std::to_string(std::min(o.jobs, 4)) + " at a time");
+  std::vector<RunResult> runs = run_schemes(o.jobs, stage);
+  for (int k = 0; k < 4; ++k) {
+    const fs::path dir = out / "runs" / ("scheme" + std::to_string(k + 1));
+    write_result(dir, runs[k], provenance(runs[k].threads, process_command_line()));
+    in.results.push_back({k + 1, read_result(dir / "result.json"), dir / "result.json"});
+  }
+
+  // 4. trends and per-run sanity
+  stage.say("step 4/6: trend checks against the paper");
+  std::vector<nlohmann::json> docs;
+  for (const auto& r : in.results) {
+    docs.push_back(r.result);
+    for (auto& c : run_sanity_checks(r.result, "scheme" + std::to_string(r.scheme))) in.trends.push_back(std::move(c));
+  }
+  for (auto& c : trend_checks(docs)) in.trends.push_back(std::move(c));
+
+  // 5. goldens
+  stage.say("step 5/6: golden comparison (" + golden_dir.string() + ")");
+  const fs::path tolerances_path = default_tolerances_path();
+  const nlohmann::json tolerances = load_json_file(tolerances_path);
+  in.input_files.push_back(tolerances_path);
+  for (const auto& r : in.results) {
+    const fs::path g = golden_dir / ("scheme" + std::to_string(r.scheme) + ".json");
+    if (!fs::exists(g)) {
+      stage.say("no golden " + g.string() + ": scheme " + std::to_string(r.scheme) + " not compared");
+      continue;
+    }
+    in.input_files.push_back(g);
+    GoldenComparison c = compare_to_golden(r.result, load_json_file(g), tolerances);
+    c.label = r.file.string() + " vs " + g.string();
+    in.golden.push_back(std::move(c));
+  }
+
+  // Extra sections: determinism, the ensemble (when asked for), the run performance.
+  for (auto& s : reproduce_extra_sections(in, runs, out, o.ensemble_seeds, o.jobs,
+                                          [&](const std::string& m) { stage.say(m); }))
+    in.extra.push_back(std::move(s));
+
+  // 6. the report
+  stage.say("step 6/6: writing the report to " + out.string());
+  write_report(in, out);
+
+  // A paper trend this field does not reproduce is a finding, reported in the report and here; the
+  // exit status counts what must hold for the software to be right: the checks, each run's sanity
+  // and the golden comparison.
+  std::vector<std::string> failures, not_reproduced;
+  for (const auto& c : in.verify)
+    if (!c.pass) failures.push_back("verify " + c.name);
+  for (const auto& c : in.trends) {
+    if (c.pass) continue;
+    if (c.name.rfind("trend.", 0) == 0)
+      not_reproduced.push_back(c.name + ": " + c.note);
+    else
+      failures.push_back("sanity " + c.name);
+  }
+  for (const auto& g : in.golden)
+    for (const auto& m : g.moved) failures.push_back("golden scheme " + std::to_string(g.scheme) + ": " + m);
+  std::cout << "report: " << (out / "report.md").string() << " and " << (out / "report.html").string() << "\n";
+  for (const auto& t : not_reproduced) std::cout << "not reproduced with this cohesion field: " << t << "\n";
+  if (failures.empty()) {
+    std::cout << "reproduce: every check and comparison passed\n";
+    return 0;
+  }
+  std::cout << "reproduce: " << failures.size() << " failed:\n";
+  for (const auto& f : failures) std::cout << "  " << f << "\n";
+  return 1;
+}
+
+const bool registered = register_command(
+    "reproduce", "Re-run the paper's four schemes, check them, and write the reproducibility report",
+    [](CLI::App& sub) {
+      auto o = std::make_shared<Opts>();
+      sub.add_option("--out", o->out, "Report folder")->capture_default_str();
+      sub.add_option("--jobs", o->jobs, "Runs at once (each single-threaded)")->capture_default_str();
+      sub.add_option("--golden-dir", o->golden_dir, "Goldens to compare with (default <source>/reference/golden)");
+      sub.add_option("--ensemble-seeds", o->ensemble_seeds, "Seeds of the ensemble section (0: none)")
+          ->capture_default_str();
+      sub.add_flag("--quiet", o->quiet, "No progress lines");
+      return std::function<int()>([o] { return reproduce(*o); });
+    });
+
+}  // namespace
+}  // namespace rocksph::cli
