@@ -42,6 +42,24 @@ grep -q '"date_utc"' j1/provenance.json || die "provenance.json lacks date_utc"
 cmp -s j1/ensemble.json j2/ensemble.json && echo "ok   --jobs 1 and --jobs 2 give the same ensemble.json" ||
   die "--jobs 1 and --jobs 2 differ: $(diff j1/ensemble.json j2/ensemble.json | head -5)"
 
+# The report (needs gnuplot): a finished ensemble re-run with --report only re-reads its runs.
+if command -v "${ROCKSPH_GNUPLOT:-gnuplot}" >/dev/null 2>&1; then
+  "$ROCKSPH" ensemble "${args[@]}" --jobs 2 --out j1 --report 2>report.stderr || die "--report: exit $?"
+  grep -q '6 complete, 0 to do' report.stderr || die "--report re-ran runs: $(head -1 report.stderr)"
+  for f in report.md report.html figures/extra1_ensemble_stress_strain.png figures/extra1_ensemble_distributions.png \
+           ensemble/ensemble_stress_strain.gp ensemble/ensemble_points.dat; do
+    [ -s "j1/report/$f" ] || die "j1/report/$f missing"
+  done
+  for h in '## Weibull-seed ensemble' '### Trend verdicts' '### The paper'"'"'s single field beside the ensemble' \
+           '| AE before peak | 1 | 318 |' '| final AE | 4 | 491 |'; do
+    grep -qF "$h" j1/report/report.md || die "report.md lacks '$h'"
+  done
+  cmp -s j1/ensemble.json j2/ensemble.json || die "--report changed ensemble.json"
+  echo "ok   --report wrote report.md with the ensemble section and its figures"
+else
+  echo "skip --report: no gnuplot"
+fi
+
 # One run alone, from its parameters block, gives the same fingerprint.
 fingerprint() { sed -n 's/^ *"fingerprint": "\([0-9a-f]\{16\}\)",\{0,1\}$/\1/p' "$1"; }
 parameters() { awk '/^  "parameters": \{$/ {on=1; print "{"; next} on && /^  \},?$/ {print "}"; exit} on {print}' "$1"; }

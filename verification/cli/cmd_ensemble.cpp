@@ -36,6 +36,9 @@
 #include "solver/params.hpp"
 #include "verification/cli/command.hpp"
 #include "verification/ensemble.hpp"
+#include "verification/ensemble_report.hpp"
+#include "verification/report.hpp"
+#include "verification/result_io.hpp"
 #include "verification/provenance.hpp"
 #include "verification/run_options.hpp"
 
@@ -58,6 +61,7 @@ struct EnsembleOpts {
   std::optional<int> jobs;
   std::string out = "out/ensemble";
   bool quiet = false;
+  bool report = false;
 };
 
 // ------------------------------------------------------------------------------------ MPI
@@ -170,6 +174,27 @@ Plan make_plan(const EnsembleOpts& o) {
   return p;
 }
 
+// DIR/report/: the report of verification/report.hpp with the ensemble section; Figs. 2-6 from the
+// first seed's run of each scheme when the schemes are the paper's.
+void write_ensemble_report(const EnsemblePlan& p, const fs::path& out, const nlohmann::json& doc,
+                           const nlohmann::json& prov) {
+  ReportInputs in;
+  in.title = "rocksph: Weibull-seed ensemble of SHU et al. (2020)";
+  in.provenance = prov;
+  bool paper_schemes = p.schemes.size() <= 4;
+  for (const auto& s : p.schemes) paper_schemes = paper_schemes && s.scheme > 0;
+  if (paper_schemes) {
+    for (std::size_t k = 0; k < p.schemes.size(); ++k) {
+      const fs::path file = out / p.runs[k * p.seeds.size()].dir / "result.json";
+      in.results.push_back({p.schemes[k].scheme, read_result(file), file});
+    }
+  }
+  in.extra.push_back(ensemble_report_section(doc, out / "report" / "ensemble"));
+  if (!in.results.empty()) in.extra.back().title += " (Figs. 2-6 above: seed " + std::to_string(p.seeds.front()) + ")";
+  in.input_files.push_back(out / "ensemble.json");
+  write_report(in, out / "report");
+}
+
 void say(const std::string& line) { std::cerr << "ensemble: " << line << "\n" << std::flush; }
 
 int ensemble_command(const EnsembleOpts& o) {
@@ -259,6 +284,7 @@ int ensemble_command(const EnsembleOpts& o) {
     for (const auto& t : todo) rec.work_done += t.work;
     rec.wall_seconds = std::chrono::duration<double>(clock_type::now() - start).count();
     write_ensemble_provenance(o.out, prov, rec, text, hashes);
+    if (o.report) write_ensemble_report(p, o.out, nlohmann::json::parse(text), prov);
 
     if (!o.quiet) {
       char line[512];
@@ -306,6 +332,8 @@ const bool registered = register_command(
       add_threads_option(sub, o->run, "OpenMP threads per run (default 1: runs are spread over --jobs)");
       sub.add_option("--out", o->out, "Output folder (default out/ensemble)");
       sub.add_flag("--quiet", o->quiet, "No progress lines (errors are still reported)");
+      sub.add_flag("--report", o->report,
+                   "Also write DIR/report/ (report.md, report.html, figures/) with the ensemble section");
       sub.footer(mpi_built ? "MPI: built in (ROCKSPH_WITH_MPI); launch with mpirun -np K rocksph ensemble ..."
                            : "MPI: not in this build (configure with -DROCKSPH_MPI=ON); runs locally");
       return std::function<int()>([o] { return ensemble_command(*o); });
