@@ -123,7 +123,7 @@ std::vector<Check> elastic_checks(int threads, const RunParams& base) {
     const double measured = slope(strain, stress);
     checks.push_back(make_check(
         "elastic_modulus", expected / 1e9, measured / 1e9, 0.03 * expected / 1e9, "GPa",
-        fmt("slope of sigma_a-eps_a over eps_a in [0.3e-3, %.2ge] of the 50 x 100 mm specimen, failure off; "
+        fmt("slope of sigma_a-eps_a over eps_a in [0.3e-3, %.2g] of the 50 x 100 mm specimen, failure off; "
             "continuum E' = E/(1-nu^2) = %.2f GPa times the lattice factor %.4f; tolerance 3%%: the free "
             "lateral faces soften the outer layers (measured about 1.4%% low) and the loading wave "
             "oscillates about the quasi-static line",
