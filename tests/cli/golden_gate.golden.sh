@@ -13,10 +13,10 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 [ -f "$golden/scheme1.json" ] || fail "no goldens in $golden (rocksph bless --reason ...)"
 
 # Two schemes at a time, one thread each: both cores.
-run() { "$ROCKSPH" run --scheme "$1" --threads 1 --quiet --out "$tmp/s$1" "${@:2}"; }
-run 1 & p1=$!; run 2 & p2=$!
+run() { "$ROCKSPH" run --scheme "$1" --threads 1 --quiet "${@:2}"; }
+run 1 --out "$tmp/s1" & p1=$!; run 2 --out "$tmp/s2" & p2=$!
 wait $p1 || fail "scheme 1 run"; wait $p2 || fail "scheme 2 run"
-run 3 & p3=$!; run 4 & p4=$!
+run 3 --out "$tmp/s3" & p3=$!; run 4 --out "$tmp/s4" & p4=$!
 wait $p3 || fail "scheme 3 run"; wait $p4 || fail "scheme 4 run"
 
 for n in 1 2 3 4; do
