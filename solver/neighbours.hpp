@@ -33,6 +33,6 @@ NeighbourList build_neighbours(const Particles& p, const Walls& walls, const Bou
 
 // True when some pair may have come closer than the list radius allows: twice the largest
 // displacement of any real or ghost point since the build exceeds the skin.
-bool needs_rebuild(const NeighbourList& list, const Particles& p, const Walls& walls);
+bool needs_rebuild(const NeighbourList& list, const Particles& p, const Walls& walls, int threads = 1);
 
 }  // namespace rocksph

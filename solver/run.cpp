@@ -15,8 +15,7 @@ namespace {
 double axial_stress(const Particles& p) {
   double sum = 0;
   int count = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!in_top_two_layers(p, i)) continue;
+  for (std::size_t i = static_cast<std::size_t>(p.ny - 2) * p.nx; i < p.size(); ++i) {  // rows ny-2, ny-1
     sum += p.syy[i];
     ++count;
   }

@@ -302,6 +302,7 @@ void SphSolver::step(StepEvents& events) {
   compute_acceleration();
   const auto n = static_cast<std::int32_t>(p_.size());
   const double kick = step_ == 0 ? 0.5 * dt_ : dt_;  // v(1/2) = v(0) + dt/2 a(0)
+#pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::int32_t i = 0; i < n; ++i) {
     p_.vx[i] += kick * ax_[i];
     p_.vy[i] += kick * ay_[i];
@@ -310,7 +311,7 @@ void SphSolver::step(StepEvents& events) {
   }
   ++step_;
   walls_.platen_y = height_ - params_.loading.platen_velocity * time();
-  if (needs_rebuild(list_, p_, walls_)) {
+  if (needs_rebuild(list_, p_, walls_, threads_)) {
     list_ = build_neighbours(p_, walls_, boundaries_, kernel_.support(), list_.skin);
     rebuild_pairs();
     ++rebuilds_;
