@@ -27,8 +27,5 @@ Particles make_specimen(const RunParams& params) {
   return p;
 }
 
-bool in_top_two_layers(const Particles& p, std::size_t i) {
-  return i >= static_cast<std::size_t>(p.ny - 2) * p.nx;
-}
 
 }  // namespace rocksph

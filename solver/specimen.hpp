@@ -8,7 +8,4 @@ namespace rocksph {
 
 Particles make_specimen(const RunParams& params);
 
-// Particles of the top two layers, whose mean sigma_yy defines sigma_a (SPEC.md §7).
-bool in_top_two_layers(const Particles& p, std::size_t i);
-
 }  // namespace rocksph

@@ -77,7 +77,8 @@ std::string fmt(const char* pattern, double a, double b = 0, double c = 0) {
 
 }  // namespace
 
-std::vector<Check> elastic_checks(int threads, const RunParams& base) {
+std::vector<Check> elastic_checks(int threads, const RunParams& base, const RunParams* solver) {
+  const RunParams& run = solver ? *solver : base;
   std::vector<Check> checks;
   const Elastic e(base.material);
   const double rho = base.material.density;
@@ -86,7 +87,7 @@ std::vector<Check> elastic_checks(int threads, const RunParams& base) {
   {
     const double continuum = e.p_wave;
     const double expected = speed_factor(base) * continuum;
-    const double measured = front_speed(base, true, 4e-3, 0.2, 20e-3, threads);
+    const double measured = front_speed(run, true, 4e-3, 0.2, 20e-3, threads);
     checks.push_back(make_check(
         "p_wave_speed", expected, measured, 0.01 * expected, "m/s",
         fmt("1D-strain front in a 4 x 200 mm confined column, stations 20-100 mm below the platen; "
@@ -98,7 +99,7 @@ std::vector<Check> elastic_checks(int threads, const RunParams& base) {
   {
     const double continuum = std::sqrt(e.bar_modulus / rho);
     const double expected = speed_factor(base) * continuum;
-    const double measured = front_speed(base, false, 10e-3, 0.6, 80e-3, threads);
+    const double measured = front_speed(run, false, 10e-3, 0.6, 80e-3, threads);
     checks.push_back(make_check(
         "bar_wave_speed", expected, measured, 0.05 * expected, "m/s",
         fmt("front in a 10 x 600 mm bar with free faces, stations 80-400 mm below the platen; continuum "
@@ -109,7 +110,7 @@ std::vector<Check> elastic_checks(int threads, const RunParams& base) {
   }
   // 3. Elastic modulus: the paper's specimen and loading with failure off.
   {
-    RunParams p = base;
+    RunParams p = run;
     p.material.failure = false;
     const RunResult r = run_specimen(p, threads);
     std::vector<double> strain, stress;

@@ -4,7 +4,10 @@
 #include <sstream>
 
 #include "solver/fingerprint.hpp"
+#include "verification/ensemble.hpp"
+#include "verification/ensemble_report.hpp"
 #include "verification/golden.hpp"
+#include "verification/provenance.hpp"
 
 namespace rocksph {
 
@@ -60,10 +63,22 @@ ReportSection performance(const std::vector<RunResult>& runs) {
 std::vector<ReportSection> reproduce_extra_sections(const ReportInputs& in, const std::vector<RunResult>& runs,
                                                     const std::filesystem::path& out_dir, int ensemble_seeds,
                                                     int jobs, const std::function<void(const std::string&)>& say) {
-  (void)out_dir, (void)ensemble_seeds, (void)jobs, (void)say;
   std::vector<ReportSection> sections;
   sections.push_back(determinism(in, runs));
   sections.push_back(performance(runs));
+  if (ensemble_seeds > 0) {
+    // Seeds 1..N of the four schemes, each run single-threaded on `jobs` workers; an interrupted
+    // reproduce resumes from the runs already in out_dir/ensemble.
+    const auto plan = plan_ensemble(RunParams{}, parse_scheme_list("1,2,3,4"), seeds_up_to(ensemble_seeds));
+    const std::filesystem::path dir = out_dir / "ensemble";
+    say("ensemble: " + std::to_string(ensemble_seeds) + " seeds x 4 schemes in " + dir.string() +
+        " (a larger one: rocksph ensemble --seeds N --jobs J --out DIR)");
+    const nlohmann::json ensemble = run_local_ensemble(plan, dir, jobs, provenance(1, process_command_line()), say);
+    ReportSection s = ensemble_report_section(ensemble, dir);
+    s.markdown += "\nA larger ensemble: `rocksph ensemble --seeds 32 --jobs 2 --out out/ensemble32` (resumable; "
+                  "`mpirun -np K rocksph ensemble ...` across machines with the MPI build).\n";
+    sections.push_back(std::move(s));
+  }
   return sections;
 }
 
