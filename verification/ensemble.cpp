@@ -833,6 +833,26 @@ void write_ensemble_provenance(const fs::path& out, const nlohmann::json& proven
                       {"done", rec.done},
                       {"ensemble_json_sha256", sha256_hex(ensemble_text)},
                       {"result_json_sha256", hashes}};
+  // Earlier invocations on this folder (a resumed or re-reported ensemble keeps their timings).
+  nlohmann::json history = nlohmann::json::array();
+  try {
+    const nlohmann::json old = read_json_file(out / "provenance.json", "provenance");
+    if (old.is_object() && old.contains("ensemble") && old["ensemble"].is_object()) {
+      const auto& oe = old["ensemble"];
+      if (oe.contains("history") && oe["history"].is_array()) history = oe["history"];
+      nlohmann::json entry = nlohmann::json::object();
+      for (const char* k : {"date_utc", "command", "git_commit", "git_dirty"})
+        if (old.contains(k)) entry[k] = old[k];
+      for (const char* k : {"mode", "ranks", "jobs_per_rank", "threads_per_run", "hosts", "done_now", "kept",
+                            "wall_seconds", "particle_steps_per_second"})
+        if (oe.contains(k)) entry[k] = oe[k];
+      history.push_back(entry);
+      if (history.size() > 100) history.erase(history.begin(), history.end() - 100);
+    }
+  } catch (const std::exception&) {
+    // No earlier provenance.json, or an unreadable one: no history.
+  }
+  prov["ensemble"]["history"] = history;
   write_file_atomic(out / "provenance.json", prov.dump(2) + "\n");
 }
 

@@ -198,7 +198,8 @@ std::string host_name();
 
 // DIR/provenance.json: `provenance` with an "ensemble" block: mode ("local" or "mpi"), ranks,
 // jobs_per_rank, threads_per_run, hosts, runs, kept, done_now, wall_seconds, particle_steps_done_now,
-// particle_steps_per_second, done (from execute_ensemble), ensemble_json_sha256, result_json_sha256.
+// particle_steps_per_second, done (from execute_ensemble), ensemble_json_sha256, result_json_sha256,
+// and history: the timings of the earlier invocations on DIR, from the provenance.json it replaces.
 struct EnsembleRecord {
   std::string mode = "local";
   int ranks = 1, jobs = 1, threads = 1;

@@ -351,7 +351,7 @@ ReportSection ensemble_report_section(const json& e, const fs::path& out_dir) {
       means += line + "\n";
       if (paper_specimen && e.at("paper").at("ae_total").contains(label)) {
         has_paper = true;
-        paper_pts += std::to_string(k + 1) + ".25 " + e.at("paper").at("ae_before_peak").at(label).dump() + " " +
+        paper_pts += std::to_string(k + 1) + ".42 " + e.at("paper").at("ae_before_peak").at(label).dump() + " " +
                      e.at("paper").at("ae_total").at(label).dump() + "\n";
       }
     }
@@ -372,7 +372,7 @@ ReportSection ensemble_report_section(const json& e, const fs::path& out_dir) {
                               "interval (black)" +
                               (has_paper ? std::string("; the paper's single field (red)")
                                          : std::string("; the paper's counts are not shown: not its specimen"))) +
-                       "\nset xrange [0.5:" + std::to_string(ns) + ".5]\n" + xtics +
+                       "\nset xrange [0.5:" + std::to_string(ns) + ".65]\n" + xtics +
                        "set grid ytics lc rgb '#dddddd'\nset bars 2\nset bmargin 4.5\n"
                        // Head room for the key above the data.
                        "set offsets 0, 0, graph 0.28, graph 0.04\n";
