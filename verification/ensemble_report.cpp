@@ -1,4 +1,5 @@
 #include "verification/ensemble_report.hpp"
+#include "verification/gnuplot.hpp"
 
 #include <unistd.h>
 
@@ -31,18 +32,6 @@ std::string fmt(double v, const char* f) {
 
 double num(const json& v) { return v.is_number() ? v.get<double>() : std::nan(""); }
 
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
-  return q + "'";
-}
-
-std::string gp_str(const std::string& s) {
-  std::string q = "'";
-  for (char ch : s) q += ch == '\'' ? std::string("''") : std::string(1, ch);
-  return q + "'";
-}
-
 // The scheme colours of the report (colour-blind safe); shapes beyond four cycle through more.
 const char* colour(const json& scheme, std::size_t k) {
   static const char* by_scheme[5] = {"", "#0072b2", "#e69f00", "#009e73", "#cc0000"};
@@ -65,63 +54,6 @@ std::string short_name(const json& s) {
                                             : "m" + fmt(num(s.at("weibull_m")), "%g");
 }
 
-// Renders NAME.gp in `dir` (written there, with its data) to NAME.png through a temporary name.
-class Gnuplot {
- public:
-  explicit Gnuplot(fs::path dir) : dir_(std::move(dir)) {
-    const char* env = std::getenv("ROCKSPH_GNUPLOT");
-    exe_ = env && *env ? env : "gnuplot";
-    if (std::system(("command -v " + shell_quote(exe_) + " >/dev/null 2>&1").c_str()) != 0)
-      throw std::runtime_error("gnuplot not found ('" + exe_ +
-                               "'): the ensemble figures need it (install gnuplot-nox, or set ROCKSPH_GNUPLOT)");
-    cairo_ = std::system((shell_quote(exe_) + " -e 'set terminal pngcairo' >/dev/null 2>&1").c_str()) == 0;
-    fs::create_directories(dir_);
-  }
-
-  fs::path render(const std::string& name, int width, int height, const std::string& body) {
-    const std::string png = name + ".png";
-    std::string head = "# " + name + ": the ensemble section of rocksph's report (verification/ensemble_report.cpp).\n"
-                       "# Re-run: gnuplot " + name + ".gp\n";
-    head += "if (!exists('out')) out = " + gp_str(png) + "\n";
-    head += cairo_ ? "set terminal pngcairo size " + std::to_string(width) + "," + std::to_string(height) +
-                         " enhanced font 'Sans,11'\n"
-                   : "set terminal png size " + std::to_string(width) + "," + std::to_string(height) + " enhanced\n";
-    head += "set encoding utf8\nset output out\n";
-    write_file_atomic(dir_ / (name + ".gp"), head + body + "\nunset output\n");
-    const std::string tmp = png + ".tmp." + std::to_string(::getpid());
-    const std::string log = name + ".log.tmp." + std::to_string(::getpid());
-    const std::string cmd = "cd " + shell_quote(dir_.string()) + " && " + shell_quote(exe_) + " -e " +
-                            shell_quote("out='" + tmp + "'") + " " + shell_quote(name + ".gp") + " >" +
-                            shell_quote(log) + " 2>&1";
-    const int rc = std::system(cmd.c_str());
-    std::string msg;
-    {
-      std::ifstream lf(dir_ / log);
-      std::stringstream ss;
-      ss << lf.rdbuf();
-      msg = ss.str();
-    }
-    std::error_code ec;
-    fs::remove(dir_ / log, ec);
-    if (rc != 0 || !fs::exists(dir_ / tmp) || fs::file_size(dir_ / tmp) == 0) {
-      fs::remove(dir_ / tmp, ec);
-      for (auto& ch : msg)
-        if (ch == '\n') ch = ' ';
-      if (msg.size() > 600) msg = "..." + msg.substr(msg.size() - 600);
-      throw std::runtime_error("gnuplot failed on " + (dir_ / (name + ".gp")).string() + " (status " +
-                               std::to_string(rc) + "): " + msg);
-    }
-    fs::rename(dir_ / tmp, dir_ / png);
-    return dir_ / png;
-  }
-
-  void data(const std::string& name, const std::string& content) { write_file_atomic(dir_ / name, content); }
-
- private:
-  fs::path dir_;
-  std::string exe_;
-  bool cairo_ = false;
-};
 
 const json& metric(const json& e, const std::string& label, const char* name) {
   return e.at("per_scheme").at(label).at("metrics").at(name);
@@ -284,7 +216,11 @@ ReportSection ensemble_report_section(const json& e, const fs::path& out_dir) {
   sec.markdown = md.str();
 
   // --- Figure 1: mean curves with their spread. -----------------------------------------------
-  Gnuplot gp(out_dir);
+  const Gnuplot gp(out_dir, "the ensemble figures");
+  auto data = [&](const std::string& name, const std::string& content) { write_file_atomic(out_dir / name, content); };
+  auto header = [](const std::string& name) {
+    return "# " + name + ": the ensemble section of rocksph's report (verification/ensemble_report.cpp).\n# Re-run: gnuplot " + name + ".gp\n";
+  };
   {
     std::string dat = "# per scheme (blocks separated by two blank lines): strain, mean, sd, min, max, mean-sd, "
                       "mean+sd; stress in MPa\n";
@@ -312,7 +248,7 @@ ReportSection ensemble_report_section(const json& e, const fs::path& out_dir) {
                col + "' title " + gp_str(scheme_name(schemes[k]));
     }
     const std::string plot = bands + lines;
-    gp.data("ensemble_stress_strain.dat", dat);
+    data("ensemble_stress_strain.dat", dat);
     const std::string body =
         "set title " +
         gp_str("Mean σ_a–ε_a of each scheme over " + std::to_string(nseeds) +
@@ -320,7 +256,7 @@ ReportSection ensemble_report_section(const json& e, const fs::path& out_dir) {
         "\nset xlabel 'axial strain ε_a (10^{-3})'\nset ylabel 'axial stress σ_a (MPa)'\n"
         "set grid lc rgb '#dddddd'\nset key top left box opaque\nset xrange [0:*]\nset yrange [0:*]\n" +
         plot + "\n";
-    sec.figures.push_back(gp.render("ensemble_stress_strain", 1000, 650, body));
+    sec.figures.push_back(gp.render("ensemble_stress_strain", 1000, 650, header("ensemble_stress_strain"), body));
   }
 
   // --- Figure 2: distributions per scheme. ----------------------------------------------------
@@ -355,9 +291,9 @@ ReportSection ensemble_report_section(const json& e, const fs::path& out_dir) {
                      e.at("paper").at("ae_total").at(label).dump() + "\n";
       }
     }
-    gp.data("ensemble_points.dat", pts);
-    gp.data("ensemble_means.dat", means);
-    gp.data("ensemble_paper.dat", paper_pts);
+    data("ensemble_points.dat", pts);
+    data("ensemble_means.dat", means);
+    data("ensemble_paper.dat", paper_pts);
     std::string xtics = "set xtics (";
     for (std::size_t k = 0; k < ns; ++k) {
       const std::string m = fmt(num(schemes[k].at("weibull_m")), "%g");
@@ -396,7 +332,7 @@ ReportSection ensemble_report_section(const json& e, const fs::path& out_dir) {
     std::string palette;
     for (std::size_t k = 0; k < ns; ++k)
       palette += "set linetype " + std::to_string(k + 1) + " lc rgb '" + colour(schemes[k].at("scheme"), k) + "'\n";
-    sec.figures.push_back(gp.render("ensemble_distributions", 1500, 560, palette + body));
+    sec.figures.push_back(gp.render("ensemble_distributions", 1500, 560, header("ensemble_distributions"), palette + body));
   }
   return sec;
 }

@@ -41,7 +41,8 @@ std::string fmt_json(const json& v) {
   return v.dump();
 }
 
-// `a.b.c` in `j`, or nullptr.
+}  // namespace
+
 const json* lookup(const json& j, const std::string& path) {
   const json* cur = &j;
   std::size_t pos = 0;
@@ -57,6 +58,8 @@ const json* lookup(const json& j, const std::string& path) {
   }
   return cur;
 }
+
+namespace {
 
 void require_object(const json& j, const std::string& field) {
   const json* v = lookup(j, field);

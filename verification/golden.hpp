@@ -51,6 +51,9 @@ void validate_result_json(const nlohmann::json& result);
 void validate_golden_json(const nlohmann::json& golden);
 void validate_tolerances_json(const nlohmann::json& tolerances);
 
+// The value at the dotted path `a.b.c` in `j`, or nullptr.
+const nlohmann::json* lookup(const nlohmann::json& j, const std::string& path);
+
 // Reads and parses a JSON file; throws InputError(path, "cannot read" / "malformed JSON: ...").
 nlohmann::json load_json_file(const std::filesystem::path& path);
 

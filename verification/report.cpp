@@ -14,6 +14,7 @@
 
 #include "solver/params.hpp"
 #include "verification/atomic_file.hpp"
+#include "verification/gnuplot.hpp"
 #include "verification/provenance.hpp"
 
 namespace rocksph {
@@ -31,19 +32,6 @@ std::string fmt(double v, const char* f = "%.4g") {
   return buf;
 }
 
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
-  return q + "'";
-}
-
-// A gnuplot string literal in single quotes (doubles the quote).
-std::string gp_str(const std::string& s) {
-  std::string q = "'";
-  for (char ch : s) q += ch == '\'' ? std::string("''") : std::string(1, ch);
-  return q + "'";
-}
-
 // A gnuplot enhanced-text string in double quotes (title text with \n).
 std::string gp_text(const std::string& s) {
   std::string q = "\"";
@@ -56,21 +44,6 @@ std::string gp_text(const std::string& s) {
     q += ch;
   }
   return q + "\"";
-}
-
-const json* lookup(const json& j, const std::string& path) {
-  const json* cur = &j;
-  std::size_t pos = 0;
-  for (;;) {
-    std::size_t dot = path.find('.', pos);
-    std::string key = path.substr(pos, dot == std::string::npos ? std::string::npos : dot - pos);
-    if (!cur->is_object()) return nullptr;
-    auto it = cur->find(key);
-    if (it == cur->end()) return nullptr;
-    cur = &*it;
-    if (dot == std::string::npos) return cur;
-    pos = dot + 1;
-  }
 }
 
 std::string md_cell(std::string s) {
@@ -158,68 +131,26 @@ struct Hashed {
 
 class Figures {
  public:
-  Figures(fs::path out_dir) : out_(std::move(out_dir)), dir_(out_ / "figures") {
-    const char* env = std::getenv("ROCKSPH_GNUPLOT");
-    gnuplot_ = env && *env ? env : "gnuplot";
-    if (std::system(("command -v " + shell_quote(gnuplot_) + " >/dev/null 2>&1").c_str()) != 0)
-      throw std::runtime_error("gnuplot not found ('" + gnuplot_ +
-                               "'): the report's figures need it (install gnuplot-nox, or set ROCKSPH_GNUPLOT)");
-    terminal_ = std::system((shell_quote(gnuplot_) + " -e 'set terminal pngcairo' >/dev/null 2>&1").c_str()) == 0
-                    ? "pngcairo"
-                    : "png";
-    fs::create_directories(dir_);
-  }
+  explicit Figures(const fs::path& out_dir) : plot_(out_dir / "figures", "the report's figures") {}
 
   void data(const std::string& name, const std::string& content) {
-    write_file_atomic(dir_ / name, content);
+    write_file_atomic(plot_.dir() / name, content);
     outputs.push_back({"figures/" + name, sha256_hex(content)});
   }
 
-  // Writes NAME.gp and runs it; the PNG goes to a temporary name first and is renamed on success.
+  // Writes NAME.gp and renders it (through a temporary PNG, renamed on success); both are hashed.
   void render(const std::string& name, int width, int height, const std::string& body) {
-    std::string png = name + ".png";
-    std::string head = "# " + name + ": made by rocksph's report (verification/report.cpp). Re-run: gnuplot " + name +
-                       ".gp\n";
-    head += "if (!exists('out')) out = " + gp_str(png) + "\n";
-    if (terminal_ == "pngcairo")
-      head += "set terminal pngcairo size " + std::to_string(width) + "," + std::to_string(height) +
-              " enhanced font 'Sans,11'\n";
-    else
-      head += "set terminal png size " + std::to_string(width) + "," + std::to_string(height) + " enhanced\n";
-    head += "set encoding utf8\nset output out\n";
-    std::string script = head + body + "\nunset output\n";
-    data(name + ".gp", script);
-    std::string tmp = png + ".tmp." + std::to_string(::getpid());
-    std::string log = name + ".log.tmp." + std::to_string(::getpid());
-    std::string cmd = "cd " + shell_quote(dir_.string()) + " && " + shell_quote(gnuplot_) + " -e " +
-                      shell_quote("out='" + tmp + "'") + " " + shell_quote(name + ".gp") + " >" + shell_quote(log) +
-                      " 2>&1";
-    int rc = std::system(cmd.c_str());
-    std::error_code ec;
-    std::string msg;
-    {
-      std::ifstream lf(dir_ / log);
-      std::stringstream ss;
-      ss << lf.rdbuf();
-      msg = ss.str();
-    }
-    fs::remove(dir_ / log, ec);
-    if (rc != 0 || !fs::exists(dir_ / tmp) || fs::file_size(dir_ / tmp) == 0) {
-      fs::remove(dir_ / tmp, ec);
-      std::replace(msg.begin(), msg.end(), '\n', ' ');
-      if (msg.size() > 600) msg = "..." + msg.substr(msg.size() - 600);
-      throw std::runtime_error("gnuplot failed on figures/" + name + ".gp (status " + std::to_string(rc) + "): " + msg);
-    }
-    fs::rename(dir_ / tmp, dir_ / png);
-    outputs.push_back({"figures/" + png, sha256_file(dir_ / png)});
+    const fs::path png = plot_.render(
+        name, width, height, "# " + name + ": made by rocksph's report (verification/report.cpp). Re-run: gnuplot " + name + ".gp\n", body);
+    outputs.push_back({"figures/" + name + ".gp", sha256_file(plot_.dir() / (name + ".gp"))});
+    outputs.push_back({"figures/" + name + ".png", sha256_file(png)});
   }
 
-  const fs::path& dir() const { return dir_; }
+  const fs::path& dir() const { return plot_.dir(); }
   std::vector<Hashed> outputs;
 
  private:
-  fs::path out_, dir_;
-  std::string gnuplot_, terminal_;
+  Gnuplot plot_;
 };
 
 // Colours and dash types for schemes 1-4 (colour-blind safe, distinguishable in grey by dashes).

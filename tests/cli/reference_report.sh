@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# The committed report of the reference run (reports/reference) belongs to the committed goldens:
+# each scheme's golden fingerprint is the one the report shows as bitwise identical. Re-blessing
+# without regenerating the report (scripts/reproduce.sh, then copy out/report) fails here.
+set -u
+: "${ROCKSPH_SOURCE_DIR:?}"
+report="$ROCKSPH_SOURCE_DIR/reports/reference/report.md"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+[ -f "$report" ] || fail "no committed report at $report"
+for n in 1 2 3 4; do
+  golden="$ROCKSPH_SOURCE_DIR/reference/golden/scheme$n.json"
+  fp=$(grep -o '"fingerprint": *"[0-9a-f]\{16\}"' "$golden" | head -1 | grep -o '[0-9a-f]\{16\}')
+  [ -n "$fp" ] || fail "no fingerprint in $golden"
+  grep -q "| $n | .*\`$fp\`.*bitwise identical" "$report" || fail "scheme $n: the report does not show golden fingerprint $fp as bitwise identical"
+  echo "scheme $n: $fp in the committed report"
+done
+for f in report.html provenance.json figures/fig2_cohesion.png figures/fig3_stress_strain.png \
+         figures/fig4_failure_sequence.png figures/fig5_failure_maps.png figures/fig6_acoustic_emission.png; do
+  [ -s "$ROCKSPH_SOURCE_DIR/reports/reference/$f" ] || fail "reports/reference/$f missing or empty"
+done
+echo "reference report: PASS"
