@@ -17,7 +17,11 @@ trap 'rm -rf "$work"' EXIT
 cd "$work"
 fail=0
 die() { echo "FAIL $*"; fail=1; }
-mpi() { timeout 300 mpirun --allow-run-as-root --oversubscribe -np 2 "$@"; }
+# OpenMPI itself leaks at exit (allocations in its dlopen-ed plugins, reported by LeakSanitizer as
+# <unknown module>); the ensemble's own code paths are leak-checked by the local tests, so leak
+# detection is off for the ranks only, and passed to them explicitly (-x).
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
+mpi() { timeout 300 mpirun --allow-run-as-root --oversubscribe -x ASAN_OPTIONS -np 2 "$@"; }
 
 cat >small.json <<'EOF'
 {"geometry": {"width": 0.012, "height": 0.024}, "numerics": {"steps": 300}, "loading": {"platen_velocity": 2.0}}
