@@ -223,7 +223,9 @@ int ensemble_command(const EnsembleOpts& o) {
   comm.broadcast(status);
   if (status != 0) {
     if (root) std::rethrow_exception(planning_error);
-    return status;  // rank 0 reports it
+    // Rank 0 reports the error and sets mpirun's exit status. The other ranks end cleanly: a
+    // non-zero exit here would let mpirun kill rank 0 before its error line reaches stderr.
+    return 0;
   }
   comm.broadcast(message);
   std::vector<EnsembleTodo> todo;

@@ -29,6 +29,16 @@ bool register_command(const char* name, const char* description, Configure confi
 }
 }  // namespace rocksph::cli
 
+namespace {
+// One write per error line: std::cerr is unbuffered, so a chain of << becomes several writes, and
+// under mpirun the lines of two ranks (and mpirun's own notice) interleave mid-line.
+void print_error(const char* what) {
+  const std::string line = std::string("rocksph: error: ") + what + "\n";
+  std::fwrite(line.data(), 1, line.size(), stderr);
+  std::fflush(stderr);
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace rocksph;
   CLI::App app{"rocksph: SPH verification harness for heterogeneous rock under uniaxial compression "
@@ -51,7 +61,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "rocksph: error: " << e.what() << "\n";
+    print_error(e.what());
     return 2;
   }
   try {
@@ -59,10 +69,10 @@ int main(int argc, char** argv) {
       if (sub->parsed()) return action();
     return 2;
   } catch (const InputError& e) {
-    std::cerr << "rocksph: error: " << e.what() << "\n";
+    print_error(e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "rocksph: error: " << e.what() << "\n";
+    print_error(e.what());
     return 1;
   }
 }
