@@ -9,8 +9,9 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 # Bit-identical results need the same rounding everywhere: no contraction into FMAs, no fast-math.
 set(CMAKE_CXX_FLAGS_RELEASE "-O2")
-# -fno-math-errno only drops errno writes from sqrt; it changes no result.
-add_compile_options(-ffp-contract=off -fno-fast-math -fno-math-errno -Wall -Wextra)
+# -fno-math-errno only drops errno writes from sqrt, and -fno-trapping-math only lets the compiler
+# evaluate both sides of a select (so the pair loops vectorise); neither changes a result.
+add_compile_options(-ffp-contract=off -fno-fast-math -fno-math-errno -fno-trapping-math -Wall -Wextra)
 
 option(ROCKSPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ROCKSPH_MPI "Build the MPI ensemble driver (OpenMPI)" OFF)

@@ -1,6 +1,6 @@
 # Compile-time facts every output records: compiler, flags, library versions.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
-set(ROCKSPH_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}} -ffp-contract=off -fno-fast-math -fno-math-errno")
+set(ROCKSPH_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}} -ffp-contract=off -fno-fast-math -fno-math-errno -fno-trapping-math")
 if(ROCKSPH_SANITIZE)
   string(APPEND ROCKSPH_CXX_FLAGS " -fsanitize=address,undefined")
 endif()

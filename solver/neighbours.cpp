@@ -106,6 +106,10 @@ bool needs_rebuild(const NeighbourList& list, const Particles& p, const Walls& w
     const double dx = p.x[i] - list.x_built[i], dy = p.y[i] - list.y_built[i];
     d2max = std::max(d2max, dx * dx + dy * dy);
   }
+  return exceeds_skin(list, walls, d2max);
+}
+
+bool exceeds_skin(const NeighbourList& list, const Walls& walls, double d2max) {
   // A top image moves by 2 dy_w - dy_j: bounded by the real displacement plus twice the platen's.
   const double dmax = std::sqrt(d2max) + 2.0 * std::abs(walls.platen_y - list.platen_built);
   return 2.0 * dmax > list.skin;

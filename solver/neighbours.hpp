@@ -34,5 +34,8 @@ NeighbourList build_neighbours(const Particles& p, const Walls& walls, const Bou
 // True when some pair may have come closer than the list radius allows: twice the largest
 // displacement of any real or ghost point since the build exceeds the skin.
 bool needs_rebuild(const NeighbourList& list, const Particles& p, const Walls& walls, int threads = 1);
+// The same test from d2max, the largest squared displacement of a real particle since the build
+// (the solver finds it in its own pass over the particles).
+bool exceeds_skin(const NeighbourList& list, const Walls& walls, double d2max);
 
 }  // namespace rocksph

@@ -20,9 +20,12 @@ struct Geometry {
   double height = 0.10;   // m
   double dx = 1.0e-3;     // lattice spacing, m
   double h_over_dx = 1.2; // smoothing length h = h_over_dx * dx
-  // Neighbour-list skin. 0.5 dx keeps 24 candidates per particle (20 inside the support) and
-  // rebuilds about three times a run; 1 dx (SPEC.md §3) keeps 36 and never rebuilds: same results.
-  double skin_over_dx = 0.5;
+  // Neighbour-list skin. The candidates lie within 2h + skin; the list is rebuilt before any
+  // pair can close by more than the skin. 0.4 dx is the smallest skin that keeps the 2 sqrt(2) dx
+  // ring out: 20 candidates per particle, all inside the support. 0.5 dx keeps 24, 1 dx
+  // (SPEC.md §3) 36 and never rebuilds. The results are the same bits for any skin: the list is
+  // sorted by partner, and a pair beyond the support adds exact zeros to every sum.
+  double skin_over_dx = 0.4;
   bool lateral_roller = false; // mirror walls on the lateral faces (the confined p_wave_speed column)
 };
 

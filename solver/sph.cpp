@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -18,10 +19,19 @@ double radians(double deg) { return deg * std::numbers::pi / 180.0; }
 
 // The per-pair lambdas run inside OpenMP-outlined loops; inlined, their captures stay in registers.
 #define ROCKSPH_INLINE __attribute__((always_inline))
+// The pair passes are compiled twice, for AVX2 and for the x86-64 baseline, and the loader picks one
+// per CPU. Both give the same bits: packed IEEE operations round exactly as scalar ones, and the
+// build contracts nothing into FMAs (-ffp-contract=off).
+#if defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__) && !defined(ROCKSPH_NO_CPU_DISPATCH)
+#define ROCKSPH_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define ROCKSPH_SIMD_CLONES
+#endif
 
+// Exactly n: after a rebuild the pair count may fall, and the memory should follow it.
 void SphSolver::PairGeometry::resize(std::size_t n) {
-  i.resize(n), j.resize(n);
-  for (auto* v : {&gx, &gy, &rx, &ry, &mu, &tx, &ty, &txy, &tyx}) v->resize(n);
+  i.resize(n), j.resize(n), i.shrink_to_fit(), j.shrink_to_fit();
+  for (auto* v : {&gx, &gy, &rx, &ry, &mu, &tx, &ty, &txy, &tyx}) v->resize(n), v->shrink_to_fit();
 }
 
 SphSolver::SphSolver(const RunParams& params, Particles particles, BoundaryConfig boundaries, int threads)
@@ -45,15 +55,17 @@ SphSolver::SphSolver(const RunParams& params, Particles particles, BoundaryConfi
             params.loading.platen == Platen::bonded};
   const std::size_t n = p_.size();
   correction_.assign(4 * n, 0.0);
-  ax_.assign(n, 0.0);
-  ay_.assign(n, 0.0);
   ae_flag_.assign(n, 0);
   volume_.assign(n, 0.0);
   inv_rho_.assign(n, 0.0);
   list_ = build_neighbours(p_, walls_, boundaries_, kernel_.support(), params.geometry.skin_over_dx * params.geometry.dx);
   rebuild_pairs();
-  refresh_density_terms();
-  update_geometry();
+#pragma omp parallel num_threads(threads_)
+  {
+    refresh_density_terms();
+    pair_geometry_and_rates();
+    moment_matrices();
+  }
 }
 
 void SphSolver::rebuild_pairs() {
@@ -92,59 +104,14 @@ void SphSolver::rebuild_pairs() {
 
 void SphSolver::refresh_density_terms() {
   const auto n = static_cast<std::int32_t>(p_.size());
-#pragma omp parallel for schedule(static) num_threads(threads_)
+#pragma omp for schedule(static)
   for (std::int32_t i = 0; i < n; ++i) {
     inv_rho_[i] = 1.0 / p_.rho[i];
     volume_[i] = p_.mass * inv_rho_[i];
   }
 }
 
-void SphSolver::update_geometry() {
-  const auto n = static_cast<std::int32_t>(p_.size());
-  const double *x = p_.x.data(), *y = p_.y.data();
-  // A pair beyond the support gets a zero gradient (dphi = 0 for q >= 2), so every term it
-  // feeds is zero: no branch, no compaction.
-  auto geometry = [&](const PairView& g, std::int32_t k, double xj, double yj) ROCKSPH_INLINE {
-    const std::int32_t i = g.i[k];
-    const double rx = x[i] - xj, ry = y[i] - yj, r2 = rx * rx + ry * ry;
-    const double f = kernel_.gradW_factor(std::sqrt(r2));
-    g.gx[k] = f * rx, g.gy[k] = f * ry, g.rx[k] = rx, g.ry[k] = ry;
-    g.mu[k] = h_ / (r2 + eta2h2_);
-  };
-  const PairView pv(pairs_), gv(ghosts_);
-  const auto np = static_cast<std::int32_t>(pairs_.i.size());
-#pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::int32_t k = 0; k < np; ++k) geometry(pv, k, x[pv.j[k]], y[pv.j[k]]);
-  const auto ng = static_cast<std::int32_t>(ghosts_.i.size());
-#pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::int32_t k = 0; k < ng; ++k) {
-    const std::int32_t code = gv.j[k], j = code % n;
-    const Image im = mirror(code / n, x[j], y[j], 0.0, 0.0, walls_);
-    geometry(gv, k, im.x, im.y);
-  }
-  if (!params_.numerics.gradient_correction) return;
-  // M^{ab} = sum_j V_j dW_ij/dx_i^a (x_j - x_i)^b = -sum_j V_j g^a r^b for either side of a pair.
-#pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::int32_t i = 0; i < n; ++i) {
-    double m[4] = {0, 0, 0, 0};
-    auto add = [&](const PairGeometry& g, std::int32_t k, double vol) {
-      m[0] -= vol * g.gx[k] * g.rx[k], m[1] -= vol * g.gx[k] * g.ry[k];
-      m[2] -= vol * g.gy[k] * g.rx[k], m[3] -= vol * g.gy[k] * g.ry[k];
-    };
-    for (std::int32_t k = first_[i]; k < first_[i + 1]; ++k) add(pairs_, k, volume_[pairs_.j[k]]);
-    for (std::int32_t s = second_[i]; s < second_[i + 1]; ++s) add(pairs_, second_ref_[s], volume_[pairs_.i[second_ref_[s]]]);
-    for (std::int32_t k = ghost_[i]; k < ghost_[i + 1]; ++k) add(ghosts_, k, volume_[ghosts_.j[k] % n]);
-    double* c = &correction_[4 * static_cast<std::size_t>(i)];
-    const double det = m[0] * m[3] - m[1] * m[2];
-    if (std::abs(det) > 1e-12) {
-      c[0] = m[3] / det, c[1] = -m[1] / det, c[2] = -m[2] / det, c[3] = m[0] / det;
-    } else {
-      c[0] = 1, c[1] = 0, c[2] = 0, c[3] = 1;
-    }
-  }
-}
-
-void SphSolver::compute_acceleration() {
+ROCKSPH_SIMD_CLONES void SphSolver::pair_forces() {
   const auto n = static_cast<std::int32_t>(p_.size());
   const double av_c = params_.numerics.av_alpha * c_sound_, beta = params_.numerics.av_beta;
   const double *vx = p_.vx.data(), *vy = p_.vy.data(), *rho = p_.rho.data(), *inv_rho = inv_rho_.data();
@@ -166,20 +133,29 @@ void SphSolver::compute_acceleration() {
   };
   const PairView pv(pairs_), gv(ghosts_);
   const auto np = static_cast<std::int32_t>(pairs_.i.size());
-#pragma omp parallel for schedule(static) num_threads(threads_)
+  // Independent pairs: no thread waits for another between the two loops.
+#pragma omp for simd schedule(simd : static) nowait
   for (std::int32_t k = 0; k < np; ++k) {
     const std::int32_t j = pv.j[k];
     term(pv, k, j, vx[j], vy[j], 1.0);
   }
   const auto ng = static_cast<std::int32_t>(ghosts_.i.size());
-#pragma omp parallel for schedule(static) num_threads(threads_)
+#pragma omp for schedule(static)
   for (std::int32_t k = 0; k < ng; ++k) {
     const std::int32_t code = gv.j[k], j = code % n;
     const Image im = mirror(code / n, p_.x[j], p_.y[j], vx[j], vy[j], walls_);
     term(gv, k, j, im.vx, im.vy, im.sxy_sign);
   }
+}
+
+void SphSolver::kick_and_drift(double kick, double& d2max) {
+  const auto n = static_cast<std::int32_t>(p_.size());
+  const PairView pv(pairs_), gv(ghosts_);
   const double m = p_.mass;
-#pragma omp parallel for schedule(static) num_threads(threads_)
+  double *vx = p_.vx.data(), *vy = p_.vy.data(), *x = p_.x.data(), *y = p_.y.data();
+  const double *x_built = list_.x_built.data(), *y_built = list_.y_built.data();
+  // A maximum is exact in any order: the reduction is deterministic.
+#pragma omp for schedule(static) reduction(max : d2max)
   for (std::int32_t i = 0; i < n; ++i) {
     double ax = 0, ay = 0;
     for (std::int32_t k = first_[i]; k < first_[i + 1]; ++k) ax += pv.tx[k], ay += pv.ty[k];
@@ -188,38 +164,82 @@ void SphSolver::compute_acceleration() {
       ax -= pv.tx[k], ay -= pv.ty[k];
     }
     for (std::int32_t k = ghost_[i]; k < ghost_[i + 1]; ++k) ax += gv.tx[k], ay += gv.ty[k];
-    ax_[i] = m * ax;
-    ay_[i] = m * ay;
+    vx[i] += kick * (m * ax);
+    vy[i] += kick * (m * ay);
+    x[i] += dt_ * vx[i];
+    y[i] += dt_ * vy[i];
+    const double dx = x[i] - x_built[i], dy = y[i] - y_built[i];
+    d2max = std::max(d2max, dx * dx + dy * dy);
   }
 }
 
-void SphSolver::update_stress(StepEvents& events) {
+ROCKSPH_SIMD_CLONES void SphSolver::pair_geometry_and_rates() {
+  const auto n = static_cast<std::int32_t>(p_.size());
+  const double *x = p_.x.data(), *y = p_.y.data(), *vx = p_.vx.data(), *vy = p_.vy.data();
+  const HyperbolicKernel kernel = kernel_;  // a local copy: its constants stay in registers
+  const double h = h_, eta2h2 = eta2h2_;
+  // A pair beyond the support gets a zero gradient (dphi = 0 for q >= 2), so every term it
+  // feeds is zero: no branch, no compaction. The rate term (v_j - v_i) (x) grad_i W_ij is the
+  // same for both particles of a pair (both factors flip sign).
+  auto geometry = [&](const PairView& g, std::int32_t k, double xj, double yj, double dvx, double dvy) ROCKSPH_INLINE {
+    const std::int32_t i = g.i[k];
+    const double rx = x[i] - xj, ry = y[i] - yj, r2 = rx * rx + ry * ry;
+    const double f = kernel.gradW_factor(std::sqrt(r2));
+    const double gx = f * rx, gy = f * ry;
+    g.gx[k] = gx, g.gy[k] = gy, g.rx[k] = rx, g.ry[k] = ry;
+    g.mu[k] = h / (r2 + eta2h2);
+    g.tx[k] = dvx * gx, g.txy[k] = dvx * gy;
+    g.tyx[k] = dvy * gx, g.ty[k] = dvy * gy;
+  };
+  const PairView pv(pairs_), gv(ghosts_);
+  const auto np = static_cast<std::int32_t>(pairs_.i.size());
+#pragma omp for simd schedule(simd : static) nowait
+  for (std::int32_t k = 0; k < np; ++k) {
+    const std::int32_t i = pv.i[k], j = pv.j[k];
+    geometry(pv, k, x[j], y[j], vx[j] - vx[i], vy[j] - vy[i]);
+  }
+  const auto ng = static_cast<std::int32_t>(ghosts_.i.size());
+#pragma omp for schedule(static)
+  for (std::int32_t k = 0; k < ng; ++k) {
+    const std::int32_t i = gv.i[k], code = gv.j[k], j = code % n;
+    const Image im = mirror(code / n, x[j], y[j], vx[j], vy[j], walls_);
+    geometry(gv, k, im.x, im.y, im.vx - vx[i], im.vy - vy[i]);
+  }
+}
+
+void SphSolver::moment_matrices() {
+  if (!params_.numerics.gradient_correction) return;
+  const auto n = static_cast<std::int32_t>(p_.size());
+  // M^{ab} = sum_j V_j dW_ij/dx_i^a (x_j - x_i)^b = -sum_j V_j g^a r^b for either side of a pair.
+#pragma omp for schedule(static)
+  for (std::int32_t i = 0; i < n; ++i) {
+    double m[4] = {0, 0, 0, 0};
+    auto add = [&](const PairGeometry& g, std::int32_t k, double vol) {
+      m[0] -= vol * g.gx[k] * g.rx[k], m[1] -= vol * g.gx[k] * g.ry[k];
+      m[2] -= vol * g.gy[k] * g.rx[k], m[3] -= vol * g.gy[k] * g.ry[k];
+    };
+    for (std::int32_t k = first_[i]; k < first_[i + 1]; ++k) add(pairs_, k, volume_[pairs_.j[k]]);
+    for (std::int32_t s = second_[i]; s < second_[i + 1]; ++s) add(pairs_, second_ref_[s], volume_[pairs_.i[second_ref_[s]]]);
+    for (std::int32_t k = ghost_[i]; k < ghost_[i + 1]; ++k) add(ghosts_, k, volume_[ghosts_.j[k] % n]);
+    double* c = &correction_[4 * static_cast<std::size_t>(i)];
+    const double det = m[0] * m[3] - m[1] * m[2];
+    if (std::abs(det) > 1e-12) {
+      c[0] = m[3] / det, c[1] = -m[1] / det, c[2] = -m[2] / det, c[3] = m[0] / det;
+    } else {
+      c[0] = 1, c[1] = 0, c[2] = 0, c[3] = 1;
+    }
+  }
+}
+
+void SphSolver::update_stress() {
   const auto n = static_cast<std::int32_t>(p_.size());
   const bool jaumann = params_.numerics.jaumann;
   const bool failure = params_.material.failure;
   const bool correct = params_.numerics.gradient_correction;
   const double k1 = params_.material.k1, k2 = params_.material.k2;
-  const double *vx = p_.vx.data(), *vy = p_.vy.data(), *volume = volume_.data();
-  // (v_j - v_i) (x) grad_i W_ij: the same for both particles of a pair (both factors flip sign).
-  auto term = [](const PairView& g, std::int32_t k, double dvx, double dvy) ROCKSPH_INLINE {
-    g.tx[k] = dvx * g.gx[k], g.txy[k] = dvx * g.gy[k];
-    g.tyx[k] = dvy * g.gx[k], g.ty[k] = dvy * g.gy[k];
-  };
+  const double* volume = volume_.data();
   const PairView pv(pairs_), gv(ghosts_);
-  const auto np = static_cast<std::int32_t>(pairs_.i.size());
-#pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::int32_t k = 0; k < np; ++k) {
-    const std::int32_t i = pv.i[k], j = pv.j[k];
-    term(pv, k, vx[j] - vx[i], vy[j] - vy[i]);
-  }
-  const auto ng = static_cast<std::int32_t>(ghosts_.i.size());
-#pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::int32_t k = 0; k < ng; ++k) {
-    const std::int32_t i = gv.i[k], code = gv.j[k], j = code % n;
-    const Image im = mirror(code / n, p_.x[j], p_.y[j], vx[j], vy[j], walls_);
-    term(gv, k, im.vx - vx[i], im.vy - vy[i]);
-  }
-#pragma omp parallel for schedule(static) num_threads(threads_)
+#pragma omp for schedule(static)
   for (std::int32_t i = 0; i < n; ++i) {
     // Velocity gradient L^{ab} = sum_j V_j (v_j - v_i)^a dW/dx^b.
     double lxx = 0, lxy = 0, lyx = 0, lyy = 0;
@@ -264,7 +284,11 @@ void SphSolver::update_stress(StepEvents& events) {
     p_.sxx[i] = sxx, p_.syy[i] = syy, p_.sxy[i] = sxy;
     ae_flag_[i] = flag;
   }
-  // Serial sweep in particle order: the event list is the same on any thread count.
+}
+
+// Serial, in particle order: the event list is the same on any thread count.
+void SphSolver::sweep_events(StepEvents& events) {
+  const auto n = static_cast<std::int32_t>(p_.size());
   events.ae_particles.clear();
   events.ae_modes.clear();
   events.mode_changes = 0;
@@ -280,14 +304,13 @@ void SphSolver::update_stress(StepEvents& events) {
     if (f & flag_mode_change) ++events.mode_changes;
     if (f & flag_capped) events.capped_particles.push_back(i);
   }
-  refresh_density_terms();  // rho(n + 1) for the next step's sums; no thread reads a rho being written
 }
 
 std::size_t SphSolver::memory_bytes() const {
   std::size_t b = 0;
   auto add = [&](const auto& v) { b += v.capacity() * sizeof(v[0]); };
   for (const auto* v : {&p_.x, &p_.y, &p_.x0, &p_.y0, &p_.vx, &p_.vy, &p_.rho, &p_.sxx, &p_.syy, &p_.sxy,
-                        &p_.cohesion, &correction_, &ax_, &ay_, &volume_, &inv_rho_, &list_.x_built, &list_.y_built})
+                        &p_.cohesion, &correction_, &volume_, &inv_rho_, &list_.x_built, &list_.y_built})
     add(*v);
   for (const PairGeometry* g : {&pairs_, &ghosts_}) {
     add(g->i), add(g->j);
@@ -298,26 +321,34 @@ std::size_t SphSolver::memory_bytes() const {
   return b;
 }
 
+// One parallel region per step: the team stays together through every pass, and the barriers
+// between passes replace the fork and join of a region per loop.
 void SphSolver::step(StepEvents& events) {
-  compute_acceleration();
-  const auto n = static_cast<std::int32_t>(p_.size());
   const double kick = step_ == 0 ? 0.5 * dt_ : dt_;  // v(1/2) = v(0) + dt/2 a(0)
-#pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::int32_t i = 0; i < n; ++i) {
-    p_.vx[i] += kick * ax_[i];
-    p_.vy[i] += kick * ay_[i];
-    p_.x[i] += dt_ * p_.vx[i];
-    p_.y[i] += dt_ * p_.vy[i];
+  double d2max = 0;
+#pragma omp parallel num_threads(threads_)
+  {
+    // 1. a(n) and the leap-frog update to v(n + 1/2), x(n + 1).
+    pair_forces();
+    kick_and_drift(kick, d2max);
+    // 2. The platen moves; the neighbour list is rebuilt if the skin no longer covers the motion.
+#pragma omp single
+    {
+      ++step_;
+      walls_.platen_y = height_ - params_.loading.platen_velocity * time();
+      if (exceeds_skin(list_, walls_, d2max)) {
+        list_ = build_neighbours(p_, walls_, boundaries_, kernel_.support(), list_.skin);
+        rebuild_pairs();
+        ++rebuilds_;
+      }
+    }
+    // 3. Gradients at x(n + 1), then sigma(n + 1) and rho(n + 1) with the stress-drop map.
+    pair_geometry_and_rates();
+    moment_matrices();
+    update_stress();
+    refresh_density_terms();  // rho(n + 1) for the next step's sums, after every read of the old ones
   }
-  ++step_;
-  walls_.platen_y = height_ - params_.loading.platen_velocity * time();
-  if (needs_rebuild(list_, p_, walls_, threads_)) {
-    list_ = build_neighbours(p_, walls_, boundaries_, kernel_.support(), list_.skin);
-    rebuild_pairs();
-    ++rebuilds_;
-  }
-  update_geometry();
-  update_stress(events);
+  sweep_events(events);
 }
 
 }  // namespace rocksph

@@ -42,11 +42,17 @@ class SphSolver {
   std::size_t memory_bytes() const;  // the solver's arrays: particles, list, pair data
 
  private:
-  void rebuild_pairs();           // unique pairs and ghost links from the neighbour list
-  void refresh_density_terms();   // volume_ and inv_rho_ from the current densities
-  void update_geometry();         // kernel gradients of every pair at the current positions
-  void compute_acceleration();    // a(n) from sigma(n), viscosity with v(n - 1/2)
-  void update_stress(StepEvents& events);  // rates from v(n + 1/2), sigma(n + 1), rho(n + 1), failure
+  // The passes of a step. Each is an orphaned OpenMP worksharing loop, run by the team of the one
+  // parallel region that step() opens (or by the calling thread alone outside a region); the
+  // barriers between them are what orders the data flow.
+  void rebuild_pairs();            // unique pairs and ghost links from the neighbour list
+  void refresh_density_terms();    // volume_ and inv_rho_ from the current densities
+  void pair_forces();              // per-pair terms of a(n): sigma(n), viscosity with v(n - 1/2)
+  void kick_and_drift(double kick, double& d2max);  // v(n + 1/2), x(n + 1); largest displacement^2
+  void pair_geometry_and_rates();  // kernel gradients at x(n + 1) and (v_j - v_i) (x) grad W
+  void moment_matrices();          // the gradient correction's inverse moment matrices (option)
+  void update_stress();            // sigma(n + 1), rho(n + 1), then the stress-drop map
+  void sweep_events(StepEvents& events);  // the step's failure bookkeeping, in particle order
 
   RunParams params_;
   Particles p_;
@@ -88,7 +94,6 @@ class SphSolver {
   // as j, and ghost links [ghost_[k], ghost_[k+1]).
   std::vector<std::int32_t> first_, second_, second_ref_, ghost_;
   std::vector<double> correction_;  // inverse kernel-gradient moment matrix per particle (option)
-  std::vector<double> ax_, ay_;
   std::vector<double> volume_, inv_rho_;  // m/rho_j and 1/rho_j at the start of a pass
   std::vector<unsigned char> ae_flag_;
 };

@@ -42,6 +42,27 @@ TEST(Sph, BitIdenticalOnOneAndTwoThreads) {
   EXPECT_EQ(one.events.size(), two.events.size());
 }
 
+// The skin only decides how many candidates beyond the support the list carries; those add exact
+// zeros, and the list is sorted by partner, so any skin gives the same bits (the default is chosen
+// for speed on that basis). The small skin must rebuild during the run for this to test anything.
+TEST(Sph, SkinChangesNoBit) {
+  RunParams p = small_failure_run();
+  std::uint64_t reference = 0;
+  for (double skin : {1.0, 0.5, 0.4}) {
+    p.geometry.skin_over_dx = skin;
+    SphSolver solver(p, make_specimen(p), BoundaryConfig{}, 2);
+    StepEvents ev;
+    long events = 0;
+    for (int k = 0; k < p.numerics.steps; ++k) solver.step(ev), events += static_cast<long>(ev.ae_particles.size());
+    ASSERT_GT(events, 0) << "the test must exercise the failure map";
+    if (skin == 0.4) {
+      EXPECT_GE(solver.rebuilds(), 2) << "skin 0.4 dx";
+    }
+    if (skin == 1.0) reference = fingerprint(solver.particles());
+    EXPECT_EQ(fingerprint(solver.particles()), reference) << "skin " << skin << " dx, " << solver.rebuilds() << " rebuilds";
+  }
+}
+
 TEST(Sph, FingerprintSeesOneBit) {
   const Particles p = make_specimen(small_failure_run());
   Particles q = p;

@@ -130,6 +130,7 @@ std::string fp_flags() {
 #ifdef __NO_MATH_ERRNO__
   s += ", -fno-math-errno";
 #endif
+  if (flags.find("-fno-trapping-math") != std::string::npos) s += ", -fno-trapping-math";
   s += ", FLT_EVAL_METHOD=" + std::to_string(__FLT_EVAL_METHOD__);
   s += std::string(", rounding=") + rounding_name();
 #ifdef __FP_FAST_FMA
