@@ -31,7 +31,7 @@ double radians(double deg) { return deg * std::numbers::pi / 180.0; }
 // Exactly n: after a rebuild the pair count may fall, and the memory should follow it.
 void SphSolver::PairGeometry::resize(std::size_t n) {
   i.resize(n), j.resize(n), i.shrink_to_fit(), j.shrink_to_fit();
-  for (auto* v : {&gx, &gy, &rx, &ry, &mu, &tx, &ty, &txy, &tyx}) v->resize(n), v->shrink_to_fit();
+  for (auto* v : {&gx, &gy, &tx, &ty, &txy, &tyx}) v->resize(n), v->shrink_to_fit();
 }
 
 SphSolver::SphSolver(const RunParams& params, Particles particles, BoundaryConfig boundaries, int threads)
@@ -114,14 +114,20 @@ void SphSolver::refresh_density_terms() {
 ROCKSPH_SIMD_CLONES void SphSolver::pair_forces() {
   const auto n = static_cast<std::int32_t>(p_.size());
   const double av_c = params_.numerics.av_alpha * c_sound_, beta = params_.numerics.av_beta;
-  const double *vx = p_.vx.data(), *vy = p_.vy.data(), *rho = p_.rho.data(), *inv_rho = inv_rho_.data();
+  const double *x = p_.x.data(), *y = p_.y.data(), *vx = p_.vx.data(), *vy = p_.vy.data();
+  const double *rho = p_.rho.data(), *inv_rho = inv_rho_.data();
   const double *sxx = p_.sxx.data(), *syy = p_.syy.data(), *sxy = p_.sxy.data();
+  const double h = h_, eta2h2 = eta2h2_;
   // [(sigma_i + sigma_j)/(rho_i rho_j) - Pi_ij I] . grad_i W_ij (Eq. 4 without m_j): antisymmetric.
-  auto term = [&](const PairView& g, std::int32_t k, std::int32_t j, double vxj, double vyj, double sign) ROCKSPH_INLINE {
+  // x_i - x_j is recomputed from the positions the gradient was computed at (the same bits as
+  // storing it, and less memory traffic than reading it back).
+  auto term = [&](const PairView& g, std::int32_t k, std::int32_t j, double xj, double yj, double vxj, double vyj,
+                  double sign) ROCKSPH_INLINE {
     const std::int32_t i = g.i[k];
-    const double vr = (vx[i] - vxj) * g.rx[k] + (vy[i] - vyj) * g.ry[k];
+    const double rx = x[i] - xj, ry = y[i] - yj, r2 = rx * rx + ry * ry;
+    const double vr = (vx[i] - vxj) * rx + (vy[i] - vyj) * ry;
     // Monaghan viscosity acts on approaching pairs only; a select, not a branch.
-    const double mu = vr * g.mu[k];
+    const double mu = vr * (h / (r2 + eta2h2));
     const double pi_ij = (-av_c * mu + beta * mu * mu) * 2.0 / (rho[i] + rho[j]);
     const double visc = vr < 0 ? pi_ij : 0.0;
     const double inv = inv_rho[i] * inv_rho[j];
@@ -137,14 +143,14 @@ ROCKSPH_SIMD_CLONES void SphSolver::pair_forces() {
 #pragma omp for simd schedule(simd : static) nowait
   for (std::int32_t k = 0; k < np; ++k) {
     const std::int32_t j = pv.j[k];
-    term(pv, k, j, vx[j], vy[j], 1.0);
+    term(pv, k, j, x[j], y[j], vx[j], vy[j], 1.0);
   }
   const auto ng = static_cast<std::int32_t>(ghosts_.i.size());
 #pragma omp for schedule(static)
   for (std::int32_t k = 0; k < ng; ++k) {
     const std::int32_t code = gv.j[k], j = code % n;
-    const Image im = mirror(code / n, p_.x[j], p_.y[j], vx[j], vy[j], walls_);
-    term(gv, k, j, im.vx, im.vy, im.sxy_sign);
+    const Image im = mirror(code / n, x[j], y[j], vx[j], vy[j], walls_);
+    term(gv, k, j, im.x, im.y, im.vx, im.vy, im.sxy_sign);
   }
 }
 
@@ -177,7 +183,6 @@ ROCKSPH_SIMD_CLONES void SphSolver::pair_geometry_and_rates() {
   const auto n = static_cast<std::int32_t>(p_.size());
   const double *x = p_.x.data(), *y = p_.y.data(), *vx = p_.vx.data(), *vy = p_.vy.data();
   const HyperbolicKernel kernel = kernel_;  // a local copy: its constants stay in registers
-  const double h = h_, eta2h2 = eta2h2_;
   // A pair beyond the support gets a zero gradient (dphi = 0 for q >= 2), so every term it
   // feeds is zero: no branch, no compaction. The rate term (v_j - v_i) (x) grad_i W_ij is the
   // same for both particles of a pair (both factors flip sign).
@@ -186,8 +191,7 @@ ROCKSPH_SIMD_CLONES void SphSolver::pair_geometry_and_rates() {
     const double rx = x[i] - xj, ry = y[i] - yj, r2 = rx * rx + ry * ry;
     const double f = kernel.gradW_factor(std::sqrt(r2));
     const double gx = f * rx, gy = f * ry;
-    g.gx[k] = gx, g.gy[k] = gy, g.rx[k] = rx, g.ry[k] = ry;
-    g.mu[k] = h / (r2 + eta2h2);
+    g.gx[k] = gx, g.gy[k] = gy;
     g.tx[k] = dvx * gx, g.txy[k] = dvx * gy;
     g.tyx[k] = dvy * gx, g.ty[k] = dvy * gy;
   };
@@ -210,17 +214,29 @@ ROCKSPH_SIMD_CLONES void SphSolver::pair_geometry_and_rates() {
 void SphSolver::moment_matrices() {
   if (!params_.numerics.gradient_correction) return;
   const auto n = static_cast<std::int32_t>(p_.size());
-  // M^{ab} = sum_j V_j dW_ij/dx_i^a (x_j - x_i)^b = -sum_j V_j g^a r^b for either side of a pair.
+  const double *x = p_.x.data(), *y = p_.y.data();
+  // M^{ab} = sum_j V_j dW_ij/dx_i^a (x_j - x_i)^b = -sum_j V_j g^a r^b for either side of a pair
+  // (g and r = x_i - x_j both flip sign with the side).
 #pragma omp for schedule(static)
   for (std::int32_t i = 0; i < n; ++i) {
     double m[4] = {0, 0, 0, 0};
-    auto add = [&](const PairGeometry& g, std::int32_t k, double vol) {
-      m[0] -= vol * g.gx[k] * g.rx[k], m[1] -= vol * g.gx[k] * g.ry[k];
-      m[2] -= vol * g.gy[k] * g.rx[k], m[3] -= vol * g.gy[k] * g.ry[k];
+    auto add = [&](const PairGeometry& g, std::int32_t k, double vol, double rx, double ry) {
+      m[0] -= vol * g.gx[k] * rx, m[1] -= vol * g.gx[k] * ry;
+      m[2] -= vol * g.gy[k] * rx, m[3] -= vol * g.gy[k] * ry;
     };
-    for (std::int32_t k = first_[i]; k < first_[i + 1]; ++k) add(pairs_, k, volume_[pairs_.j[k]]);
-    for (std::int32_t s = second_[i]; s < second_[i + 1]; ++s) add(pairs_, second_ref_[s], volume_[pairs_.i[second_ref_[s]]]);
-    for (std::int32_t k = ghost_[i]; k < ghost_[i + 1]; ++k) add(ghosts_, k, volume_[ghosts_.j[k] % n]);
+    for (std::int32_t k = first_[i]; k < first_[i + 1]; ++k) {
+      const std::int32_t j = pairs_.j[k];
+      add(pairs_, k, volume_[j], x[i] - x[j], y[i] - y[j]);
+    }
+    for (std::int32_t s = second_[i]; s < second_[i + 1]; ++s) {
+      const std::int32_t k = second_ref_[s], a = pairs_.i[k];
+      add(pairs_, k, volume_[a], x[a] - x[i], y[a] - y[i]);
+    }
+    for (std::int32_t k = ghost_[i]; k < ghost_[i + 1]; ++k) {
+      const std::int32_t code = ghosts_.j[k], j = code % n;
+      const Image im = mirror(code / n, x[j], y[j], 0.0, 0.0, walls_);
+      add(ghosts_, k, volume_[j], x[i] - im.x, y[i] - im.y);
+    }
     double* c = &correction_[4 * static_cast<std::size_t>(i)];
     const double det = m[0] * m[3] - m[1] * m[2];
     if (std::abs(det) > 1e-12) {
@@ -314,7 +330,7 @@ std::size_t SphSolver::memory_bytes() const {
     add(*v);
   for (const PairGeometry* g : {&pairs_, &ghosts_}) {
     add(g->i), add(g->j);
-    for (const auto* v : {&g->gx, &g->gy, &g->rx, &g->ry, &g->mu, &g->tx, &g->ty, &g->txy, &g->tyx}) add(*v);
+    for (const auto* v : {&g->gx, &g->gy, &g->tx, &g->ty, &g->txy, &g->tyx}) add(*v);
   }
   add(p_.state), add(p_.fail_step), add(list_.offset), add(list_.entry), add(first_), add(second_), add(second_ref_);
   add(ghost_), add(ae_flag_);

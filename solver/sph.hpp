@@ -73,8 +73,6 @@ class SphSolver {
   struct PairGeometry {
     std::vector<std::int32_t> i, j;        // the pair, i < j
     std::vector<double> gx, gy;            // grad_i W_ij (zero beyond the support)
-    std::vector<double> rx, ry;            // x_i - x_j
-    std::vector<double> mu;                // h / (r^2 + eta^2 h^2), the viscosity's factor
     std::vector<double> tx, ty, txy, tyx;  // per-pair terms of the current pass
     void resize(std::size_t n);
   };
@@ -82,11 +80,11 @@ class SphSolver {
   // the array bases in registers across the stores of the per-pair terms.
   struct PairView {
     const std::int32_t *__restrict i, *__restrict j;
-    double *__restrict gx, *__restrict gy, *__restrict rx, *__restrict ry, *__restrict mu;
+    double *__restrict gx, *__restrict gy;
     double *__restrict tx, *__restrict ty, *__restrict txy, *__restrict tyx;
     explicit PairView(PairGeometry& g)
-        : i(g.i.data()), j(g.j.data()), gx(g.gx.data()), gy(g.gy.data()), rx(g.rx.data()), ry(g.ry.data()),
-          mu(g.mu.data()), tx(g.tx.data()), ty(g.ty.data()), txy(g.txy.data()), tyx(g.tyx.data()) {}
+        : i(g.i.data()), j(g.j.data()), gx(g.gx.data()), gy(g.gy.data()), tx(g.tx.data()), ty(g.ty.data()),
+          txy(g.txy.data()), tyx(g.tyx.data()) {}
   };
   PairGeometry pairs_;   // real-real pairs
   PairGeometry ghosts_;  // real-ghost links: i the real particle, j the ghost's entry code
