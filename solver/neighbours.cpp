@@ -98,11 +98,9 @@ NeighbourList build_neighbours(const Particles& p, const Walls& walls, const Bou
   return list;
 }
 
-bool needs_rebuild(const NeighbourList& list, const Particles& p, const Walls& walls, int threads) {
-  double d2max = 0;  // a maximum is exact in any order: the reduction is deterministic
-  const auto n = static_cast<std::int64_t>(p.size());
-#pragma omp parallel for schedule(static) reduction(max : d2max) num_threads(threads)
-  for (std::int64_t i = 0; i < n; ++i) {
+bool needs_rebuild(const NeighbourList& list, const Particles& p, const Walls& walls) {
+  double d2max = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
     const double dx = p.x[i] - list.x_built[i], dy = p.y[i] - list.y_built[i];
     d2max = std::max(d2max, dx * dx + dy * dy);
   }

@@ -32,10 +32,10 @@ NeighbourList build_neighbours(const Particles& p, const Walls& walls, const Bou
                                double support, double skin);
 
 // True when some pair may have come closer than the list radius allows: twice the largest
-// displacement of any real or ghost point since the build exceeds the skin.
-bool needs_rebuild(const NeighbourList& list, const Particles& p, const Walls& walls, int threads = 1);
-// The same test from d2max, the largest squared displacement of a real particle since the build
-// (the solver finds it in its own pass over the particles).
+// displacement of any real or ghost point since the build exceeds the skin. d2max is the largest
+// squared displacement of a real particle since the build (the solver finds it in its kick pass).
 bool exceeds_skin(const NeighbourList& list, const Walls& walls, double d2max);
+// The same test with d2max computed here (serially).
+bool needs_rebuild(const NeighbourList& list, const Particles& p, const Walls& walls);
 
 }  // namespace rocksph
