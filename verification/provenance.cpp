@@ -84,15 +84,6 @@ std::string cpu_model() {
   return "unknown";
 }
 
-std::string utc_now() {
-  std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm tm{};
-  ::gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
 const char* rounding_name() {
   switch (std::fegetround()) {
     case FE_TONEAREST: return "FE_TONEAREST";
@@ -115,6 +106,15 @@ std::string to_hex(const unsigned char* md, unsigned int len) {
 }
 
 }  // namespace
+
+std::string utc_now() {
+  std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  ::gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
 
 std::string fp_flags() {
   const std::string flags = build::cxx_flags;

@@ -14,6 +14,9 @@ namespace rocksph {
 // The source folder is $ROCKSPH_SOURCE_DIR when set, else the one the build was configured from.
 nlohmann::json provenance(int threads, const std::string& command_line);
 
+// Now, as 2026-12-15T21:30:17Z.
+std::string utc_now();
+
 // The floating-point environment this build runs with, e.g.
 // "-ffp-contract=off, no -ffast-math, FLT_EVAL_METHOD=0, rounding=FE_TONEAREST".
 std::string fp_flags();

@@ -6,6 +6,7 @@
 #include "solver/fingerprint.hpp"
 #include "verification/ensemble.hpp"
 #include "verification/ensemble_report.hpp"
+#include "verification/gate_report.hpp"
 #include "verification/golden.hpp"
 #include "verification/provenance.hpp"
 
@@ -78,6 +79,14 @@ std::vector<ReportSection> reproduce_extra_sections(const ReportInputs& in, cons
     s.markdown += "\nA larger ensemble: `rocksph ensemble --seeds 32 --jobs 2 --out out/ensemble32` (resumable; "
                   "`mpirun -np K rocksph ensemble ...` across machines with the MPI build).\n";
     sections.push_back(std::move(s));
+  }
+  // The gate's committed calibration (a long study, not re-run here).
+  const std::filesystem::path calibration = source_dir() / "reference" / "gate_calibration.json";
+  if (std::filesystem::exists(calibration)) {
+    say("gate: the committed calibration " + calibration.string());
+    sections.push_back(gate_calibration_section(load_json_file(calibration),
+                                                load_json_file(source_dir() / "reference" / "gate.json"),
+                                                out_dir / "gate"));
   }
   return sections;
 }

@@ -1,5 +1,8 @@
 // rocksph bless --reason "..." [--schemes 1,2,3,4] [--threads N] [--out-dir DIR]
-// Re-runs the paper's schemes in-process and writes DIR/scheme<N>.json (schema rocksph.golden/1).
+// rocksph bless --ensemble --reason "..." [--seeds N0] [--jobs J] [--work DIR] [--out-dir DIR]
+// Re-runs the paper's schemes in-process and writes DIR/scheme<N>.json (schema rocksph.golden/1);
+// with --ensemble, runs seeds 1..N0 of every scheme through the ensemble runner (resumable in
+// --work) and writes DIR/ensemble.json (rocksph.golden_ensemble/1), the statistical gate's golden.
 // A person blesses, with a reason: refused under CI (CI=true) and without a reason. Every run
 // finishes before any file is written, so a failed run leaves the old goldens in place. The
 // tolerance rules (reference/tolerances.json) are never touched here.
@@ -13,8 +16,11 @@
 #include "solver/params.hpp"
 #include "solver/run.hpp"
 #include "verification/atomic_file.hpp"
+#include "verification/config.hpp"
 #include "verification/cli/command.hpp"
+#include "verification/ensemble.hpp"
 #include "verification/golden.hpp"
+#include "verification/golden_ensemble.hpp"
 #include "verification/provenance.hpp"
 #include "verification/result_io.hpp"
 
@@ -28,7 +34,36 @@ struct BlessOpts {
   std::vector<int> schemes{1, 2, 3, 4};
   int threads = 0;
   std::string out_dir;
+  bool ensemble = false;
+  long seeds = 24;
+  int jobs = 2;
+  std::string work = "out/bless-ensemble";
+  std::string config;
 };
+
+int bless_ensemble(const BlessOpts& o, const fs::path& dir) {
+  const RunParams base = o.config.empty() ? RunParams{} : params_from_json(read_json_file(o.config, "--config"));
+  EnsemblePlan plan = plan_ensemble(base, parse_scheme_list("1,2,3,4"), seeds_up_to(o.seeds));
+  if (o.jobs < 1) throw InputError("--jobs", "must be >= 1");
+  const nlohmann::json prov = provenance(1, process_command_line());
+  run_local_ensemble(plan, o.work, o.jobs, prov,
+                     [](const std::string& line) { std::cerr << "bless: " << line << "\n" << std::flush; });
+  GoldenEnsemble g;
+  g.base = plan.base;
+  g.seeds = plan.seeds;
+  for (const auto& s : plan.schemes) g.schemes.push_back(s.scheme);
+  g.members.resize(plan.schemes.size());
+  for (const auto& r : plan.runs)
+    g.members[r.scheme_index].push_back(member_of_result(read_result(fs::path(o.work) / r.dir / "result.json")));
+  g.reason = o.reason;
+  g.blessed_utc = utc_now();
+  g.provenance = prov;
+  const fs::path file = dir / "ensemble.json";
+  write_file_atomic(file, ensemble_json_text(golden_ensemble_json(g)));
+  std::cout << "blessed " << file.string() << " (" << plan.schemes.size() << " schemes x " << plan.seeds.size()
+            << " seeds; runs in " << o.work << ")\n";
+  return 0;
+}
 
 int bless(const BlessOpts& o) {
   const char* ci = std::getenv("CI");
@@ -45,6 +80,7 @@ int bless(const BlessOpts& o) {
     }
   }
   fs::path dir = o.out_dir.empty() ? source_dir() / "reference" / "golden" : fs::path(o.out_dir);
+  if (o.ensemble) return bless_ensemble(o, dir);
 
   // All runs first.
   std::vector<nlohmann::json> goldens;
@@ -103,6 +139,11 @@ const bool registered = register_command(
       sub.add_option("--schemes", o->schemes, "schemes to bless, comma-separated (default 1,2,3,4)")->delimiter(',');
       sub.add_option("--threads", o->threads, "OpenMP threads (0: default; results are identical for any count)");
       sub.add_option("--out-dir", o->out_dir, "where scheme<N>.json go (default: <source dir>/reference/golden)");
+      sub.add_flag("--ensemble", o->ensemble, "bless the golden ensemble (ensemble.json) for rocksph gate instead");
+      sub.add_option("--seeds", o->seeds, "with --ensemble: seeds 1..N0 (default 24)");
+      sub.add_option("--config", o->config, "with --ensemble: reference parameters over the defaults (gate --base)");
+      sub.add_option("--jobs", o->jobs, "with --ensemble: runs at a time (default 2)");
+      sub.add_option("--work", o->work, "with --ensemble: where the runs go, resumable (default out/bless-ensemble)");
       return [o]() { return bless(*o); };
     });
 

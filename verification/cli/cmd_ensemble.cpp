@@ -29,12 +29,9 @@
 #include <thread>
 #include <vector>
 
-#ifdef ROCKSPH_WITH_MPI
-#include <mpi.h>
-#endif
-
 #include "solver/params.hpp"
 #include "verification/cli/command.hpp"
+#include "verification/cli/mpi_comm.hpp"
 #include "verification/ensemble.hpp"
 #include "verification/ensemble_report.hpp"
 #include "verification/report.hpp"
@@ -48,12 +45,6 @@ namespace {
 namespace fs = std::filesystem;
 using clock_type = std::chrono::steady_clock;
 
-#ifdef ROCKSPH_WITH_MPI
-constexpr bool mpi_built = true;
-#else
-constexpr bool mpi_built = false;
-#endif
-
 struct EnsembleOpts {
   RunOptions run;  // --config, --steps, --threads (per run)
   std::optional<long> seeds;
@@ -62,93 +53,6 @@ struct EnsembleOpts {
   std::string out = "out/ensemble";
   bool quiet = false;
   bool report = false;
-};
-
-// ------------------------------------------------------------------------------------ MPI
-// Started only when built with MPI and launched by mpirun; otherwise one local "rank".
-class Comm {
- public:
-  Comm() {
-#ifdef ROCKSPH_WITH_MPI
-    if (std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE")) {
-      int provided = 0;
-      MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
-      MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-      MPI_Comm_size(MPI_COMM_WORLD, &size_);
-      active_ = true;
-    }
-#endif
-  }
-  ~Comm() {
-#ifdef ROCKSPH_WITH_MPI
-    if (active_) MPI_Finalize();
-#endif
-  }
-  Comm(const Comm&) = delete;
-  Comm& operator=(const Comm&) = delete;
-
-  bool active() const { return active_; }
-  int rank() const { return rank_; }
-  int size() const { return size_; }
-
-  // Rank 0's value of s on every rank.
-  void broadcast(std::string& s) {
-#ifdef ROCKSPH_WITH_MPI
-    if (!active_) return;
-    unsigned long long n = s.size();
-    MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
-    s.resize(n);
-    if (n > 0) MPI_Bcast(s.data(), static_cast<int>(n), MPI_CHAR, 0, MPI_COMM_WORLD);
-#else
-    (void)s;
-#endif
-  }
-  void broadcast(int& v) {
-#ifdef ROCKSPH_WITH_MPI
-    if (active_) MPI_Bcast(&v, 1, MPI_INT, 0, MPI_COMM_WORLD);
-#else
-    (void)v;
-#endif
-  }
-  void send_to_root(const std::string& s) {
-#ifdef ROCKSPH_WITH_MPI
-    MPI_Send(s.data(), static_cast<int>(s.size()), MPI_CHAR, 0, result_tag, MPI_COMM_WORLD);
-#else
-    (void)s;
-#endif
-  }
-  // A message from another rank, if one is waiting.
-  std::optional<std::string> try_receive() {
-#ifdef ROCKSPH_WITH_MPI
-    if (!active_) return std::nullopt;
-    int flag = 0;
-    MPI_Status st;
-    MPI_Iprobe(MPI_ANY_SOURCE, result_tag, MPI_COMM_WORLD, &flag, &st);
-    if (!flag) return std::nullopt;
-    int count = 0;
-    MPI_Get_count(&st, MPI_CHAR, &count);
-    std::string s(static_cast<std::size_t>(count), '\0');
-    MPI_Recv(s.data(), count, MPI_CHAR, st.MPI_SOURCE, result_tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    return s;
-#else
-    return std::nullopt;
-#endif
-  }
-  // One line on stderr, then every rank stops (an error on one rank must not leave the others
-  // waiting for it).
-  [[noreturn]] void abort(const std::string& what) {
-    std::fprintf(stderr, "rocksph: error: rank %d: %s\n", rank_, what.c_str());
-    std::fflush(stderr);
-#ifdef ROCKSPH_WITH_MPI
-    if (active_) MPI_Abort(MPI_COMM_WORLD, 1);
-#endif
-    std::_Exit(1);
-  }
-
- private:
-  static constexpr int result_tag = 6;
-  bool active_ = false;
-  int rank_ = 0, size_ = 1;
 };
 
 // ------------------------------------------------------------------------------------ the command
@@ -207,33 +111,12 @@ int ensemble_command(const EnsembleOpts& o) {
 
   // --- 1. Rank 0 plans and decides what is left to do; every rank learns the to-do list. --------
   Plan plan;
-  int status = 0;
-  std::string message;
-  std::exception_ptr planning_error;
-  if (root) {
-    try {
-      plan = make_plan(o);
-      if (comm.active()) message = todo_to_text(plan.todo);
-    } catch (const InputError& e) {
-      status = 2, message = e.what(), planning_error = std::current_exception();
-    } catch (const std::exception& e) {
-      status = 1, message = e.what(), planning_error = std::current_exception();
-    }
-  }
-  comm.broadcast(status);
-  if (status != 0) {
-    if (root) std::rethrow_exception(planning_error);
-    // Rank 0 reports the error and sets mpirun's exit status. The other ranks end cleanly: a
-    // non-zero exit here would let mpirun kill rank 0 before its error line reaches stderr.
-    return 0;
-  }
-  comm.broadcast(message);
-  std::vector<EnsembleTodo> todo;
-  try {
-    todo = root ? plan.todo : todo_from_text(message);
-  } catch (const std::exception& e) {
-    comm.abort(std::string("cannot read the to-do list: ") + e.what());
-  }
+  const auto shared = share_todo(comm, [&] {
+    plan = make_plan(o);
+    return plan.todo;
+  });
+  if (!shared) return 0;
+  const std::vector<EnsembleTodo>& todo = *shared;
   const int jobs = o.jobs ? *o.jobs
                           : (comm.active() ? 1 : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   if (root && !o.quiet) {
@@ -258,11 +141,7 @@ int ensemble_command(const EnsembleOpts& o) {
   exec.provenance = prov;
   exec.host = host_name();
   if (root && !o.quiet) exec.say = say;
-  EnsembleTransport transport;
-  transport.rank = comm.rank();
-  transport.size = comm.size();
-  transport.send = [&](const std::string& s) { comm.send_to_root(s); };
-  transport.receive = [&] { return comm.try_receive(); };
+  const EnsembleTransport transport = transport_of(comm);
   EnsembleRecord rec;
   try {
     rec.done = execute_ensemble(todo, o.out, exec, transport);

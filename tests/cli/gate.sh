@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# rocksph gate and gate-calibrate on a small specimen (12 x 24 particles, 300 steps, the platen ten
+# times faster, so that particles fail): a golden ensemble of 8 seeds blessed; the unchanged build is
+# identical; phi1 = 6 deg is changed with the peak stress named (exit 0 with --expect changed, 1
+# without); gate.json parses (jq), gate.junit.xml is well-formed (xmllint), gate.md names the verdict;
+# a sequential gate spends alpha over its looks; bad input is a one-line error naming the field,
+# exit 2; under mpirun (when built with MPI) the verdicts equal the local ones; gate-calibrate
+# writes its rates.
+set -u
+ROCKSPH=${ROCKSPH:-${ROCKSPH_BUILD_DIR:-build}/rocksph}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+fail=0
+die() { echo "FAIL $*"; fail=1; }
+
+cat >small.json <<'JSON'
+{"geometry": {"width": 0.012, "height": 0.024}, "numerics": {"steps": 300}, "loading": {"platen_velocity": 2.0}}
+JSON
+echo '{"material": {"phi1_deg": 6}}' >phi1_6.json
+echo '{"material": {"youngs": 25000233422.17234}}' >harmless.json
+env -u CI "$ROCKSPH" bless --ensemble --reason "test" --seeds 8 --config small.json --work bless --out-dir ref \
+  >bless.out 2>&1 || die "bless --ensemble: exit $?: $(tail -3 bless.out)"
+[ -s ref/ensemble.json ] || die "no ref/ensemble.json"
+gate=("$ROCKSPH" gate --base small.json --golden ref/ensemble.json --seeds 8 --jobs 2)
+
+# The unchanged build: identical, exit 0.
+"${gate[@]}" --out same >same.out 2>same.err; rc=$?
+[ $rc -eq 0 ] || die "unchanged: exit $rc: $(tail -3 same.out)"
+[ "$(jq -r .verdict same/gate.json)" = identical ] || die "unchanged: verdict $(jq -r .verdict same/gate.json)"
+grep -q '^gate: run 32 of 32 done' same.err || die "no progress lines"
+
+# phi1 = 6 deg: changed, the peak stress among the changed cells.
+"${gate[@]}" --config phi1_6.json --expect changed --out phi >phi.out 2>/dev/null; rc=$?
+[ $rc -eq 0 ] || die "phi1 = 6, --expect changed: exit $rc: $(tail -3 phi.out)"
+[ "$(jq -r .verdict phi/gate.json)" = changed ] || die "phi1 = 6: verdict $(jq -r .verdict phi/gate.json)"
+jq -e '[.cells[] | select(.verdict == "changed") | .metric] | index("peak_stress_MPa") != null' phi/gate.json >/dev/null ||
+  die "phi1 = 6: peak_stress_MPa not among the changed cells"
+jq -e '.changed_parameters == ["material.phi1_deg: 5.0 -> 6.0"]' phi/gate.json >/dev/null || die "changed_parameters"
+jq -e '.cells[0] | has("ci") and has("ci_percent") and has("p_difference_holm") and has("p_equivalence")' phi/gate.json \
+  >/dev/null || die "a cell lacks its interval or p-values"
+grep -q '^1 *peak_stress_MPa *changed' phi.out || die "the table does not show scheme 1's peak as changed"
+xmllint --noout phi/gate.junit.xml || die "gate.junit.xml is not well-formed"
+grep -q '<testcase classname="gate.scheme1" name="peak_stress_MPa">' phi/gate.junit.xml || die "no test case per cell"
+grep -q 'rocksph gate: \*\*changed\*\*' phi/gate.md || die "gate.md lacks the verdict"
+grep -q 'What changed' phi/gate.md || die "gate.md lacks what changed"
+# The same change expected unchanged: exit 1, the runs kept (resumed, not redone).
+"${gate[@]}" --config phi1_6.json --out phi >phi2.out 2>phi2.err; rc=$?
+[ $rc -eq 1 ] || die "phi1 = 6 expected unchanged: exit $rc, expected 1"
+grep -q '32 runs complete, 0 to do' phi2.err || die "the second gate redid its runs"
+grep -q '<failure message="changed' phi/gate.junit.xml || die "junit: no failure for a changed cell"
+
+# Sequential: looks of 4 up to 8 seeds, each at alpha / 2.
+"$ROCKSPH" gate --base small.json --golden ref/ensemble.json --max-seeds 8 --batch 4 --jobs 2 --config harmless.json \
+  --out seq >seq.out 2>/dev/null; rc=$?
+[ $rc -le 3 ] && [ $rc -ne 2 ] || die "sequential: exit $rc"
+jq -e '.looks_planned == 2 and .alpha_per_look == 0.025 and (.looks | length) >= 1' seq/gate.json >/dev/null ||
+  die "sequential: looks or alpha per look wrong: $(jq -c '{looks_planned, alpha_per_look}' seq/gate.json)"
+
+# Bad input: one line naming the field, exit 2.
+bad() {  # expected-field, then the gate's arguments
+  local field=$1; shift
+  out=$("$ROCKSPH" gate "$@" 2>&1 >/dev/null); rc=$?
+  [ $rc -eq 2 ] || die "$*: exit $rc, expected 2 ($out)"
+  [ "$(printf '%s\n' "$out" | grep -c .)" -eq 1 ] || die "$*: not one line: $out"
+  grep -qF -- "$field" <<<"$out" || die "$*: message does not name $field: $out"
+}
+jq '.margins[0].metric = "peak_stres_MPa"' "${ROCKSPH_SOURCE_DIR:-.}/reference/gate.json" >unknown.json
+jq '.margins[1].value = 0' "${ROCKSPH_SOURCE_DIR:-.}/reference/gate.json" >zero.json
+jq '.runs.scheme4 |= .[0:7]' ref/ensemble.json >short.json
+bad "margins[0].metric" --base small.json --golden ref/ensemble.json --margins unknown.json --out b1
+bad "margins[1].value" --base small.json --golden ref/ensemble.json --margins zero.json --out b2
+bad "golden.base_parameters" --golden ref/ensemble.json --out b3   # blessed with small.json, gated without
+bad "--seeds" --base small.json --golden ref/ensemble.json --seeds 9 --out b4
+bad "--max-seeds" --base small.json --golden ref/ensemble.json --max-seeds 12 --out b5
+bad "golden.runs.scheme4" --base small.json --golden short.json --out b6
+bad "--expect" --base small.json --golden ref/ensemble.json --expect maybe --out b7
+bad "--golden" --base small.json --golden missing.json --out b8
+[ ! -e b1/gate.json ] && [ ! -e b3/runs ] || die "bad input wrote outputs"
+
+# Under mpirun the verdicts and intervals are the local ones.
+if "$ROCKSPH" gate --help | grep -q '^MPI: built in' && command -v mpirun >/dev/null 2>&1; then
+  export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
+  timeout 300 mpirun --allow-run-as-root --oversubscribe -x ASAN_OPTIONS -np 2 "$ROCKSPH" gate --base small.json \
+    --golden ref/ensemble.json --seeds 8 --jobs 1 --config phi1_6.json --expect changed --out mpi >mpi.out 2>mpi.err ||
+    die "mpirun gate: exit $?: $(tail -3 mpi.err)"
+  [ "$(jq -c .cells phi/gate.json)" = "$(jq -c .cells mpi/gate.json)" ] || die "MPI cells differ from the local ones"
+else
+  echo "SKIP: the MPI part (no MPI build or no mpirun)"
+fi
+
+# The calibration: null rates, power per change, chaos against heterogeneity.
+"$ROCKSPH" gate-calibrate --base small.json --golden ref/ensemble.json --pool pool --perturbations 2 --null-seeds 8 \
+  --change-seeds 8 --sizes 4,8 --trials 40 --jobs 2 >cal.out 2>&1 || die "gate-calibrate: exit $?: $(tail -3 cal.out)"
+jq -e '.null.per_size."8".trials == 40 and (.power.changes | length) == 5 and
+       (.chaos_vs_heterogeneity.per_scheme.scheme4.peak_stress_MPa | has("chaos_sd") and has("field_sd"))' \
+  pool/gate_calibration.json >/dev/null || die "gate_calibration.json lacks its rates"
+[ $fail -eq 0 ] && echo "PASS gate"
+exit $fail

@@ -1,0 +1,114 @@
+// The golden ensemble: what a run contributes (the first AE event and the curve before it), the
+// document written and read back, and its validation naming the field.
+#include <gtest/gtest.h>
+
+#include "solver/run.hpp"
+#include "verification/ensemble.hpp"
+#include "verification/golden_ensemble.hpp"
+#include "verification/result_io.hpp"
+
+namespace rocksph {
+namespace {
+
+using json = nlohmann::json;
+
+// A small specimen (12 x 24 particles) loaded ten times faster than the paper's, so that particles
+// fail within 300 steps.
+RunParams small(std::uint64_t seed, double m) {
+  RunParams p;
+  p.geometry.width = 0.012;
+  p.geometry.height = 0.024;
+  p.numerics.steps = 300;
+  p.loading.platen_velocity = 2.0;
+  p.heterogeneity.seed = seed;
+  p.heterogeneity.weibull_m = m;
+  return p;
+}
+
+TEST(GoldenEnsemble, AMemberIsTheRunUpToItsFirstEvent) {
+  const json r = result_to_json(run_specimen(small(3, 5), 1), json::object());
+  const EnsembleMember m = member_of_result(r);
+  EXPECT_EQ(m.seed, 3u);
+  EXPECT_EQ(m.fingerprint, r["summary"]["fingerprint"]);
+  ASSERT_FALSE(r["events"].empty());
+  long first = r["events"][0]["step"];
+  for (const auto& e : r["events"]) first = std::min<long>(first, e["step"]);
+  EXPECT_EQ(m.first_ae_step, first);
+  ASSERT_FALSE(m.elastic_step.empty());
+  EXPECT_LT(m.elastic_step.back(), first);
+  // Every curve sample before the first event is in, none after.
+  std::size_t before = 0;
+  for (const auto& s : r["curve"]["step"]) before += s.get<long>() < first;
+  EXPECT_EQ(m.elastic_step.size(), before);
+  EXPECT_EQ(m.metrics.size(), ensemble_metrics().size());
+  EXPECT_EQ(m.metrics[0], r["summary"]["peak_stress_MPa"].get<double>());
+}
+
+GoldenEnsemble two_by_two() {
+  GoldenEnsemble g;
+  g.base = small(0, 3);
+  g.schemes = {1, 4};
+  g.seeds = {1, 2};
+  g.reason = "test";
+  g.blessed_utc = "2026-12-15T00:00:00Z";
+  for (double m : {2.5, 5.0}) {
+    std::vector<EnsembleMember> list;
+    for (std::uint64_t s : g.seeds) list.push_back(member_of_result(result_to_json(run_specimen(small(s, m), 1), json::object())));
+    g.members.push_back(list);
+  }
+  return g;
+}
+
+TEST(GoldenEnsemble, RoundTrip) {
+  const GoldenEnsemble g = two_by_two();
+  const json doc = json::parse(golden_ensemble_json(g).dump());
+  const GoldenEnsemble back = golden_ensemble_from_json(doc);
+  EXPECT_EQ(back.schemes, g.schemes);
+  EXPECT_EQ(back.seeds, g.seeds);
+  EXPECT_EQ(back.reason, "test");
+  ASSERT_EQ(back.members.size(), 2u);
+  for (std::size_t s = 0; s < 2; ++s)
+    for (std::size_t k = 0; k < 2; ++k) {
+      EXPECT_EQ(back.members[s][k].fingerprint, g.members[s][k].fingerprint);
+      EXPECT_EQ(back.members[s][k].metrics, g.members[s][k].metrics);  // bitwise, through the JSON text
+      EXPECT_EQ(back.members[s][k].elastic_stress_MPa, g.members[s][k].elastic_stress_MPa);
+    }
+  EXPECT_DOUBLE_EQ(golden_mean(back, 1, 0), (g.members[1][0].metrics[0] + g.members[1][1].metrics[0]) / 2);
+}
+
+void expect_field(const json& doc, const std::string& field) {
+  try {
+    golden_ensemble_from_json(doc);
+    ADD_FAILURE() << "accepted; expected an error naming " << field;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field, field) << e.what();
+  }
+}
+
+TEST(GoldenEnsemble, BadDocumentsNameTheirField) {
+  const json good = json::parse(golden_ensemble_json(two_by_two()).dump());
+  json d = good;
+  d["schema"] = "rocksph.golden/1";
+  expect_field(d, "golden.schema");
+  d = good;
+  d["runs"]["scheme4"][1]["seed"] = 7;
+  expect_field(d, "golden.runs.scheme4[1].seed");
+  d = good;
+  d["runs"]["scheme1"][0]["metrics"].erase("ae_total");
+  expect_field(d, "golden.runs.scheme1[0].metrics.ae_total");
+  d = good;
+  d["runs"]["scheme1"].erase(1);
+  expect_field(d, "golden.runs.scheme1");
+  d = good;
+  d["runs"].erase("scheme4");
+  expect_field(d, "golden.runs.scheme4");
+  d = good;
+  d["seeds"] = {2, 1};
+  expect_field(d, "golden.seeds[1]");
+  d = good;
+  d["base_parameters"]["geometry"]["dx"] = -1;
+  EXPECT_THROW(golden_ensemble_from_json(d), InputError);
+}
+
+}  // namespace
+}  // namespace rocksph

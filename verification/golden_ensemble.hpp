@@ -1,0 +1,50 @@
+#pragma once
+// The golden ensemble ("rocksph.golden_ensemble/1", reference/golden/ensemble.json): per scheme,
+// the accepted runs of seeds 1..N0 as the statistical gate needs them, and no more (summaries, not
+// whole results): every summary metric of ensemble_metrics(), the final-state fingerprint, the step
+// of the first AE event and the sigma_a curve before it (the elastic layer: deterministic and smooth
+// in the parameters, so compared tightly), with the provenance and reason of the bless.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "solver/params.hpp"
+
+namespace rocksph {
+
+inline constexpr const char* golden_ensemble_schema = "rocksph.golden_ensemble/1";
+
+// One (scheme, seed) run as the gate compares it.
+struct EnsembleMember {
+  std::uint64_t seed = 0;
+  std::string fingerprint;
+  std::vector<double> metrics;  // in ensemble_metrics() order
+  long first_ae_step = -1;      // -1: the run has no AE event
+  std::vector<long> elastic_step;  // the curve samples at steps before the first AE event
+  std::vector<double> elastic_stress_MPa;
+};
+
+// From a result.json document (as read_result returns it).
+EnsembleMember member_of_result(const nlohmann::json& result);
+
+struct GoldenEnsemble {
+  RunParams base;                     // every run's parameters but the Weibull shape and the seed
+  std::vector<int> schemes;           // the paper's schemes, ascending
+  std::vector<std::uint64_t> seeds;   // ascending
+  std::vector<std::vector<EnsembleMember>> members;  // [scheme index][seed index]
+  std::string reason, blessed_utc;
+  nlohmann::json provenance;
+};
+
+nlohmann::ordered_json golden_ensemble_json(const GoldenEnsemble& g);
+
+// Checks the document and reads it back; InputError naming the field ("golden.runs.scheme2[3].seed").
+GoldenEnsemble golden_ensemble_from_json(const nlohmann::json& j);
+
+// The mean of metric k over all of the golden's seeds of scheme index s (the scale of a relative
+// margin: fixed, whatever subset of seeds a gate uses).
+double golden_mean(const GoldenEnsemble& g, std::size_t s, std::size_t k);
+
+}  // namespace rocksph
