@@ -70,6 +70,19 @@ GateSettings gate_settings_from_json(const json& j) {
   return s;
 }
 
+ElasticDifference elastic_difference(const EnsembleMember& golden, const EnsembleMember& candidate) {
+  ElasticDifference d;
+  const double peak = std::max(std::abs(golden.metrics.at(0)), 1e-12);  // peak_stress_MPa
+  d.samples = std::min(golden.elastic_step.size(), candidate.elastic_step.size());
+  for (std::size_t k = 0; k < d.samples; ++k) {
+    if (golden.elastic_step[k] != candidate.elastic_step[k])
+      throw std::invalid_argument("elastic_difference: the elastic curves are sampled at different steps");
+    d.bitwise = d.bitwise && candidate.elastic_stress_MPa[k] == golden.elastic_stress_MPa[k];
+    d.max_of_peak = std::max(d.max_of_peak, std::abs(candidate.elastic_stress_MPa[k] - golden.elastic_stress_MPa[k]) / peak);
+  }
+  return d;
+}
+
 std::size_t GateLook::count(CellVerdict v) const {
   return static_cast<std::size_t>(std::count_if(cells.begin(), cells.end(), [&](const auto& c) { return c.verdict == v; })) +
          static_cast<std::size_t>(std::count_if(elastic.begin(), elastic.end(), [&](const auto& c) { return c.verdict == v; }));
@@ -90,17 +103,10 @@ GateLook judge_gate(const std::vector<SchemeSample>& samples, const GateSettings
       const EnsembleMember& g = *s.reference[i];
       const EnsembleMember& c = *s.candidate[i];
       look.fingerprints_identical = look.fingerprints_identical && g.fingerprint == c.fingerprint;
-      const double peak = std::max(std::abs(g.metrics.at(0)), 1e-12);  // peak_stress_MPa
-      // The samples before the first AE event of both runs; the runs sample the same steps.
-      const std::size_t n = std::min(g.elastic_step.size(), c.elastic_step.size());
-      for (std::size_t k = 0; k < n; ++k) {
-        if (g.elastic_step[k] != c.elastic_step[k])
-          throw std::invalid_argument("judge_gate: the elastic curves are sampled at different steps");
-        const double d = std::abs(c.elastic_stress_MPa[k] - g.elastic_stress_MPa[k]);
-        bitwise = bitwise && c.elastic_stress_MPa[k] == g.elastic_stress_MPa[k];
-        e.max_difference = std::max(e.max_difference, d / peak);
-      }
-      e.samples += n;
+      const ElasticDifference d = elastic_difference(g, c);
+      bitwise = bitwise && d.bitwise;
+      e.max_difference = std::max(e.max_difference, d.max_of_peak);
+      e.samples += d.samples;
       e.max_first_ae_shift = std::max(e.max_first_ae_shift, std::abs(c.first_ae_step - g.first_ae_step));
     }
     e.verdict = bitwise ? CellVerdict::identical

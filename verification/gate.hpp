@@ -41,6 +41,15 @@ struct GateSettings {
 // reference/gate.json; InputError naming the field ("margins[2].value: must be > 0").
 GateSettings gate_settings_from_json(const nlohmann::json& j);
 
+// The elastic layer of one pair of runs: the samples before the first AE event of both (the runs
+// sample the same steps), the largest |difference| / golden peak stress, bitwise equal or not.
+struct ElasticDifference {
+  std::size_t samples = 0;
+  double max_of_peak = 0;
+  bool bitwise = true;
+};
+ElasticDifference elastic_difference(const EnsembleMember& golden, const EnsembleMember& candidate);
+
 // One scheme's paired runs: reference[i] and candidate[i] share the seed (the cohesion field).
 struct SchemeSample {
   int scheme = 0;

@@ -198,6 +198,7 @@ ojson calibrate_gate(const CalibrationPool& pool, const GateSettings& settings, 
 
   // --- the pool ------------------------------------------------------------------------------
   std::size_t realisations = 0, decorrelated = 0, perturbed = 0;
+  double elastic = 0;
   for (std::size_t s = 0; s < g.schemes.size(); ++s)
     for (std::size_t k = 0; k < nseeds; ++k) {
       const auto& r = pool.realisations[s][k];
@@ -205,6 +206,7 @@ ojson calibrate_gate(const CalibrationPool& pool, const GateSettings& settings, 
       for (std::size_t i = 1; i < r.size(); ++i) {
         ++perturbed;
         if (r[i].fingerprint != r[0].fingerprint && r[i].metrics[3] != r[0].metrics[3]) ++decorrelated;  // ae_total
+        elastic = std::max(elastic, elastic_difference(r[0], r[i]).max_of_peak);
       }
     }
   j["pool"] = {{"golden_seeds", nseeds},
@@ -216,7 +218,8 @@ ojson calibrate_gate(const CalibrationPool& pool, const GateSettings& settings, 
                 {{"what", "perturbed runs whose final-state fingerprint and final AE both differ from the golden run of "
                           "their seed"},
                  {"count", decorrelated},
-                 {"share", perturbed ? static_cast<double>(decorrelated) / static_cast<double>(perturbed) : 0.0}}}};
+                 {"share", perturbed ? static_cast<double>(decorrelated) / static_cast<double>(perturbed) : 0.0}}},
+               {"elastic_max_difference_of_peak", elastic}};
 
   // --- chaos against heterogeneity -------------------------------------------------------------
   ojson spread = ojson::object();
@@ -289,7 +292,8 @@ ojson calibrate_gate(const CalibrationPool& pool, const GateSettings& settings, 
     for (std::size_t i = 0; i < cs.trials; ++i) {
       const Pick pick = null_pick(pool, draw_eligible(rng, n), rng);
       std::size_t used = 0;
-      t.add(run_trial(pool, pick, n, cs.sequential_batch, settings, false, &used), used);
+      const GateLook look = run_trial(pool, pick, n, cs.sequential_batch, settings, false, &used);
+        t.add(look, used);
     }
     null[std::to_string(n)] = t.json(pool, settings);
   }
@@ -298,7 +302,8 @@ ojson calibrate_gate(const CalibrationPool& pool, const GateSettings& settings, 
     for (std::size_t i = 0; i < cs.trials; ++i) {
       const Pick pick = null_pick(pool, draw_eligible(rng, largest), rng);
       std::size_t used = 0;
-      t.add(run_trial(pool, pick, largest, cs.sequential_batch, settings, true, &used), used);
+      const GateLook look = run_trial(pool, pick, largest, cs.sequential_batch, settings, true, &used);
+        t.add(look, used);
     }
     null["sequential"] = t.json(pool, settings);
   }
@@ -336,6 +341,11 @@ ojson calibrate_gate(const CalibrationPool& pool, const GateSettings& settings, 
       effect["scheme" + std::to_string(g.schemes[s])] = cells;
     }
     pj["effect"] = effect;
+    double moved = 0;
+    for (std::size_t s = 0; s < g.schemes.size(); ++s)
+      for (std::size_t k = 0; k < have; ++k)
+        moved = std::max(moved, elastic_difference(pool.realisations[s][k][0], pool.changes[c][s][k]).max_of_peak);
+    pj["elastic_max_difference_of_peak"] = moved;
     ojson rates = ojson::object();
     for (std::size_t n : cs.sizes) {
       if (n > have) continue;
@@ -343,7 +353,8 @@ ojson calibrate_gate(const CalibrationPool& pool, const GateSettings& settings, 
       for (std::size_t i = 0; i < cs.trials; ++i) {
         const Pick pick = change_pick(pool, c, rng.draw(have, n), rng);
         std::size_t used = 0;
-        t.add(run_trial(pool, pick, n, cs.sequential_batch, settings, false, &used), used);
+        const GateLook look = run_trial(pool, pick, n, cs.sequential_batch, settings, false, &used);
+        t.add(look, used);
       }
       rates[std::to_string(n)] = t.json(pool, settings);
     }
@@ -352,7 +363,8 @@ ojson calibrate_gate(const CalibrationPool& pool, const GateSettings& settings, 
       for (std::size_t i = 0; i < cs.trials; ++i) {
         const Pick pick = change_pick(pool, c, rng.draw(have, largest), rng);
         std::size_t used = 0;
-        t.add(run_trial(pool, pick, largest, cs.sequential_batch, settings, true, &used), used);
+        const GateLook look = run_trial(pool, pick, largest, cs.sequential_batch, settings, true, &used);
+        t.add(look, used);
       }
       rates["sequential"] = t.json(pool, settings);
     }
