@@ -157,6 +157,7 @@ int gate_command(const GateOpts& o) {
   Setup setup;
   GateRecord rec;
   std::vector<std::vector<EnsembleMember>> members;
+  std::size_t planned_runs = 0;
   const int jobs = o.jobs ? *o.jobs
                           : (comm.active() ? 1 : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   for (std::size_t look = 0;; ++look) {
@@ -167,6 +168,7 @@ int gate_command(const GateOpts& o) {
       return ensemble_todo(plan, runs);
     });
     if (!todo) return 0;
+    planned_runs = plan.runs.size();
     if (root && !o.quiet)
       say("look " + std::to_string(look + 1) + " of " + std::to_string(setup.looks.size()) + ": " +
           std::to_string(plan.schemes.size()) + " schemes x " + std::to_string(plan.seeds.size()) + " seeds, " +
@@ -211,7 +213,7 @@ int gate_command(const GateOpts& o) {
   rec.golden = setup.golden_info;
   rec.margins_file = setup.margins_file.string();
   rec.work_dir = runs.string();
-  rec.runs_kept = 0;
+  rec.runs_kept = static_cast<long>(planned_runs) - rec.runs_done;
   rec.wall_seconds = std::chrono::duration<double>(clock_type::now() - start).count();
   nlohmann::ordered_json doc = gate_json(rec);
   doc["provenance"] = nlohmann::ordered_json::parse(prov.dump());
