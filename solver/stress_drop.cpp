@@ -60,7 +60,7 @@ FailureState parse_failure_state(std::string_view s) {
   if (s == "intact") return FailureState::intact;
   if (s == "tensile") return FailureState::tensile;
   if (s == "shear") return FailureState::shear;
-  throw InputError("state", "unknown failure state '" + std::string(s) + "' (intact, tensile, shear)");
+  throw InputError("state", "unknown failure state '" + std::string(s.substr(0, 40)) + (s.size() > 40 ? "..." : "") + "' (intact, tensile, shear)");
 }
 
 Mohr mohr_of(const Stress2& s) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <string>
 #include <unistd.h>
@@ -186,6 +187,72 @@ TEST(Config, FilesMissingOrMalformed) {
   }
   EXPECT_TRUE(params_equal(load_config(dir / "good.json"), unusual()));
   fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace rocksph
+
+namespace rocksph {
+namespace {
+
+std::string field_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.field + " | " + e.what();
+  }
+  return "(accepted)";
+}
+
+TEST(Config, DeepNestingIsRefusedNamingTheKey) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  const std::string text = "{\"geometry\": {\"width\": " + deep + "}}";
+  const std::string got = field_of([&] { parse_json(text, "config"); });
+  EXPECT_EQ(got.rfind("geometry.width | ", 0), 0u) << got.substr(0, 300);
+  EXPECT_NE(got.find("nested deeper than 64 levels"), std::string::npos) << got.substr(0, 300);
+  EXPECT_LT(got.size(), 300u);
+  // 64 levels are fine, 65 are not.
+  EXPECT_NO_THROW(parse_json(std::string(64, '[') + std::string(64, ']'), "x"));
+  EXPECT_THROW(parse_json(std::string(65, '[') + std::string(65, ']'), "x"), InputError);
+}
+
+TEST(Config, DuplicatedKeysAreRefusedNamingTheKey) {
+  EXPECT_EQ(field_of([] { parse_json(R"({"numerics": {"steps": 3, "steps": 4}})", "config"); })
+                .rfind("numerics.steps | ", 0),
+            0u);
+  EXPECT_EQ(field_of([] { parse_json(R"({"a": 1, "b": {"a": 2}, "a": 3})", "config"); }).rfind("a | ", 0), 0u);
+  // The same key in sibling objects is no duplicate.
+  EXPECT_NO_THROW(parse_json(R"({"x": [{"a": 1}, {"a": 2}], "y": {"a": 3}})", "config"));
+}
+
+TEST(Config, NulBytesAndHugeNumbersAreRefused) {
+  const std::string nul = std::string(R"({"sx": 1})") + '\0' + R"({"junk": 1})";
+  EXPECT_NE(field_of([&] { parse_json(nul, "line"); }).find("NUL byte at byte 9"), std::string::npos);
+  const std::string big = field_of([] { parse_json(R"({"sx": 1e400})", "line"); });
+  EXPECT_EQ(big.rfind("sx | ", 0), 0u) << big;
+  // Invalid UTF-8: a parse error whose message is valid UTF-8 (it is echoed into JSON lines).
+  const std::string utf = field_of([] { parse_json("{\"s\": \"\xff\"}", "line"); });
+  EXPECT_NE(utf.find("malformed JSON"), std::string::npos) << utf;
+  EXPECT_NO_THROW(nlohmann::json(utf).dump());
+}
+
+TEST(Config, EchoesAreBounded) {
+  EXPECT_EQ(json_echo(nlohmann::json("abc")), "\"abc\"");
+  EXPECT_EQ(json_echo(nlohmann::json(std::string(1000, 'x'))).size(), 83u);
+  nlohmann::json big = nlohmann::json::array();
+  for (int i = 0; i < 100000; ++i) big.push_back(i);
+  EXPECT_LE(json_echo(big).size(), 83u);
+  EXPECT_NO_THROW(nlohmann::json(json_echo(nlohmann::json("\xff\xfe"))).dump());
+}
+
+TEST(Config, DuplicatedKeyInAConfigFileNamesIt) {
+  namespace fs = std::filesystem;
+  const fs::path f = fs::temp_directory_path() / ("rocksph_dup." + std::to_string(::getpid()) + ".json");
+  { std::ofstream(f) << R"({"material": {"phi0_deg": 30, "phi0_deg": 40}})"; }
+  const std::string got = field_of([&] { load_config(f); });
+  EXPECT_EQ(got.rfind("material.phi0_deg | ", 0), 0u) << got;
+  EXPECT_NE(got.find("duplicated key"), std::string::npos) << got;
+  fs::remove(f);
 }
 
 }  // namespace

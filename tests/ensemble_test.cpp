@@ -264,3 +264,22 @@ TEST(Ensemble, TrendsAcrossSyntheticSchemes) {
 
 }  // namespace
 }  // namespace rocksph
+
+namespace rocksph {
+namespace {
+
+TEST(EnsembleResumeHostile, ADeeplyNestedPlantedResultIsRedoneNotACrash) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("rocksph_ens_deep." + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  write_file_atomic(dir / "result.json", "{\"schema\": " + deep + "}");
+  const ExistingRun e = check_existing_run(dir / "result.json", RunParams{});
+  EXPECT_FALSE(e.keep);
+  EXPECT_NE(e.reason.find("nested deeper than 64 levels"), std::string::npos) << e.reason.substr(0, 300);
+  EXPECT_LT(e.reason.size(), 400u);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace rocksph

@@ -16,6 +16,7 @@
 
 #include "solver/params.hpp"
 #include "verification/atomic_file.hpp"
+#include "verification/config.hpp"
 
 namespace rocksph {
 namespace {
@@ -38,7 +39,7 @@ std::string fmt_json(const json& v) {
   if (v.is_string()) return v.get<std::string>();
   if (v.is_number_integer() || v.is_number_unsigned()) return v.dump();
   if (v.is_number_float()) return fmt(v.get<double>());
-  return v.dump();
+  return json_echo(v);
 }
 
 }  // namespace
@@ -93,7 +94,7 @@ void require_schema(const json& j, const char* schema) {
   auto it = j.find("schema");
   if (it == j.end()) throw InputError("schema", std::string("missing (expected \"") + schema + "\")");
   if (!it->is_string() || it->get<std::string>() != schema)
-    throw InputError("schema", std::string("expected \"") + schema + "\", got " + it->dump());
+    throw InputError("schema", std::string("expected \"") + schema + "\", got " + json_echo(*it));
 }
 
 void validate_series(const json& j) {
@@ -417,14 +418,8 @@ void validate_tolerances_json(const json& t) {
 }
 
 json load_json_file(const std::filesystem::path& path) {
-  std::string text = read_file(path, path.string().c_str());
-  try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    std::replace(what.begin(), what.end(), '\n', ' ');
-    throw InputError(path.string(), "malformed JSON: " + what);
-  }
+  // The one JSON file loader (verification/config.cpp): size cap, depth limit, duplicated keys.
+  return read_json_file(path, path.string().c_str(), path.string() + ": ");
 }
 
 GoldenComparison compare_to_golden(const json& result, const json& golden, const json& tolerances) {

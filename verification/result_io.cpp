@@ -231,7 +231,7 @@ nlohmann::json read_result(const std::filesystem::path& path) {
   auto sch = j.find("schema");
   if (sch == j.end()) bad(path, "missing key \"schema\" (expected \"" + std::string(result_schema) + "\")");
   if (!sch->is_string() || sch->get<std::string>() != result_schema)
-    bad(path, "schema is " + sch->dump() + ", expected \"" + result_schema + "\"");
+    bad(path, "schema is " + json_echo(*sch) + ", expected \"" + result_schema + "\"");
 
   const auto& params = need_object(path, j, "parameters");
   try {
