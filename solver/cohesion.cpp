@@ -4,7 +4,9 @@
 #include <gsl/gsl_rng.h>
 #include <gsl/gsl_sf_gamma.h>
 
+#include <cmath>
 #include <memory>
+#include <string>
 
 namespace rocksph {
 
@@ -17,14 +19,23 @@ std::vector<double> uniform_field(std::size_t n, std::uint64_t seed) {
 }
 
 double weibull_scale(const Heterogeneity& h) {
+  // Below the bound Gamma(1 + 1/m) overflows, and GSL's error handler would abort the process.
+  if (h.uniform_cohesion == 0 && !(h.weibull_m >= min_weibull_shape(h)))
+    throw InputError("heterogeneity.weibull_m", "must be at least " + std::to_string(min_weibull_shape(h)) +
+                                                    " (the cohesions leave the finite positive doubles below it)");
   return h.mean_matched ? h.weibull_x0 / gsl_sf_gamma(1.0 + 1.0 / h.weibull_m) : h.weibull_x0;
 }
 
 std::vector<double> weibull_cohesion(const std::vector<double>& u, const Heterogeneity& h) {
   const double scale = weibull_scale(h);
   std::vector<double> c(u.size());
-  for (std::size_t i = 0; i < u.size(); ++i)
+  for (std::size_t i = 0; i < u.size(); ++i) {
     c[i] = h.uniform_cohesion > 0 ? h.uniform_cohesion : gsl_cdf_weibull_Pinv(u[i], scale, h.weibull_m);
+    // validate() bounds m for the generator's range; a field passed in from elsewhere is checked here.
+    if (!(std::isfinite(c[i]) && c[i] > 0))
+      throw InputError("heterogeneity.weibull_m", "gives the cohesion " + std::to_string(c[i]) + " Pa at u = " +
+                                                      std::to_string(u[i]) + ": not a finite positive value");
+  }
   return c;
 }
 

@@ -1,7 +1,11 @@
 #include "solver/params.hpp"
 
+#include <atomic>
+#include <cfloat>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
+#include <unistd.h>
 
 namespace rocksph {
 
@@ -17,7 +21,55 @@ void require(bool ok, const char* field, const std::string& what) {
   if (!ok) throw InputError(field, what);
 }
 bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
+
+std::atomic<std::uint64_t> g_memory_limit{0};
+
+std::string bytes_text(double b) {
+  char buf[64];
+  if (b >= 1e9) std::snprintf(buf, sizeof buf, "%.3g GB", b / 1e9);
+  else if (b >= 1e6) std::snprintf(buf, sizeof buf, "%.3g MB", b / 1e6);
+  else std::snprintf(buf, sizeof buf, "%.0f bytes", b);
+  return buf;
+}
+
+// log of the two extreme cohesions (Pa) of the Weibull field, for u = 2^-32 and u = 1 - 2^-32.
+void log_cohesion_range(const Heterogeneity& h, double m, double& lo, double& hi) {
+  const double log_scale = std::log(h.weibull_x0) - (h.mean_matched ? std::lgamma(1.0 + 1.0 / m) : 0.0);
+  const double u_min = std::ldexp(1.0, -32);
+  lo = log_scale + std::log(-std::log1p(-u_min)) / m;  // -ln(1 - 2^-32) ~ 2^-32
+  hi = log_scale + std::log(32.0 * std::log(2.0)) / m;  // -ln(2^-32)
+}
+
+bool weibull_shape_ok(const Heterogeneity& h, double m) {
+  double lo = 0, hi = 0;
+  log_cohesion_range(h, m, lo, hi);
+  // One unit of log (a factor e) of margin on either side of the normal doubles.
+  return std::isfinite(lo) && std::isfinite(hi) && lo > std::log(DBL_MIN) + 1.0 && hi < std::log(DBL_MAX) - 1.0;
+}
 }  // namespace
+
+LatticeSize lattice_size(const Geometry& g) {
+  return {static_cast<std::int64_t>(std::llround(g.width / g.dx)), static_cast<std::int64_t>(std::llround(g.height / g.dx))};
+}
+
+void set_memory_limit(std::uint64_t bytes) { g_memory_limit = bytes; }
+bool memory_limit_is_set() { return g_memory_limit.load() != 0; }
+std::uint64_t memory_limit() {
+  if (const std::uint64_t set = g_memory_limit.load()) return set;
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+  if (pages <= 0 || page <= 0) return UINT64_MAX;
+  return static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page);
+}
+
+double min_weibull_shape(const Heterogeneity& h) {
+  double bad = 1e-9, good = 100.0;
+  if (!weibull_shape_ok(h, good)) return INFINITY;
+  for (int i = 0; i < 200 && good - bad > 1e-12 * good; ++i) {
+    const double mid = std::sqrt(bad * good);  // geometric bisection: the bound spans decades
+    (weibull_shape_ok(h, mid) ? good : bad) = mid;
+  }
+  return good;
+}
 
 void validate(const RunParams& p) {
   const auto& g = p.geometry;
@@ -28,8 +80,35 @@ void validate(const RunParams& p) {
     double n = len / g.dx;
     return std::abs(n - std::round(n)) < 1e-9 * n && std::round(n) >= 3;
   };
+  // The counts, in doubles first: nothing below may wrap an int.
+  for (auto [len, field] : {std::pair{g.width, "geometry.width"}, {g.height, "geometry.height"}}) {
+    const double n = std::round(len / g.dx);
+    if (!(n <= static_cast<double>(kMaxLatticeSide))) {
+      std::ostringstream os;
+      os << "is " << n << " spacings dx, more than the lattice limit of " << kMaxLatticeSide;
+      throw InputError(field, os.str());
+    }
+  }
   require(fits(g.width), "geometry.width", "must be a whole number (>= 3) of spacings dx");
   require(fits(g.height), "geometry.height", "must be a whole number (>= 3) of spacings dx");
+  {
+    const LatticeSize lat = lattice_size(g);
+    const double particles = static_cast<double>(lat.nx) * static_cast<double>(lat.ny);
+    std::ostringstream os;
+    os << "the specimen " << g.width << " x " << g.height << " m at dx = " << g.dx << " m is " << lat.nx << " x "
+       << lat.ny << " = " << static_cast<std::uint64_t>(lat.nx) * static_cast<std::uint64_t>(lat.ny) << " particles";
+    if (particles > static_cast<double>(kMaxParticles)) {
+      os << ", more than the limit of " << kMaxParticles;
+      throw InputError("geometry", os.str());
+    }
+    const double bytes = particles * static_cast<double>(kBytesPerParticle);
+    const std::uint64_t limit = memory_limit();
+    if (bytes > static_cast<double>(limit)) {
+      os << ", about " << bytes_text(bytes) << " (" << kBytesPerParticle << " bytes each), more than "
+         << (memory_limit_is_set() ? "the --max-memory limit of " : "this machine's memory, ") << bytes_text(static_cast<double>(limit));
+      throw InputError("geometry", os.str());
+    }
+  }
   require(std::isfinite(g.h_over_dx) && g.h_over_dx >= 0.8 && g.h_over_dx <= 2.0, "geometry.h_over_dx",
           "must lie in [0.8, 2]");
   require(std::isfinite(g.skin_over_dx) && g.skin_over_dx >= 0.0 && g.skin_over_dx <= 2.0,
@@ -52,6 +131,14 @@ void validate(const RunParams& p) {
   require(std::isfinite(h.weibull_m) && h.weibull_m > 0 && h.weibull_m <= 100, "heterogeneity.weibull_m",
           "must lie in (0, 100]");
   require(finite_positive(h.weibull_x0), "heterogeneity.weibull_x0", "must be finite and positive (Pa)");
+  if (h.uniform_cohesion == 0 && !weibull_shape_ok(h, h.weibull_m)) {
+    std::ostringstream os;
+    os << "must be at least " << min_weibull_shape(h) << " for weibull_x0 = " << h.weibull_x0 << " Pa"
+       << (h.mean_matched ? " (mean_matched)" : "")
+       << ": below it x0 (-ln(1 - u))^(1/m) leaves the finite positive doubles for u in the generator's "
+          "range [2^-32, 1 - 2^-32]";
+    throw InputError("heterogeneity.weibull_m", os.str());
+  }
   require(std::isfinite(h.uniform_cohesion) && h.uniform_cohesion >= 0, "heterogeneity.uniform_cohesion",
           "must be finite and >= 0 (Pa; 0 = Weibull)");
 

@@ -79,8 +79,36 @@ struct Elastic {
   explicit Elastic(const Material& m);
 };
 
+// Limits on what the input may ask for. The lattice sides and particle indices are ints.
+constexpr std::uint64_t kMaxLatticeSide = 2147483647;  // INT_MAX
+constexpr std::uint64_t kMaxParticles = 2147483647;
+// Memory a run holds per particle (fields, neighbour list, solver scratch): measured 0.91-0.92 kB
+// by the bench target (README, Speed), rounded up.
+constexpr std::uint64_t kBytesPerParticle = 1024;
+
+// The lattice geometry.width / dx by geometry.height / dx (call after validate()).
+struct LatticeSize {
+  std::int64_t nx = 0, ny = 0;
+};
+LatticeSize lattice_size(const Geometry& g);
+
+// The memory a run may use: set_memory_limit(bytes) (the --max-memory option; 0: none set), else
+// the machine's physical memory (sysconf). validate() refuses a specimen whose estimate
+// (particles * kBytesPerParticle) exceeds it, before anything is allocated.
+void set_memory_limit(std::uint64_t bytes);
+std::uint64_t memory_limit();
+bool memory_limit_is_set();
+
+// The generator's uniforms u lie in [2^-32, 1 - 2^-32] (GSL mt19937, 32 bits, open interval): the
+// cohesions x0 (-ln(1 - u))^(1/m) of a shape m then lie between the two extremes below, which must
+// be finite, normal, positive doubles. The smallest m for which they are, for this x0 (and
+// mean_matched); validate() refuses a smaller one.
+double min_weibull_shape(const Heterogeneity& h);
+
 // Throws InputError naming the first bad field (dotted path as in the config file, e.g.
-// "geometry.dx"). Also refuses a time step beyond the stability limit, giving the limit.
+// "geometry.dx"). Also refuses a time step beyond the stability limit, giving the limit, every count
+// beyond the limits above (no integer wrap), a specimen beyond memory_limit(), and a Weibull shape
+// below min_weibull_shape().
 void validate(const RunParams& p);
 
 // The Weibull shape of the paper's scheme n = 1..4; throws InputError("scheme") otherwise.

@@ -87,3 +87,27 @@ TEST(Cohesion, MeanMatchedScale) {
 }
 
 }  // namespace rocksph
+
+namespace rocksph {
+namespace {
+
+TEST(Cohesion, EveryAcceptedShapeGivesFinitePositiveCohesionsAtTheGeneratorsExtremes) {
+  const std::vector<double> extremes = {std::ldexp(1.0, -32), 0.5, 1.0 - std::ldexp(1.0, -32)};
+  for (bool mean_matched : {false, true}) {
+    Heterogeneity h;
+    h.mean_matched = mean_matched;
+    h.weibull_m = min_weibull_shape(h);
+    for (double c : weibull_cohesion(extremes, h)) EXPECT_TRUE(std::isfinite(c) && c > 0) << h.weibull_m << ": " << c;
+    // Below the bound the field is refused, naming the shape, whatever path reached the sampler.
+    h.weibull_m = 0.003;
+    try {
+      weibull_cohesion(extremes, h);
+      ADD_FAILURE() << "m = 0.003 sampled";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field, "heterogeneity.weibull_m");
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rocksph

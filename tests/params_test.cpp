@@ -44,3 +44,76 @@ TEST(Params, SchemeShapes) {
 }
 
 }  // namespace rocksph
+
+namespace rocksph {
+namespace {
+
+std::string error_of(const RunParams& p) {
+  try {
+    validate(p);
+  } catch (const InputError& e) {
+    return e.field + " | " + e.what();
+  }
+  return "(accepted)";
+}
+
+TEST(Params, CountsBeyondAnIntAreRefusedNotWrapped) {
+  RunParams p;
+  p.geometry.width = 4294967.296;  // 2^32 spacings of 1 mm: an int would wrap to 0
+  p.geometry.height = 0.003;
+  EXPECT_EQ(error_of(p).rfind("geometry.width | ", 0), 0u) << error_of(p);
+  p.geometry.width = 0.003;
+  p.geometry.height = 1e300;
+  EXPECT_EQ(error_of(p).rfind("geometry.height | ", 0), 0u) << error_of(p);
+}
+
+TEST(Params, ASpecimenBeyondMemoryIsRefusedBeforeAllocating) {
+  RunParams p;
+  p.geometry.width = 1.1;
+  p.geometry.height = 1.0;
+  p.geometry.dx = 1e-4;  // 110 million particles, ~113 GB
+  p.numerics.dt = 1e-8;
+  set_memory_limit(0);
+  const std::uint64_t phys = memory_limit();
+  ASSERT_GT(phys, 0u);
+  if (phys < 110000000ull * kBytesPerParticle) {
+    const std::string got = error_of(p);
+    EXPECT_EQ(got.rfind("geometry | ", 0), 0u) << got;
+    EXPECT_NE(got.find("110000000 particles"), std::string::npos) << got;
+    EXPECT_NE(got.find("machine's memory"), std::string::npos) << got;
+  }
+  // A limit set by --max-memory: the paper's 5,000 particles need ~5 MB.
+  set_memory_limit(1 << 20);
+  const std::string got = error_of(RunParams{});
+  EXPECT_EQ(got.rfind("geometry | ", 0), 0u) << got;
+  EXPECT_NE(got.find("--max-memory"), std::string::npos) << got;
+  set_memory_limit(8 << 20);
+  EXPECT_EQ(error_of(RunParams{}), "(accepted)");
+  set_memory_limit(0);
+}
+
+TEST(Params, WeibullShapeIsBoundedByTheGeneratorsRange) {
+  Heterogeneity h;
+  // x0 = 33 MPa: the smallest cohesion x0 (2^-32)^(1/m) underflows below m = 22.18 / (708.4 + 17.3)
+  // (one unit of log of margin: 22.18 / 724.4 = 0.0306).
+  EXPECT_NEAR(min_weibull_shape(h), 0.0306, 0.0005);
+  RunParams p;
+  for (double m : {0.003, 0.01, 0.03}) {
+    p.heterogeneity.weibull_m = m;
+    EXPECT_EQ(error_of(p).rfind("heterogeneity.weibull_m | ", 0), 0u) << m << ": " << error_of(p);
+  }
+  p.heterogeneity.weibull_m = 0.031;
+  EXPECT_EQ(error_of(p), "(accepted)");
+  // Mean-matched: Gamma(1 + 1/m) overflows (GSL would abort) long before; refused by name.
+  p.heterogeneity.mean_matched = true;
+  p.heterogeneity.weibull_m = 0.004;
+  EXPECT_EQ(error_of(p).rfind("heterogeneity.weibull_m | ", 0), 0u) << error_of(p);
+  // A uniform cohesion needs no Weibull draw: m is not bounded then.
+  p.heterogeneity.mean_matched = false;
+  p.heterogeneity.weibull_m = 0.003;
+  p.heterogeneity.uniform_cohesion = 30e6;
+  EXPECT_EQ(error_of(p), "(accepted)");
+}
+
+}  // namespace
+}  // namespace rocksph

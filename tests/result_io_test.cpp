@@ -204,5 +204,25 @@ TEST(ResultIo, InconsistentFinalStateIsRefused) {
   EXPECT_THROW(result_to_json(r, nlohmann::json::object()), std::runtime_error);
 }
 
+TEST(ResultIo, LatticeSizesAreRangeChecked) {
+  const fs::path d = temp_dir("rocksph_result_lattice");
+  const auto good = result_to_json(synthetic(), nlohmann::json::object());
+  for (const auto& [key, value] : std::vector<std::pair<std::string, nlohmann::json>>{
+           {"nx", 4611686018427387904ull}, {"ny", -3}, {"nx", 0}, {"ny", 2147483648ull}}) {
+    auto bad = good;
+    bad["lattice"][key] = value;
+    write_file_atomic(d / "bad.json", bad.dump());
+    const std::string e = error_of(d / "bad.json");
+    EXPECT_NE(e.find("\"lattice." + key + "\" must lie in [1, 2147483647]"), std::string::npos) << key << " " << e;
+  }
+  // Both in range, the product beyond the particle limit: refused before it sizes anything.
+  auto big = good;
+  big["lattice"]["nx"] = 2147483647;
+  big["lattice"]["ny"] = 2;
+  write_file_atomic(d / "big.json", big.dump());
+  EXPECT_NE(error_of(d / "big.json").find("exceeds 2147483647 particles"), std::string::npos) << error_of(d / "big.json");
+  fs::remove_all(d);
+}
+
 }  // namespace
 }  // namespace rocksph

@@ -264,7 +264,20 @@ nlohmann::json read_result(const std::filesystem::path& path) {
   for (const char* k : {"nx", "ny", "dx_mm"}) need(path, lattice, "lattice.", k);
   if (!lattice["nx"].is_number_integer() || !lattice["ny"].is_number_integer())
     bad(path, "\"lattice.nx\" and \"lattice.ny\" must be integers");
-  const long n = lattice["nx"].get<long>() * lattice["ny"].get<long>();
+  // Range-checked before the product (an int lattice, as the solver makes it; no wrap).
+  for (const char* key : {"nx", "ny"}) {
+    const auto& v = lattice[key];
+    const bool in_range = v.is_number_unsigned() ? v.get<std::uint64_t>() >= 1 && v.get<std::uint64_t>() <= kMaxLatticeSide
+                                                 : v.get<std::int64_t>() >= 1 && v.get<std::int64_t>() <= static_cast<std::int64_t>(kMaxLatticeSide);
+    if (!in_range)
+      bad(path, "\"lattice." + std::string(key) + "\" must lie in [1, " + std::to_string(kMaxLatticeSide) + "], not " +
+                    json_echo(v));
+  }
+  const std::uint64_t count = lattice["nx"].get<std::uint64_t>() * lattice["ny"].get<std::uint64_t>();
+  if (count > kMaxParticles)
+    bad(path, "\"lattice.nx\" * \"lattice.ny\" = " + std::to_string(count) + " exceeds " + std::to_string(kMaxParticles) +
+                  " particles");
+  const long n = static_cast<long>(count);
   need_columns(path, j, "", {"cohesion_MPa"}, n);
   need_columns(path, need_object(path, j, "final_state"), "final_state.",
                {"x_mm", "y_mm", "ux_mm", "uy_mm", "state", "fail_step", "sxx_MPa", "syy_MPa", "sxy_MPa"}, n);

@@ -1,6 +1,8 @@
 #include "verification/run_options.hpp"
 
 #include <cctype>
+#include <cerrno>
+#include <cstdlib>
 #include <charconv>
 #include <system_error>
 
@@ -18,7 +20,33 @@ std::uint64_t parse_seed(const std::string& text, const std::string& option) {
   return v;
 }
 
+std::uint64_t parse_byte_size(const std::string& text, const std::string& option) {
+  const char* b = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(b, &end);
+  double unit = 1;
+  std::string suffix(end);
+  if (suffix.size() == 1 || (suffix.size() == 2 && (suffix[1] == 'B' || suffix[1] == 'b'))) {
+    switch (std::toupper(static_cast<unsigned char>(suffix[0]))) {
+      case 'K': unit = 1024.0; break;
+      case 'M': unit = 1024.0 * 1024; break;
+      case 'G': unit = 1024.0 * 1024 * 1024; break;
+      case 'T': unit = 1024.0 * 1024 * 1024 * 1024; break;
+      default: unit = 0;
+    }
+  } else if (!suffix.empty()) {
+    unit = 0;
+  }
+  const double bytes = v * unit;
+  if (text.empty() || !std::isdigit(static_cast<unsigned char>(text[0])) || errno == ERANGE || unit == 0 ||
+      !(bytes >= 1 && bytes < 1.8e19))
+    throw InputError(option, "must be a size in bytes such as 500000, 64K, 2M or 1.5G, not \"" + text.substr(0, 40) + "\"");
+  return static_cast<std::uint64_t>(bytes);
+}
+
 RunParams config_params(const RunOptions& o, bool* config_sets_shape) {
+  if (o.max_memory) set_memory_limit(parse_byte_size(*o.max_memory, "--max-memory"));
   RunParams params;
   bool sets_shape = false;
   if (!o.config.empty()) {

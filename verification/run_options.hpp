@@ -20,6 +20,7 @@ struct RunOptions {
   std::optional<int> threads;       // --threads N
   std::optional<std::string> seed;  // --seed S, parsed by hand: CLI11 wraps "-3" into 2^64 - 3
   std::string config;               // --config FILE.json
+  std::optional<std::string> max_memory;  // --max-memory BYTES[K|M|G|T] (default: physical memory)
 };
 
 // --config and --steps (every command that makes runs).
@@ -27,7 +28,13 @@ template <class App>
 void add_config_options(App& sub, RunOptions& o) {
   sub.add_option("--config", o.config, "JSON parameters file (applied first; options override it)");
   sub.add_option("--steps", o.steps, "Number of time steps (default 9000)");
+  sub.add_option("--max-memory", o.max_memory,
+                 "Refuse a specimen whose memory estimate exceeds this, e.g. 2G (default: the physical memory)")
+      ->type_name("BYTES");
 }
+
+// "123", "64K", "2M", "1.5G", "1T" (powers of 1024); InputError(option, ...) otherwise.
+std::uint64_t parse_byte_size(const std::string& text, const std::string& option);
 
 // --scheme, --m and --seed (one run).
 template <class App>
@@ -45,7 +52,8 @@ void add_threads_option(App& sub, RunOptions& o, const char* help) {
 // An unsigned 64-bit integer written in decimal digits only; InputError(option, ...) otherwise.
 std::uint64_t parse_seed(const std::string& text, const std::string& option);
 
-// The --config file (if any) with --steps and --seed applied; not validated yet.
+// The --config file (if any) with --steps and --seed applied; not validated yet. Applies
+// --max-memory first (set_memory_limit), so that validate() uses it.
 // config_sets_shape (optional out): the file sets heterogeneity.weibull_m or a uniform cohesion.
 RunParams config_params(const RunOptions& o, bool* config_sets_shape = nullptr);
 
