@@ -12,8 +12,16 @@
 // {"error": "FIELD: why", "field": FIELD or null, "line": N}; the other lines are still answered and
 // the exit status is 1. Line numbers count every physical line of stdin. Blank (whitespace-only)
 // lines are skipped without output: they are not records. Unknown keys are errors, so that a typo
-// (e.g. "phi_0") cannot silently fall back to a default.
+// (e.g. "phi_0") cannot silently fall back to a default. Hostile lines are answered like any bad line
+// and the stream goes on: invalid UTF-8, numbers beyond the doubles (1e400), a NUL byte, nesting
+// deeper than 64 levels, a duplicated key, or a line longer than 1 MiB (not echoed). Bad defaults on
+// the command line (--phi0 95) are refused once, before any line is read (exit 2); a read error on
+// stdin is exit 2 and a failed write to stdout exit 1.
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <regex>
+#include <unistd.h>
 #include <iostream>
 #include <memory>
 #include <numbers>
@@ -25,6 +33,7 @@
 #include "solver/params.hpp"
 #include "solver/stress_drop.hpp"
 #include "verification/cli/command.hpp"
+#include "verification/config.hpp"
 
 namespace {
 
@@ -74,17 +83,13 @@ double number_field(const nlohmann::json& obj, const char* key, std::optional<do
     if (fallback) return *fallback;
     throw InputError(key, "missing");
   }
-  if (!it->is_number()) throw InputError(key, "must be a number (got " + it->dump() + ")");
+  if (!it->is_number()) throw InputError(key, "must be a number (got " + rocksph::json_echo(*it) + ")");
   return it->get<double>();
 }
 
 Record parse_record(const std::string& line, const Record& defaults) {
-  nlohmann::json obj;
-  try {
-    obj = nlohmann::json::parse(line);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::invalid_argument(std::string("malformed JSON: ") + e.what());
-  }
+  // The shared JSON layer: depth limit, duplicated keys, NUL bytes, 1e400 (field: the key, or none).
+  const nlohmann::json obj = rocksph::parse_json(line, "");
   if (!obj.is_object()) throw std::invalid_argument("expected a JSON object");
   for (const auto& [key, value] : obj.items()) {
     static const char* known[] = {"sx", "sy", "txy", "c", "state", "phi0", "phi1", "k1", "k2"};
@@ -118,27 +123,122 @@ ordered_json error_line(const std::string& what, std::optional<std::string> fiel
 
 bool blank(const std::string& line) { return line.find_first_not_of(" \t\r\n") == std::string::npos; }
 
+constexpr std::size_t kMaxLine = std::size_t{1} << 20;  // 1 MiB
+
+// Lines of stdin through read(2): a read error is an error, not the end of input, and a line longer
+// than kMaxLine is skipped to its end without being kept.
+class LineReader {
+ public:
+  // false at the end of input. too_long: the line exceeded kMaxLine (`line` holds its start).
+  bool next(std::string& line, bool& too_long) {
+    line.clear();
+    too_long = false;
+    bool any = false;
+    for (;;) {
+      if (pos_ == len_) {
+        if (eof_) return any;
+        fill();
+        continue;
+      }
+      any = true;
+      const char* start = buf_ + pos_;
+      const char* nl = static_cast<const char*>(std::memchr(start, '\n', len_ - pos_));
+      const std::size_t n = nl ? static_cast<std::size_t>(nl - start) : len_ - pos_;
+      if (line.size() + n > kMaxLine) {
+        too_long = true;
+        line.append(start, std::min(n, kMaxLine - std::min(kMaxLine, line.size())));
+      } else if (!too_long) {
+        line.append(start, n);
+      }
+      pos_ += n + (nl ? 1 : 0);
+      if (nl) return true;
+    }
+  }
+
+ private:
+  void fill() {
+    pos_ = 0;
+    for (;;) {
+      const ssize_t n = ::read(STDIN_FILENO, buf_, sizeof buf_);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) throw InputError("stdin", std::string("cannot read: ") + std::strerror(errno));
+      len_ = static_cast<std::size_t>(n);
+      eof_ = n == 0;
+      return;
+    }
+  }
+  char buf_[65536];
+  std::size_t pos_ = 0, len_ = 0;
+  bool eof_ = false;
+};
+
+// One answer line; a failed write ends the run (exit 1): nobody reads the answers any more.
+void emit(const ordered_json& out) {
+  std::cout << out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n' << std::flush;
+  if (!std::cout) throw std::runtime_error("stdout: write failed");
+}
+
+// The command-line defaults, checked once before any line (a bad --phi0 is not every line's error).
+void check_defaults(const Record& defaults) {
+  Record probe = defaults;
+  probe.sx = probe.sy = probe.txy = 0;
+  probe.c = 1;
+  try {
+    apply(probe);
+  } catch (const InputError& e) {
+    std::string msg = e.what();
+    if (msg.rfind(e.field + ": ", 0) == 0) msg = msg.substr(e.field.size() + 2);
+    throw InputError("--" + e.field, msg + " (the default of every --batch line)");
+  }
+}
+
 int run_batch(const Record& defaults) {
+  check_defaults(defaults);
   bool any_bad = false;
   long number = 0;
   std::string line;
-  while (std::getline(std::cin, line)) {
+  bool too_long = false;
+  LineReader reader;
+  while (reader.next(line, too_long)) {
     ++number;
-    if (blank(line)) continue;
     ordered_json out;
+    if (too_long) {
+      out = error_line("line longer than " + std::to_string(kMaxLine) + " bytes (not read)", std::nullopt, number);
+      any_bad = true;
+      emit(out);
+      continue;
+    }
+    if (blank(line)) continue;
     try {
       out = apply(parse_record(line, defaults));
     } catch (const InputError& e) {
-      out = error_line(e.what(), e.field, number);
+      if (e.field.empty()) {
+        std::string msg = e.what();
+        if (msg.rfind(": ", 0) == 0) msg = msg.substr(2);
+        out = error_line(msg, std::nullopt, number);
+      } else {
+        out = error_line(e.what(), e.field, number);
+      }
       any_bad = true;
     } catch (const std::invalid_argument& e) {
       out = error_line(e.what(), std::nullopt, number);
       any_bad = true;
+    } catch (const nlohmann::json::exception& e) {
+      out = error_line(e.what(), std::nullopt, number);
+      any_bad = true;
     }
-    std::cout << out.dump() << '\n' << std::flush;  // streaming: a consumer sees each answer at once
+    emit(out);  // streaming: a consumer sees each answer at once
   }
   return any_bad ? 1 : 0;
 }
+
+// The numbers of the command line are read as --batch reads them: decimal only (no 0x10, inf, nan).
+const CLI::Validator decimal_number(
+    [](std::string& s) {
+      static const std::regex re(R"([-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?)");
+      return std::regex_match(s, re) ? std::string() : "\"" + s.substr(0, 40) + "\" is not a decimal number";
+    },
+    "NUMBER");
 
 int run_single(const Opts& o) {
   static const char* names[] = {"sx", "sy", "txy", "c"};
@@ -153,16 +253,16 @@ const bool registered = rocksph::cli::register_command(
     [](CLI::App& sub) {
       auto o = std::make_shared<Opts>();
       Record& d = o->defaults;
-      o->stress_opts[0] = sub.add_option("--sx", d.sx, "sigma_x, MPa, tension-positive");
-      o->stress_opts[1] = sub.add_option("--sy", d.sy, "sigma_y, MPa, tension-positive");
-      o->stress_opts[2] = sub.add_option("--txy", d.txy, "tau_xy, MPa");
-      o->stress_opts[3] = sub.add_option("--c", d.c, "cohesion, MPa (> 0)");
+      o->stress_opts[0] = sub.add_option("--sx", d.sx, "sigma_x, MPa, tension-positive")->check(decimal_number);
+      o->stress_opts[1] = sub.add_option("--sy", d.sy, "sigma_y, MPa, tension-positive")->check(decimal_number);
+      o->stress_opts[2] = sub.add_option("--txy", d.txy, "tau_xy, MPa")->check(decimal_number);
+      o->stress_opts[3] = sub.add_option("--c", d.c, "cohesion, MPa (> 0)")->check(decimal_number);
       sub.add_option("--state", d.state, "failure state before the map: intact, tensile or shear")
           ->capture_default_str();
-      sub.add_option("--phi0", d.phi0, "initial friction angle, degrees")->capture_default_str();
-      sub.add_option("--phi1", d.phi1, "residual friction angle, degrees")->capture_default_str();
-      sub.add_option("--k1", d.k1, "actual/theoretical tensile strength Rt0/Rt (default 1/1.8)");
-      sub.add_option("--k2", d.k2, "residual/actual tensile strength Rt1/Rt0")->capture_default_str();
+      sub.add_option("--phi0", d.phi0, "initial friction angle, degrees")->check(decimal_number)->capture_default_str();
+      sub.add_option("--phi1", d.phi1, "residual friction angle, degrees")->check(decimal_number)->capture_default_str();
+      sub.add_option("--k1", d.k1, "actual/theoretical tensile strength Rt0/Rt (default 1/1.8)")->check(decimal_number);
+      sub.add_option("--k2", d.k2, "residual/actual tensile strength Rt1/Rt0")->check(decimal_number)->capture_default_str();
       CLI::Option* batch = sub.add_flag("--batch", o->batch,
                                         "Read JSON Lines from stdin (keys sx, sy, txy, c; optional state, "
                                         "phi0, phi1, k1, k2 default to the options); one line out per line in");

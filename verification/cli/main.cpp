@@ -1,6 +1,8 @@
 // rocksph: the command line. Each subcommand lives in cmd_NAME.cpp; this file parses and dispatches,
 // and turns every error into one line on stderr and a non-zero exit.
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -37,6 +39,33 @@ void print_error(const char* what) {
   std::fwrite(line.data(), 1, line.size(), stderr);
   std::fflush(stderr);
 }
+// Checks every option given on the command line, for every command at once: an empty value
+// (--sx '', --steps '', --out '') is an error naming the option, not "unset" or 0; --threads and
+// --jobs are bounded (2147483647 threads would exhaust memory in the OpenMP runtime, not fail).
+void check_option_values(const CLI::App& sub) {
+  constexpr long long kMaxThreads = 1024;
+  for (const CLI::Option* opt : sub.get_options()) {
+    if (opt->count() == 0 || opt->get_type_size_max() == 0) continue;  // not given, or a flag
+    const std::string name = opt->get_name();
+    for (const std::string& value : opt->results()) {
+      if (value.find_first_not_of(" \t\r\n") == std::string::npos)
+        throw rocksph::InputError(name, "empty value (give a value or leave the option out)");
+      if (name == "--threads" || name == "--jobs") {
+        errno = 0;
+        char* end = nullptr;
+        const long long v = std::strtoll(value.c_str(), &end, 10);
+        if (errno == ERANGE || v > kMaxThreads)
+          throw rocksph::InputError(name, "must be at most " + std::to_string(kMaxThreads) + ", not " + value.substr(0, 40));
+      }
+    }
+  }
+}
+
+// A failed write to stdout (a full disk, a closed pipe) is an error, not exit 0.
+bool stdout_ok() {
+  std::cout.flush();
+  return std::cout.good() && std::fflush(stdout) == 0 && !std::ferror(stdout);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -65,8 +94,16 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    for (auto& [sub, action] : actions)
-      if (sub->parsed()) return action();
+    for (auto& [sub, action] : actions) {
+      if (!sub->parsed()) continue;
+      check_option_values(*sub);
+      const int rc = action();
+      if (!stdout_ok()) {
+        print_error("stdout: write failed");
+        return rc == 0 ? 1 : rc;
+      }
+      return rc;
+    }
     return 2;
   } catch (const InputError& e) {
     print_error(e.what());
