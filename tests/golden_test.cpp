@@ -325,5 +325,30 @@ TEST(Golden, MalformedInputNamesTheField) {
   EXPECT_THROW(make_golden(r, 4, "  "), InputError);  // no reason
 }
 
+TEST(Golden, ANonFiniteMetricNeverPassesEvenAgainstANullGolden) {
+  // A NaN metric is written as null; a golden blessed from such a run holds null too.
+  json r = small_result();
+  r["summary"]["peak_strain"] = nullptr;
+  json g = make_golden(r, 4, "x");
+  GoldenComparison c = compare_to_golden(r, g, tolerances());
+  EXPECT_FALSE(c.pass) << format_comparison(c);
+  EXPECT_TRUE(moved(c, "summary.peak_strain"));
+  EXPECT_NE(row(c, "summary.peak_strain").note.find("not finite"), std::string::npos);
+}
+
+TEST(Golden, AnEmptyRuleSetIsRefused) {
+  json r = small_result();
+  json g = make_golden(r, 4, "x");
+  json t = tolerances();
+  t["rules"] = json::array();
+  EXPECT_THROW(validate_tolerances_json(t), InputError);
+  try {
+    compare_to_golden(r, g, t);
+    ADD_FAILURE() << "an empty rule set passed";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field, "tolerances.rules");
+  }
+}
+
 }  // namespace
 }  // namespace rocksph

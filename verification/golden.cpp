@@ -183,6 +183,12 @@ GoldenRow compare_scalar(const Rule& rule, const json* g, const json* a) {
     }
     return row;
   }
+  if (g->is_null() || a->is_null()) {
+    // A NaN or an infinity is written as null: a non-finite metric never passes, even against a null golden.
+    row.pass = false;
+    row.note = "not finite (null)";
+    return row;
+  }
   row.pass = (*g == *a);
   if (rule.kind != "exact") row.note = "not numeric: compared exactly";
   return row;
@@ -387,6 +393,7 @@ void validate_golden_json(const json& g) {
 void validate_tolerances_json(const json& t) {
   require_schema(t, kTolerancesSchema);
   if (!t.contains("rules") || !t["rules"].is_array()) throw InputError("rules", "missing or not an array");
+  if (t["rules"].empty()) throw InputError("rules", "empty: a gate without rules would pass anything");
   std::set<std::string> seen;
   for (std::size_t i = 0; i < t["rules"].size(); ++i) {
     const json& r = t["rules"][i];

@@ -11,6 +11,14 @@ out=$(CI=true "$ROCKSPH" bless --reason x --out-dir "$tmp/golden" 2>&1); rc=$?
 [ $rc -eq 2 ] || fail "CI=true: exit $rc, expected 2: $out"
 grep -qi "CI" <<<"$out" || fail "CI=true: message does not say why: $out"
 
+# Any CI other than unset, empty, false or 0 is CI (--schemes 7: a wrongly accepted CI fails fast).
+for ci in 1 TRUE True yes on; do
+  out=$(CI=$ci "$ROCKSPH" bless --reason x --schemes 7 --out-dir "$tmp/golden" 2>&1); rc=$?
+  [ $rc -eq 2 ] && grep -q "under CI" <<<"$out" || fail "CI=$ci: not refused as CI (exit $rc): $out"
+done
+out=$(CI=false "$ROCKSPH" bless --reason x --schemes 7 --out-dir "$tmp/golden" 2>&1); rc=$?
+! grep -q "under CI" <<<"$out" || fail "CI=false refused as CI: $out"
+
 out=$(env -u CI "$ROCKSPH" bless --reason "" --out-dir "$tmp/golden" 2>&1); rc=$?
 [ $rc -eq 2 ] || fail "empty reason: exit $rc, expected 2: $out"
 grep -q -- "--reason" <<<"$out" || fail "empty reason: message does not name --reason: $out"

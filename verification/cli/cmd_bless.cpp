@@ -32,8 +32,9 @@ struct BlessOpts {
 
 int bless(const BlessOpts& o) {
   const char* ci = std::getenv("CI");
-  if (ci && std::string(ci) == "true")
-    throw InputError("CI", "bless refuses to run under CI (CI=true): goldens are blessed by a person, with a reason");
+  // Any non-empty CI other than false/0 is CI (CI=1, CI=TRUE, CI=yes).
+  if (ci && *ci && std::string(ci) != "false" && std::string(ci) != "0")
+    throw InputError("CI", "bless refuses to run under CI (CI set): goldens are blessed by a person, with a reason");
   if (o.reason.find_first_not_of(" \t\r\n") == std::string::npos)
     throw InputError("--reason", "a golden needs a non-empty reason (what changed and why the new result is right)");
   if (o.schemes.empty()) throw InputError("--schemes", "no scheme given");
