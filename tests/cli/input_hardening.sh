@@ -127,6 +127,13 @@ expect empty_steps 2 "--steps" "$ROCKSPH" run --scheme 1 --steps '' --out o_e1
 expect empty_out 2 "--out" "$ROCKSPH" run --scheme 1 --steps 1 --out ''
 expect empty_schemes 2 "--schemes" "$ROCKSPH" ensemble --seeds 1 --schemes '' --out o_e2
 
+# --- 10. the output folder is checked before a long run starts -------------------------------------
+touch a_file
+expect out_unwritable 2 "--out" "$ROCKSPH" run --scheme 1 --steps 300 --threads 1 --out a_file/run --quiet
+[ ! -e a_file/run ] || bad "out_unwritable: made a_file/run"
+expect out_not_utf8 2 "--out" "$ROCKSPH" run --scheme 1 --config small.json --threads 1 --out $'run\xff' --quiet
+[ ! -e $'run\xff' ] || bad "out_not_utf8: made the folder"
+
 # --- minor: a file read is bounded -------------------------------------------------------------------
 expect dev_zero 2 "config" "$ROCKSPH" run --scheme 1 --config /dev/zero --out o_zero
 expect config_dir 2 "cannot read" "$ROCKSPH" run --scheme 1 --config a_directory --out o_dir

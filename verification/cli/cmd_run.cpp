@@ -95,9 +95,20 @@ int run_command(const RunOpts& o) {
   }
   Staging staging;
   staging.out = out;
-  if (o.vtk_every > 0) {
+  {
+    // The output folder must take a file before the run starts, not after it (issue 10).
     std::error_code ec;
     staging.created_out = !fs::exists(out, ec);
+    try {
+      fs::create_directories(out);
+      const fs::path probe = out / ".rocksph-write-probe";
+      write_file_atomic(probe, "");
+      fs::remove(probe);
+    } catch (const std::exception& e) {
+      throw InputError("--out", "cannot write into " + out.string() + " (" + e.what() + ")");
+    }
+  }
+  if (o.vtk_every > 0) {
     staging.vtk_tmp = out / (".vtk.tmp." + std::to_string(::getpid()));
     observer.snapshot_every = o.vtk_every;
     observer.snapshot = [&](int step, const Particles& p) {

@@ -10,6 +10,8 @@
 #include <vector>
 #include <algorithm>
 
+#include <nlohmann/json.hpp>
+
 #include "solver/params.hpp"
 #include "verification/cli/command.hpp"
 
@@ -50,6 +52,12 @@ void check_option_values(const CLI::App& sub) {
     for (const std::string& value : opt->results()) {
       if (value.find_first_not_of(" \t\r\n") == std::string::npos)
         throw rocksph::InputError(name, "empty value (give a value or leave the option out)");
+      // Values end up in JSON (provenance, results): invalid UTF-8 would fail the write after the run.
+      try {
+        (void)nlohmann::json(value).dump();
+      } catch (const nlohmann::json::type_error&) {
+        throw rocksph::InputError(name, "not valid UTF-8");
+      }
       if (name == "--threads" || name == "--jobs") {
         errno = 0;
         char* end = nullptr;
