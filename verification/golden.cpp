@@ -18,6 +18,7 @@
 
 #include "solver/params.hpp"
 #include "verification/atomic_file.hpp"
+#include "verification/config.hpp"
 
 namespace rocksph {
 namespace {
@@ -40,7 +41,7 @@ std::string fmt_json(const json& v) {
   if (v.is_string()) return v.get<std::string>();
   if (v.is_number_integer() || v.is_number_unsigned()) return v.dump();
   if (v.is_number_float()) return fmt(v.get<double>());
-  return v.dump();
+  return json_echo(v);
 }
 
 }  // namespace
@@ -95,7 +96,7 @@ void require_schema(const json& j, const char* schema) {
   auto it = j.find("schema");
   if (it == j.end()) throw InputError("schema", std::string("missing (expected \"") + schema + "\")");
   if (!it->is_string() || it->get<std::string>() != schema)
-    throw InputError("schema", std::string("expected \"") + schema + "\", got " + it->dump());
+    throw InputError("schema", std::string("expected \"") + schema + "\", got " + json_echo(*it));
 }
 
 void validate_series(const json& j) {
@@ -182,6 +183,12 @@ GoldenRow compare_scalar(const Rule& rule, const json* g, const json* a) {
       row.pass = equal;
       row.note = "a curve rule on a scalar: compared exactly";
     }
+    return row;
+  }
+  if (g->is_null() || a->is_null()) {
+    // A NaN or an infinity is written as null: a non-finite metric never passes, even against a null golden.
+    row.pass = false;
+    row.note = "not finite (null)";
     return row;
   }
   row.pass = (*g == *a);
@@ -379,6 +386,7 @@ void validate_golden_json(const json& g) {
 void validate_tolerances_json(const json& t) {
   require_schema(t, kTolerancesSchema);
   if (!t.contains("rules") || !t["rules"].is_array()) throw InputError("rules", "missing or not an array");
+  if (t["rules"].empty()) throw InputError("rules", "empty: a gate without rules would pass anything");
   std::set<std::string> seen;
   for (std::size_t i = 0; i < t["rules"].size(); ++i) {
     const json& r = t["rules"][i];
@@ -410,14 +418,8 @@ void validate_tolerances_json(const json& t) {
 }
 
 json load_json_file(const std::filesystem::path& path) {
-  std::string text = read_file(path, path.string().c_str());
-  try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    std::replace(what.begin(), what.end(), '\n', ' ');
-    throw InputError(path.string(), "malformed JSON: " + what);
-  }
+  // The one JSON file loader (verification/config.cpp): size cap, depth limit, duplicated keys.
+  return read_json_file(path, path.string().c_str(), path.string() + ": ");
 }
 
 GoldenComparison compare_to_golden(const json& result, const json& golden, const json& tolerances) {
