@@ -81,10 +81,21 @@ CellVerdict cell_verdict(const PairedTest& t, double p_difference_adjusted, doub
 Interval clopper_pearson(std::size_t k, std::size_t n, double alpha) {
   if (k > n) throw std::invalid_argument("clopper_pearson: k > n");
   if (n == 0) return {};
-  const double kk = static_cast<double>(k), nn = static_cast<double>(n);
+  // Bisection on the binomial tails (monotone in p) rather than GSL's beta quantile, which fails to
+  // converge (and aborts through GSL's error handler) for some large n.
+  const auto K = static_cast<unsigned>(k), N = static_cast<unsigned>(n);
+  auto solve = [](auto&& f, double target, bool increasing) {
+    double a = 0, b = 1;
+    for (int i = 0; i < 200 && b - a > 1e-15; ++i) {
+      const double m = 0.5 * (a + b);
+      ((f(m) < target) == increasing ? a : b) = m;
+    }
+    return 0.5 * (a + b);
+  };
   Interval iv;
-  iv.lo = k == 0 ? 0.0 : gsl_cdf_beta_Pinv(alpha / 2, kk, nn - kk + 1);
-  iv.hi = k == n ? 1.0 : gsl_cdf_beta_Pinv(1 - alpha / 2, kk + 1, nn - kk);
+  // lo: P(X >= k | p) = alpha/2; hi: P(X <= k | p) = alpha/2.
+  iv.lo = k == 0 ? 0.0 : solve([&](double p) { return gsl_cdf_binomial_Q(K - 1, p, N); }, alpha / 2, true);
+  iv.hi = k == n ? 1.0 : solve([&](double p) { return gsl_cdf_binomial_P(K, p, N); }, alpha / 2, false);
   return iv;
 }
 
