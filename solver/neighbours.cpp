@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "solver/params.hpp"
 
 namespace rocksph {
 
@@ -12,8 +16,13 @@ struct Point {
 };
 }  // namespace
 
+int candidate_bound(double radius, double dx) {
+  const double q = radius / dx + 1.0;
+  return static_cast<int>(std::ceil(4.0 * std::numbers::pi * q * q));
+}
+
 NeighbourList build_neighbours(const Particles& p, const Walls& walls, const BoundaryConfig& b,
-                               double support, double skin) {
+                               double support, double skin, int max_candidates) {
   const auto n = static_cast<std::int32_t>(p.size());
   NeighbourList list;
   list.radius = support + skin;
@@ -29,6 +38,11 @@ NeighbourList build_neighbours(const Particles& p, const Walls& walls, const Bou
   pts.reserve(static_cast<std::size_t>(n) * 2);
   for (std::int32_t j = 0; j < n; ++j) {
     const double x = p.x[j], y = p.y[j];
+    if (!std::isfinite(x) || !std::isfinite(y)) {
+      std::ostringstream os;
+      os << "numerical instability: particle " << j << " has a non-finite position (" << x << ", " << y << ")";
+      throw NumericalInstability(os.str());
+    }
     int xs[2] = {mx_none, -1}, ys[2] = {my_none, -1};
     if (b.lateral && x < reach) xs[1] = mx_left;
     if (b.lateral && walls.width - x < reach) xs[1] = mx_right;
@@ -50,6 +64,16 @@ NeighbourList build_neighbours(const Particles& p, const Walls& walls, const Bou
   for (const auto& q : pts) {
     xmin = std::min(xmin, q.x), xmax = std::max(xmax, q.x);
     ymin = std::min(ymin, q.y), ymax = std::max(ymax, q.y);
+  }
+  // The grid's memory is bounded too: a specimen spread over far more cells than it has points has
+  // exploded (the lattice fills about n dx^2 / reach^2 < n cells).
+  const double fx = (xmax - xmin) / reach + 1, fy = (ymax - ymin) / reach + 1;
+  const double cell_bound = 16.0 * static_cast<double>(pts.size()) + 1024.0;
+  if (!(fx * fy <= cell_bound)) {
+    std::ostringstream os;
+    os << "numerical instability: the particles spread over " << (xmax - xmin) << " x " << (ymax - ymin)
+       << " m, more than " << cell_bound << " cells of the neighbour grid (a particle left the specimen)";
+    throw NumericalInstability(os.str());
   }
   const int cx = static_cast<int>((xmax - xmin) / reach) + 1;
   const int cy = static_cast<int>((ymax - ymin) / reach) + 1;
@@ -88,6 +112,12 @@ NeighbourList build_neighbours(const Particles& p, const Walls& walls, const Bou
           if (q.entry == i) continue;
           const double dx = p.x[i] - q.x, dy = p.y[i] - q.y;
           if (dx * dx + dy * dy < r2max) mine.push_back(q.entry);
+        }
+        if (static_cast<std::int64_t>(mine.size()) > max_candidates) {
+          std::ostringstream os;
+          os << "numerical instability: particle " << i << " has more than " << max_candidates
+             << " neighbour candidates within " << reach << " m (particles clumped)";
+          throw NumericalInstability(os.str());
         }
       }
     }

@@ -28,8 +28,20 @@ struct BoundaryConfig {
   bool bottom = true, top = true, lateral = false;
 };
 
+// The most candidates (real and ghost) a particle may have: beyond it the list throws
+// NumericalInstability instead of growing (a clump of particles from an unstable run would
+// otherwise make the list quadratic in memory). For a lattice of spacing dx at most twice as dense
+// as the initial one (the solver's density bound), a disc of radius R holds about 2 pi (R/dx)^2
+// points, real and ghost together; the bound is twice that with a margin, 4 pi (R/dx + 1)^2
+// (182 at the default R = 2.8 dx, against 20 to 26 in a run).
+int candidate_bound(double radius, double dx);
+constexpr int default_candidate_bound = 1024;
+
+// Throws NumericalInstability when a particle position is not finite, when the particles spread
+// over a bounding box of more than 16 n + 1024 cells of side 2h + skin (an exploded specimen), or
+// when a particle has more than max_candidates candidates.
 NeighbourList build_neighbours(const Particles& p, const Walls& walls, const BoundaryConfig& b,
-                               double support, double skin);
+                               double support, double skin, int max_candidates = default_candidate_bound);
 
 // True when some pair may have come closer than the list radius allows: twice the largest
 // displacement of any real or ghost point since the build exceeds the skin. d2max is the largest

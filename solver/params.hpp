@@ -13,6 +13,14 @@ struct InputError : std::runtime_error {
       : std::runtime_error(field_ + ": " + what), field(std::move(field_)) {}
 };
 
+// A run that went numerically wrong (SPEC.md §3 is small-deformation, subsonic solid mechanics):
+// a particle faster than the P-wave speed, a stress beyond the P-wave modulus, a density outside
+// (rho0/2, 2 rho0), a non-finite value, or a neighbour list past its bound. One line, naming what
+// failed, the step and the particle. The solver stops at the step it is detected.
+struct NumericalInstability : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 enum class Platen { frictionless, bonded };
 
 struct Geometry {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 #include "solver/stress_drop.hpp"
 
@@ -32,40 +33,6 @@ double radians(double deg) { return deg * std::numbers::pi / 180.0; }
 void SphSolver::PairGeometry::resize(std::size_t n) {
   i.resize(n), j.resize(n), i.shrink_to_fit(), j.shrink_to_fit();
   for (auto* v : {&gx, &gy, &tx, &ty, &txy, &tyx}) v->resize(n), v->shrink_to_fit();
-}
-
-SphSolver::SphSolver(const RunParams& params, Particles particles, BoundaryConfig boundaries, int threads)
-    : params_(params),
-      p_(std::move(particles)),
-      boundaries_(boundaries),
-      kernel_(params.geometry.h_over_dx * params.geometry.dx),
-      threads_(threads > 0 ? threads : omp_get_max_threads()) {
-  const Elastic e(params.material);
-  dt_ = params.numerics.dt;
-  lambda_ = e.lambda;
-  shear_ = e.shear;
-  c_sound_ = e.p_wave;
-  h_ = kernel_.h();
-  eta2h2_ = params.numerics.av_eta * params.numerics.av_eta * h_ * h_;
-  height_ = p_.ny * params.geometry.dx;
-  phi0_ = radians(params.material.phi0_deg);
-  phi1_ = radians(params.material.phi1_deg);
-  trig_ = friction_trig(phi0_, phi1_);
-  walls_ = {p_.nx * params.geometry.dx, height_, params.loading.platen_velocity,
-            params.loading.platen == Platen::bonded};
-  const std::size_t n = p_.size();
-  correction_.assign(4 * n, 0.0);
-  ae_flag_.assign(n, 0);
-  volume_.assign(n, 0.0);
-  inv_rho_.assign(n, 0.0);
-  list_ = build_neighbours(p_, walls_, boundaries_, kernel_.support(), params.geometry.skin_over_dx * params.geometry.dx);
-  rebuild_pairs();
-#pragma omp parallel num_threads(threads_)
-  {
-    refresh_density_terms();
-    pair_geometry_and_rates();
-    moment_matrices();
-  }
 }
 
 void SphSolver::rebuild_pairs() {
@@ -160,8 +127,12 @@ void SphSolver::kick_and_drift(double kick, double& d2max) {
   const double m = p_.mass;
   double *vx = p_.vx.data(), *vy = p_.vy.data(), *x = p_.x.data(), *y = p_.y.data();
   const double *x_built = list_.x_built.data(), *y_built = list_.y_built.data();
-  // A maximum is exact in any order: the reduction is deterministic.
-#pragma omp for schedule(static) reduction(max : d2max)
+  // Each thread's maximum, then the maximum of those: exact in any order, so deterministic. (A
+  // reduction clause on d2max, a reference, is refused by clang in an orphaned loop.)
+  double local = 0;
+  const double v2_limit = v2_limit_;
+  bool bad = false;  // a speed at or beyond c_p, or not finite (the comparison fails for NaN)
+#pragma omp for schedule(static) nowait
   for (std::int32_t i = 0; i < n; ++i) {
     double ax = 0, ay = 0;
     for (std::int32_t k = first_[i]; k < first_[i + 1]; ++k) ax += pv.tx[k], ay += pv.ty[k];
@@ -172,11 +143,18 @@ void SphSolver::kick_and_drift(double kick, double& d2max) {
     for (std::int32_t k = ghost_[i]; k < ghost_[i + 1]; ++k) ax += gv.tx[k], ay += gv.ty[k];
     vx[i] += kick * (m * ax);
     vy[i] += kick * (m * ay);
+    bad |= !(vx[i] * vx[i] + vy[i] * vy[i] < v2_limit);
     x[i] += dt_ * vx[i];
     y[i] += dt_ * vy[i];
     const double dx = x[i] - x_built[i], dy = y[i] - y_built[i];
-    d2max = std::max(d2max, dx * dx + dy * dy);
+    local = std::max(local, dx * dx + dy * dy);
   }
+#pragma omp critical(rocksph_d2max)
+  {
+    d2max = std::max(d2max, local);
+    if (bad) kick_bad_ = true;
+  }
+#pragma omp barrier
 }
 
 ROCKSPH_SIMD_CLONES void SphSolver::pair_geometry_and_rates() {
@@ -247,6 +225,47 @@ void SphSolver::moment_matrices() {
   }
 }
 
+// Defined after the pair passes it calls: clang refuses target_clones on a function already used.
+SphSolver::SphSolver(const RunParams& params, Particles particles, BoundaryConfig boundaries, int threads)
+    : params_(params),
+      p_(std::move(particles)),
+      boundaries_(boundaries),
+      kernel_(params.geometry.h_over_dx * params.geometry.dx),
+      threads_(threads > 0 ? threads : omp_get_max_threads()) {
+  const Elastic e(params.material);
+  dt_ = params.numerics.dt;
+  lambda_ = e.lambda;
+  shear_ = e.shear;
+  c_sound_ = e.p_wave;
+  h_ = kernel_.h();
+  eta2h2_ = params.numerics.av_eta * params.numerics.av_eta * h_ * h_;
+  height_ = p_.ny * params.geometry.dx;
+  phi0_ = radians(params.material.phi0_deg);
+  phi1_ = radians(params.material.phi1_deg);
+  trig_ = friction_trig(phi0_, phi1_);
+  walls_ = {p_.nx * params.geometry.dx, height_, params.loading.platen_velocity,
+            params.loading.platen == Platen::bonded};
+  v2_limit_ = c_sound_ * c_sound_;
+  stress_limit_ = lambda_ + 2 * shear_;
+  rho_lo_ = 0.5 * params.material.density, rho_hi_ = 2.0 * params.material.density;
+  max_candidates_ =
+      candidate_bound(kernel_.support() + params.geometry.skin_over_dx * params.geometry.dx, params.geometry.dx);
+  const std::size_t n = p_.size();
+  correction_.assign(4 * n, 0.0);
+  ae_flag_.assign(n, 0);
+  volume_.assign(n, 0.0);
+  inv_rho_.assign(n, 0.0);
+  list_ = build_neighbours(p_, walls_, boundaries_, kernel_.support(), params.geometry.skin_over_dx * params.geometry.dx,
+                           max_candidates_);
+  rebuild_pairs();
+#pragma omp parallel num_threads(threads_)
+  {
+    refresh_density_terms();
+    pair_geometry_and_rates();
+    moment_matrices();
+  }
+}
+
 void SphSolver::update_stress() {
   const auto n = static_cast<std::int32_t>(p_.size());
   const bool jaumann = params_.numerics.jaumann;
@@ -254,6 +273,8 @@ void SphSolver::update_stress() {
   const bool correct = params_.numerics.gradient_correction;
   const double k1 = params_.material.k1, k2 = params_.material.k2;
   const double* volume = volume_.data();
+  const double slim = stress_limit_, rho_lo = rho_lo_, rho_hi = rho_hi_;
+  bool bad = false;  // a stress or density out of bounds, or not finite
   const PairView pv(pairs_), gv(ghosts_);
 #pragma omp for schedule(static)
   for (std::int32_t i = 0; i < n; ++i) {
@@ -299,7 +320,51 @@ void SphSolver::update_stress() {
     }
     p_.sxx[i] = sxx, p_.syy[i] = syy, p_.sxy[i] = sxy;
     ae_flag_[i] = flag;
+    bad |= !(std::abs(sxx) < slim && std::abs(syy) < slim && std::abs(sxy) < slim && p_.rho[i] > rho_lo &&
+             p_.rho[i] < rho_hi);
   }
+  // After the loop's barrier; read once the step's parallel region has ended.
+  if (bad) {
+#pragma omp critical(rocksph_unstable)
+    stress_bad_ = true;
+  }
+}
+
+void SphSolver::throw_instability() const {
+  std::ostringstream os;
+  os.precision(4);
+  os << "numerical instability at step " << step_ << ": ";
+  if (!list_failure_.empty()) {
+    const std::string prefix = "numerical instability: ";
+    const bool own = list_failure_.rfind(prefix, 0) == 0;
+    throw NumericalInstability(os.str() + (own ? list_failure_.substr(prefix.size()) : list_failure_));
+  }
+  const auto n = static_cast<std::int32_t>(p_.size());
+  const double c = std::sqrt(v2_limit_);
+  for (std::int32_t i = 0; i < n; ++i) {
+    const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i];
+    if (kick_bad_ && !(v2 < v2_limit_)) {
+      os << "particle " << i << " moves at " << std::sqrt(v2) << " m/s, not below the P-wave speed " << c
+         << " m/s (velocity (" << p_.vx[i] << ", " << p_.vy[i] << "); time step or artificial viscosity?)";
+      throw NumericalInstability(os.str());
+    }
+    const double st[3] = {p_.sxx[i], p_.syy[i], p_.sxy[i]};
+    const char* name[3] = {"sxx", "syy", "sxy"};
+    for (int k = 0; k < 3 && stress_bad_; ++k) {
+      if (!(std::abs(st[k]) < stress_limit_)) {
+        os << "particle " << i << " has stress " << name[k] << " = " << st[k] << " Pa, not below the P-wave modulus "
+           << stress_limit_ << " Pa in magnitude";
+        throw NumericalInstability(os.str());
+      }
+    }
+    if (stress_bad_ && !(p_.rho[i] > rho_lo_ && p_.rho[i] < rho_hi_)) {
+      os << "particle " << i << " has density " << p_.rho[i] << " kg/m^3, outside (" << rho_lo_ << ", " << rho_hi_
+         << ")";
+      throw NumericalInstability(os.str());
+    }
+  }
+  os << "a bound was exceeded";  // not reached: a flag is set only with a particle out of bounds
+  throw NumericalInstability(os.str());
 }
 
 // Serial, in particle order: the event list is the same on any thread count.
@@ -352,10 +417,15 @@ void SphSolver::step(StepEvents& events) {
     {
       ++step_;
       walls_.platen_y = height_ - params_.loading.platen_velocity * time();
-      if (exceeds_skin(list_, walls_, d2max)) {
-        list_ = build_neighbours(p_, walls_, boundaries_, kernel_.support(), list_.skin);
-        rebuild_pairs();
-        ++rebuilds_;
+      // An unstable step keeps its list (the passes below stay bounded) and throws after the region.
+      if (!kick_bad_ && exceeds_skin(list_, walls_, d2max)) {
+        try {
+          list_ = build_neighbours(p_, walls_, boundaries_, kernel_.support(), list_.skin, max_candidates_);
+          rebuild_pairs();
+          ++rebuilds_;
+        } catch (const std::exception& e) {  // nothing may leave a parallel region
+          list_failure_ = e.what();
+        }
       }
     }
     // 3. Gradients at x(n + 1), then sigma(n + 1) and rho(n + 1) with the stress-drop map.
@@ -364,6 +434,7 @@ void SphSolver::step(StepEvents& events) {
     update_stress();
     refresh_density_terms();  // rho(n + 1) for the next step's sums, after every read of the old ones
   }
+  if (kick_bad_ || stress_bad_ || !list_failure_.empty()) throw_instability();
   sweep_events(events);
 }
 

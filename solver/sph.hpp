@@ -5,6 +5,7 @@
 // neighbours in the list's fixed order and writes only its own fields, so the result does not
 // depend on the thread count.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "solver/boundary.hpp"
@@ -28,7 +29,15 @@ class SphSolver {
  public:
   SphSolver(const RunParams& params, Particles particles, BoundaryConfig boundaries, int threads);
 
-  // Advances one time step; `events` receives the failure bookkeeping of the step.
+  // Advances one time step; `events` receives the failure bookkeeping of the step. Throws
+  // NumericalInstability (one line: what, which particle, which step) at the step where a particle
+  // moves faster than the P-wave speed c_p, where a stress component reaches the P-wave modulus
+  // lambda + 2G in magnitude, where a density leaves (rho0/2, 2 rho0), where any of these is not
+  // finite, or where the neighbour list would exceed candidate_bound(). Each bound is a strain or
+  // a particle speed of order one, far outside the small-deformation model of SPEC.md §3 (a run
+  // there stays below strains of 1e-2 and speeds of 10 m/s); with the time step within the Courant
+  // limit, |v| < c_p also keeps every particle's move per step below h. The checks ride on the
+  // existing passes (a compare per particle) and change no bit of a result.
   void step(StepEvents& events);
 
   const Particles& particles() const { return p_; }
@@ -53,6 +62,7 @@ class SphSolver {
   void moment_matrices();          // the gradient correction's inverse moment matrices (option)
   void update_stress();            // sigma(n + 1), rho(n + 1), then the stress-drop map
   void sweep_events(StepEvents& events);  // the step's failure bookkeeping, in particle order
+  [[noreturn]] void throw_instability() const;  // names the first particle out of bounds (serial)
 
   RunParams params_;
   Particles p_;
@@ -66,6 +76,11 @@ class SphSolver {
   double dt_, lambda_, shear_, c_sound_, h_, height_, eta2h2_;
   double phi0_, phi1_;
   FrictionTrig trig_;
+  // The stability bounds (step()): speed^2, stress magnitude, density interval, list candidates.
+  double v2_limit_, stress_limit_, rho_lo_, rho_hi_;
+  int max_candidates_;
+  bool kick_bad_ = false, stress_bad_ = false;  // set by the passes (under a critical section)
+  std::string list_failure_;                    // a neighbour-list rebuild that was refused
 
   // Each real pair (i < j) is evaluated once per pass, into per-pair terms that both particles
   // then gather: the force term is antisymmetric, the velocity-gradient term symmetric. Every

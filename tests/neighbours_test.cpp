@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solver/params.hpp"
 #include "solver/specimen.hpp"
 
 namespace rocksph {
@@ -76,6 +77,36 @@ TEST(Boundary, MirrorRules) {
   EXPECT_DOUBLE_EQ(corner.x, 0.0505);
   EXPECT_DOUBLE_EQ(corner.vx, -0.3);
   EXPECT_EQ(corner.sxy_sign, 1.0);  // two mirrors: a half turn keeps tau
+}
+
+// The list is bounded: a clump (every particle of a row at one point) gets an error naming the
+// particle instead of a quadratic list; a non-finite or exploded position gets one too.
+TEST(Neighbours, CandidatesPerParticleAreBounded) {
+  const RunParams p = small();
+  const Walls w{p.geometry.width, p.geometry.height, 0.2, false};
+  const double dx = p.geometry.dx, support = 2.4 * dx, skin = 0.4 * dx;
+  const Particles part = make_specimen(p);
+  const int bound = candidate_bound(support + skin, dx);
+  EXPECT_EQ(bound, 182);  // 4 pi (2.8 + 1)^2 = 181.5
+  const NeighbourList ok = build_neighbours(part, w, BoundaryConfig{}, support, skin, bound);
+  for (std::size_t i = 0; i + 1 < ok.offset.size(); ++i) EXPECT_LE(ok.offset[i + 1] - ok.offset[i], 30);
+  RunParams big = p;
+  big.geometry.width = big.geometry.height = 20e-3;  // 400 particles
+  Particles clump = make_specimen(big);
+  const Walls wb{big.geometry.width, big.geometry.height, 0.2, false};
+  for (std::size_t i = 100; i < 300; ++i) clump.x[i] = clump.y[i] = 10e-3;  // 200 particles on one point
+  try {
+    build_neighbours(clump, wb, BoundaryConfig{}, support, skin, bound);
+    FAIL() << "no NumericalInstability";
+  } catch (const NumericalInstability& e) {
+    EXPECT_NE(std::string(e.what()).find("more than 182 neighbour candidates"), std::string::npos) << e.what();
+  }
+  Particles nan = make_specimen(p);
+  nan.vx[3] = nan.x[3] = std::nan("");
+  EXPECT_THROW(build_neighbours(nan, w, BoundaryConfig{}, support, skin, bound), NumericalInstability);
+  Particles far = make_specimen(p);
+  far.x[3] = 1e6;  // a particle 1000 km away would make the grid 1e11 cells
+  EXPECT_THROW(build_neighbours(far, w, BoundaryConfig{}, support, skin, bound), NumericalInstability);
 }
 
 }  // namespace rocksph

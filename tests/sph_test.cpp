@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 
 #include "solver/fingerprint.hpp"
 #include "solver/run.hpp"
@@ -106,6 +107,109 @@ TEST(Sph, UniformCompressionOfTheLatticeGivesTheLatticeFactor) {
     const double rate = -q.syy[i] / ((el.lambda + 2 * el.shear) * p.numerics.dt);
     EXPECT_NEAR(rate / e, corrected ? 1.0 : 0.9452, 2e-3) << (corrected ? "corrected" : "plain");
   }
+}
+
+// The Jaumann terms (numerics.jaumann, off by default): a rigid rotation v = omega x (r - r_c) of a
+// uniformly pre-stressed specimen has no strain rate, only the spin Omega_xy = (dvx/dy - dvy/dx)/2 =
+// -omega, which the SPH gradient sees times the lattice factor 0.9452 (SPEC.md §4). One step with
+// the terms on minus one with them off is then exactly the objective-rate correction at an interior
+// particle: d sxx = 2 sxy w dt, d syy = -2 sxy w dt, d sxy = w (syy - sxx) dt, w = -0.9452 omega.
+TEST(Sph, JaumannTermsRotateTheStress) {
+  RunParams p = small_failure_run();
+  p.material.failure = false;
+  p.loading.platen_velocity = 0;
+  const double omega = 100.0, s0xx = -1e6, s0yy = -0.2e6, s0xy = 0.3e6;  // rad/s, Pa
+  Particles part = make_specimen(p);
+  const double xc = 0.5 * p.geometry.width, yc = 0.5 * p.geometry.height;
+  for (std::size_t i = 0; i < part.size(); ++i) {
+    part.vx[i] = -omega * (part.y[i] - yc), part.vy[i] = omega * (part.x[i] - xc);
+    part.sxx[i] = s0xx, part.syy[i] = s0yy, part.sxy[i] = s0xy;
+  }
+  auto one_step = [&](bool jaumann) {
+    RunParams q = p;
+    q.numerics.jaumann = jaumann;
+    SphSolver s(q, part, BoundaryConfig{}, 1);
+    StepEvents ev;
+    s.step(ev);
+    return s.particles();
+  };
+  const Particles on = one_step(true), off = one_step(false);
+  const std::size_t i = static_cast<std::size_t>(on.ny / 2) * on.nx + on.nx / 2;
+  const double dt = p.numerics.dt, w = -0.9452 * omega;
+  // The force pass changes v before the rates are taken only by the rounding of a uniform stress's
+  // divergence at an interior particle; the spin is measured to the lattice factor's 4 digits.
+  EXPECT_NEAR((on.sxx[i] - off.sxx[i]) / (2 * s0xy * w * dt), 1.0, 2e-3);
+  EXPECT_NEAR((on.syy[i] - off.syy[i]) / (-2 * s0xy * w * dt), 1.0, 2e-3);
+  EXPECT_NEAR((on.sxy[i] - off.sxy[i]) / (w * (s0yy - s0xx) * dt), 1.0, 2e-3);
+  // Without the terms a rigid rotation leaves the stress as it was, to rounding.
+  EXPECT_NEAR(off.sxy[i], s0xy, 1e-6 * std::abs(s0xy));
+}
+
+namespace {
+// Steps a solver built from `p` (not validated: the constructor takes what it is given, which is
+// how a test injects what validate() refuses) on a specimen from the valid `base`; returns the
+// step at which NumericalInstability was thrown (0 if none within max_steps), its message, and the
+// solver's memory at the start and at the throw.
+struct Blowup {
+  int step = 0;
+  std::string what;
+  std::size_t memory_start = 0, memory_end = 0;
+};
+Blowup step_until_unstable(const RunParams& base, const RunParams& p, int max_steps) {
+  SphSolver s(p, make_specimen(base), BoundaryConfig{}, 2);
+  Blowup b;
+  b.memory_start = s.memory_bytes();
+  StepEvents ev;
+  try {
+    for (int k = 0; k < max_steps; ++k) s.step(ev);
+  } catch (const NumericalInstability& e) {
+    b.step = s.steps_done();
+    b.what = e.what();
+  }
+  b.memory_end = s.memory_bytes();
+  return b;
+}
+}  // namespace
+
+// A time step ten times the Courant limit h / c_p (validate() refuses it; the solver is given it
+// directly): the leap-frog amplifies the shortest modes by about (dt c_p / h)^2 per step, so the
+// specimen leaves the bounds within a few steps (step 4 here). The run must stop there, with one line.
+TEST(Sph, TimeStepBeyondTheCourantLimitStopsWithinAFewSteps) {
+  const RunParams base = small_failure_run();
+  RunParams p = base;
+  p.numerics.dt = 10 * base.geometry.h_over_dx * base.geometry.dx / Elastic(base.material).p_wave;
+  const Blowup b = step_until_unstable(base, p, 200);
+  ASSERT_GT(b.step, 0) << "no NumericalInstability within 200 steps";
+  EXPECT_LE(b.step, 10) << b.what;
+  EXPECT_EQ(b.what.find('\n'), std::string::npos) << b.what;
+  EXPECT_NE(b.what.find("numerical instability at step " + std::to_string(b.step) + ": particle "), std::string::npos)
+      << b.what;
+  EXPECT_LE(b.memory_end, 2 * b.memory_start) << b.what;
+}
+
+// The slip of issue 10: the linear term of the artificial viscosity with the wrong sign, i.e. a
+// negative alpha (validate() refuses it). Approaching pairs are then pushed together: before these
+// checks the run went on clumping, 50 times slower, the neighbour list growing to 20 GB. It must
+// stop within a bounded number of steps, its memory bounded (at step 57 here: a density of 1318
+// kg/m^3 below rho0 / 2, after 29 neighbour rebuilds; at step 42 on the paper's specimen).
+TEST(Sph, NegativeViscosityStopsWithMemoryBounded) {
+  const RunParams base = small_failure_run();
+  RunParams p = base;
+  p.numerics.av_alpha = -1.0;
+  const Blowup b = step_until_unstable(base, p, 1500);
+  ASSERT_GT(b.step, 0) << "no NumericalInstability within 1500 steps";
+  EXPECT_LE(b.step, 100) << b.what;  // step 57 here, on the density bound
+  EXPECT_NE(b.what.find("numerical instability at step"), std::string::npos) << b.what;
+  EXPECT_LE(b.memory_end, 2 * b.memory_start) << b.what;
+}
+
+// The stability checks change no bit: a failing run gives the same fingerprint as before them
+// (the golden gate checks the four schemes; this is the quick version on the small run).
+TEST(Sph, StableRunIsNotFlagged) {
+  RunParams p = small_failure_run();
+  p.loading.platen_velocity = 20.0;  // a hundred times the paper's: still far below c_p
+  p.numerics.steps = 300;
+  EXPECT_NO_THROW(run_specimen(p, 1));
 }
 
 }  // namespace rocksph
