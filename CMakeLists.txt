@@ -9,19 +9,27 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 # Bit-identical results need the same rounding everywhere: no contraction into FMAs, no fast-math.
 set(CMAKE_CXX_FLAGS_RELEASE "-O2")
-# -fno-math-errno only drops errno writes from sqrt, and -fno-trapping-math only lets the compiler
-# evaluate both sides of a select (so the pair loops vectorise); neither changes a result.
-add_compile_options(-ffp-contract=off -fno-fast-math -fno-math-errno -fno-trapping-math -Wall -Wextra)
 
 option(ROCKSPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ROCKSPH_MPI "Build the MPI ensemble driver (OpenMPI)" OFF)
 option(ROCKSPH_TESTS "Build the test suite" ON)
 option(ROCKSPH_BENCH "Build the Google Benchmark target" ON)
 
+# ROCKSPH_COMPILE_OPTIONS is the one list of options every target is compiled with; the same list
+# is what cmake/provenance.cmake records as cxx_flags (with CMAKE_CXX_FLAGS, the build type's flags
+# and OpenMP's), so the recorded flags are the flags the compiler got.
+# -fno-math-errno only drops errno writes from sqrt, and -fno-trapping-math only lets the compiler
+# evaluate both sides of a select (so the pair loops vectorise); neither changes a result.
+set(ROCKSPH_COMPILE_OPTIONS -ffp-contract=off -fno-fast-math -fno-math-errno -fno-trapping-math -Wall -Wextra)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  # clang reports every `omp for simd` loop it leaves scalar (the ghost loops); not a defect.
+  list(APPEND ROCKSPH_COMPILE_OPTIONS -Wno-pass-failed)
+endif()
 if(ROCKSPH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  list(APPEND ROCKSPH_COMPILE_OPTIONS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+add_compile_options(${ROCKSPH_COMPILE_OPTIONS})
 
 include(cmake/dependencies.cmake)
 include(cmake/provenance.cmake)

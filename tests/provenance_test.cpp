@@ -56,6 +56,30 @@ TEST(Provenance, FloatingPointFlags) {
   EXPECT_NE(s.find("rounding=FE_TONEAREST"), std::string::npos) << s;
 }
 
+// The recorded flags are the ones the build passes (one CMake list, cmake/provenance.cmake), and the
+// compiler's own macros agree: no fast-math in the normal build, optimised in Release.
+TEST(Provenance, RecordedFlagsAreTheBuildsFlags) {
+  const auto j = provenance(1, "test");
+  const std::string flags = j.at("cxx_flags").get<std::string>();
+  for (const char* f : {"-ffp-contract=off", "-fno-fast-math", "-fno-trapping-math", "-fno-math-errno"})
+    EXPECT_NE(flags.find(f), std::string::npos) << f << " not in " << flags;
+  EXPECT_EQ(flags.find("-ffast-math"), std::string::npos) << flags;
+  EXPECT_EQ(flags.find("-ffp-contract=fast"), std::string::npos) << flags;
+  ASSERT_TRUE(j.contains("compiler_macros"));
+  const auto& m = j.at("compiler_macros");
+  EXPECT_EQ(m.at("__FAST_MATH__"), false);
+  EXPECT_EQ(m.at("__FINITE_MATH_ONLY__"), 0);
+  EXPECT_EQ(m.at("__NO_MATH_ERRNO__"), true);  // -fno-math-errno reached the compiler
+  EXPECT_EQ(m.at("__FLT_EVAL_METHOD__"), 0);
+  EXPECT_TRUE(m.at("__VERSION__").is_string());
+  for (const char* k : {"__OPTIMIZE__", "__FMA__", "__FP_FAST_FMA", "__AVX2__", "__SANITIZE_ADDRESS__"})
+    EXPECT_TRUE(m.at(k).is_boolean()) << k;
+  if (j.at("build_type") == "Release") {
+    EXPECT_EQ(m.at("__OPTIMIZE__"), true);
+  }
+  EXPECT_EQ(m.at("__SANITIZE_ADDRESS__"), j.at("sanitized"));
+}
+
 TEST(Provenance, NotAGitCheckout) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("rocksph_nogit." + std::to_string(::getpid()));

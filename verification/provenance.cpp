@@ -139,6 +139,87 @@ std::string fp_flags() {
   return s;
 }
 
+nlohmann::json compiler_macros() {
+  nlohmann::json j;
+#ifdef __VERSION__
+  j["__VERSION__"] = __VERSION__;
+#endif
+#ifdef __clang_version__
+  j["__clang_version__"] = __clang_version__;
+#endif
+#if defined(__GNUC__)
+  j["__GNUC__"] = std::to_string(__GNUC__) + "." + std::to_string(__GNUC_MINOR__) + "." +
+                  std::to_string(__GNUC_PATCHLEVEL__);
+#endif
+  j["__cplusplus"] = static_cast<long>(__cplusplus);
+#define ROCKSPH_FLAG(name, defined_) j[name] = defined_
+#ifdef __OPTIMIZE__
+  ROCKSPH_FLAG("__OPTIMIZE__", true);
+#else
+  ROCKSPH_FLAG("__OPTIMIZE__", false);
+#endif
+#ifdef __FAST_MATH__
+  ROCKSPH_FLAG("__FAST_MATH__", true);
+#else
+  ROCKSPH_FLAG("__FAST_MATH__", false);
+#endif
+#ifdef __FINITE_MATH_ONLY__
+  j["__FINITE_MATH_ONLY__"] = __FINITE_MATH_ONLY__;
+#endif
+#ifdef __NO_MATH_ERRNO__
+  ROCKSPH_FLAG("__NO_MATH_ERRNO__", true);
+#else
+  ROCKSPH_FLAG("__NO_MATH_ERRNO__", false);
+#endif
+#ifdef __FMA__
+  ROCKSPH_FLAG("__FMA__", true);
+#else
+  ROCKSPH_FLAG("__FMA__", false);
+#endif
+#ifdef __FP_FAST_FMA
+  ROCKSPH_FLAG("__FP_FAST_FMA", true);
+#else
+  ROCKSPH_FLAG("__FP_FAST_FMA", false);
+#endif
+#ifdef __SSE2__
+  ROCKSPH_FLAG("__SSE2__", true);
+#else
+  ROCKSPH_FLAG("__SSE2__", false);
+#endif
+#ifdef __AVX__
+  ROCKSPH_FLAG("__AVX__", true);
+#else
+  ROCKSPH_FLAG("__AVX__", false);
+#endif
+#ifdef __AVX2__
+  ROCKSPH_FLAG("__AVX2__", true);
+#else
+  ROCKSPH_FLAG("__AVX2__", false);
+#endif
+#ifdef __AVX512F__
+  ROCKSPH_FLAG("__AVX512F__", true);
+#else
+  ROCKSPH_FLAG("__AVX512F__", false);
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+  ROCKSPH_FLAG("__SANITIZE_ADDRESS__", true);
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  ROCKSPH_FLAG("__SANITIZE_ADDRESS__", true);
+#else
+  ROCKSPH_FLAG("__SANITIZE_ADDRESS__", false);
+#endif
+#else
+  ROCKSPH_FLAG("__SANITIZE_ADDRESS__", false);
+#endif
+#undef ROCKSPH_FLAG
+  j["__FLT_EVAL_METHOD__"] = __FLT_EVAL_METHOD__;
+#ifdef _OPENMP
+  j["_OPENMP"] = _OPENMP;
+#endif
+  return j;
+}
+
 std::string process_command_line() {
   std::ifstream in("/proc/self/cmdline", std::ios::binary);
   std::string raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -174,6 +255,7 @@ nlohmann::json provenance(int threads, const std::string& command_line) {
   j["cxx_flags"] = build::cxx_flags;
   j["build_type"] = build::build_type;
   j["fp_flags"] = fp_flags();
+  j["compiler_macros"] = compiler_macros();
   j["sanitized"] = build::sanitized;
   j["libraries"] = {{"eigen", build::eigen_version},
                     {"gsl", build::gsl_version},

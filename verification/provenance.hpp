@@ -9,14 +9,24 @@
 namespace rocksph {
 
 // Keys: version, git_commit, git_dirty (true/false, or "unknown" outside a git checkout),
-// source_dir, compiler, cxx_flags, build_type, fp_flags, sanitized, libraries {eigen, gsl,
-// nlohmann_json, cli11, openssl, openmp}, os, cpu, hardware_threads, threads, date_utc, command.
+// source_dir, compiler, cxx_flags, build_type, fp_flags, compiler_macros, sanitized, libraries
+// {eigen, gsl, nlohmann_json, cli11, openssl, openmp}, os, cpu, hardware_threads, threads,
+// date_utc, command. cxx_flags are the flags the build passed (cmake/provenance.cmake, from the
+// list CMakeLists.txt compiles with); compiler_macros what the compiler itself reports.
 // The source folder is $ROCKSPH_SOURCE_DIR when set, else the one the build was configured from.
 nlohmann::json provenance(int threads, const std::string& command_line);
 
 // The floating-point environment this build runs with, e.g.
 // "-ffp-contract=off, no -ffast-math, FLT_EVAL_METHOD=0, rounding=FE_TONEAREST".
 std::string fp_flags();
+
+// The compiler's own account of this translation unit's code generation, from its predefined
+// macros: {"__VERSION__": "...", "__clang_version__": "..." (clang only), "__OPTIMIZE__": true,
+// "__FAST_MATH__": false, "__FINITE_MATH_ONLY__": 0, "__NO_MATH_ERRNO__": true, "__FMA__": false,
+// "__FP_FAST_FMA": false, "__AVX__", "__AVX2__", "__SSE2__", "__FLT_EVAL_METHOD__": 0,
+// "__SANITIZE_ADDRESS__", "_OPENMP": 201511, ...}; a flag macro is true when defined. Compiled with
+// the same options as the solver (one list for every target), so it speaks for the solver too.
+nlohmann::json compiler_macros();
 
 // The command line of this process (from /proc/self/cmdline), shell-quoted where needed.
 std::string process_command_line();
