@@ -211,6 +211,29 @@ TEST(StressDrop, InsideIsBitUntouched) {
   }
 }
 
+// Exactly on the tension cut-off (sigma3 + Rt0 = 0 to the bit, evaluated as C + Rt0 = r0) an
+// intact particle stays intact and untouched: the criterion is strict (SPEC.md §5, "sigma3 + Rt0 <
+// 0"), and the intact radius there is C + Rt0 = r0. One ulp further out it fails in tension.
+TEST(StressDrop, ExactlyOnTheTensionCutOffStaysIntact) {
+  const double centre = -10.0;  // mean in-plane tension 10 MPa: sx = sy = 10, C = -0.5 (sx + sy) exactly
+  const double on = centre + rt0;  // 18.87 MPa, below the initial line (Rt + C) sin(phi0) = 20.98
+  const Stress2 at{10.0, 10.0, on};
+  const Mohr mc = mohr_of(at);
+  ASSERT_EQ(mc.centre, centre);
+  ASSERT_EQ(mc.radius, on);  // sqrt(t^2) = |t| in IEEE arithmetic
+  ASSERT_LT(on, (rt + centre) * std::sin(paper.phi0));
+  const DropResult r = stress_drop(at, paper, FailureState::intact);
+  EXPECT_EQ(r.event, FailureEvent::none);
+  EXPECT_EQ(r.state, FailureState::intact);
+  EXPECT_TRUE(bit_equal(r.stress, at));
+  EXPECT_EQ(r.k, 1.0);
+  const Stress2 beyond{10.0, 10.0, std::nextafter(on, 100.0)};
+  const DropResult t = stress_drop(beyond, paper, FailureState::intact);
+  EXPECT_EQ(t.event, FailureEvent::tensile);
+  EXPECT_EQ(t.state, FailureState::tensile);
+  EXPECT_NEAR(mohr_of(t.stress).radius, centre + rt1, 1e-12);  // onto the residual cut-off
+}
+
 TEST(StressDrop, KClampsToOneWhenNewRadiusIsNotSmaller) {
   // φ1 = φ0 and a circle exactly on the initial line (cut-off not binding): the particle fails
   // (AE event, state shear) but its shear radius equals r0, so the stress is untouched.
