@@ -109,6 +109,80 @@ TEST(Sph, UniformCompressionOfTheLatticeGivesTheLatticeFactor) {
   }
 }
 
+// Simple shear v = e (y, x): the strain rate e_xy = 0.9452 e at an interior particle (the lattice
+// factor), so one step gives sxy = 2 G e_xy dt, and sxx, syy stay 0 (no normal strain rate).
+TEST(Sph, PureShearGivesTheShearModulus) {
+  RunParams p = small_failure_run();
+  p.material.failure = false;
+  p.loading.platen_velocity = 0;
+  Particles part = make_specimen(p);
+  const double e = 1.0;  // 1/s
+  const double xc = 0.5 * p.geometry.width, yc = 0.5 * p.geometry.height;
+  for (std::size_t i = 0; i < part.size(); ++i) part.vx[i] = e * (part.y[i] - yc), part.vy[i] = e * (part.x[i] - xc);
+  SphSolver s(p, part, BoundaryConfig{}, 1);
+  StepEvents ev;
+  s.step(ev);
+  const Elastic el(p.material);
+  const Particles& q = s.particles();
+  const std::size_t i = static_cast<std::size_t>(q.ny / 2) * q.nx + q.nx / 2;
+  EXPECT_NEAR(q.sxy[i] / (2 * el.shear * 0.9452 * e * p.numerics.dt), 1.0, 2e-3);
+  EXPECT_NEAR(q.sxx[i], 0.0, 1e-6 * std::abs(q.sxy[i]));
+  EXPECT_NEAR(q.syy[i], 0.0, 1e-6 * std::abs(q.sxy[i]));
+}
+
+// The first step is a half kick (SPEC.md §3: v(1/2) = v(0) + dt/2 a(0)), and the stress divergence
+// has the lattice factor with the right sign for every component: from rest under sxx = sxy =
+// g (x - xc), an interior particle has a = 0.9452 g / rho in x (d sxx / dx) and in y (d sxy / dx),
+// so x(1) - x(0) = dt^2 a / 2 in both.
+TEST(Sph, FirstStepIsAHalfKickOfTheStressDivergence) {
+  RunParams p = small_failure_run();
+  p.material.failure = false;
+  p.loading.platen_velocity = 0;
+  Particles part = make_specimen(p);
+  const double g = 1e9;  // Pa/m: 1 MPa per mm
+  const double xc = 0.5 * p.geometry.width;
+  for (std::size_t i = 0; i < part.size(); ++i) part.sxx[i] = part.sxy[i] = g * (part.x[i] - xc);
+  SphSolver s(p, part, BoundaryConfig{}, 1);
+  StepEvents ev;
+  s.step(ev);
+  const Particles& q = s.particles();
+  const std::size_t i = static_cast<std::size_t>(q.ny / 2) * q.nx + q.nx / 2;
+  const double dt = p.numerics.dt, a = 0.9452 * g / p.material.density;
+  EXPECT_NEAR((q.x[i] - part.x[i]) / (0.5 * dt * dt * a), 1.0, 2e-3);
+  EXPECT_NEAR((q.y[i] - part.y[i]) / (0.5 * dt * dt * a), 1.0, 2e-3);
+  EXPECT_NEAR(q.vx[i] / (0.5 * dt * a), 1.0, 2e-3);
+}
+
+// The artificial viscosity acts on approaching pairs only (SPEC.md §3): under a uniform expansion
+// without walls every pair separates, and alpha = beta = 1 gives the same bits as alpha = beta = 0;
+// under compression it does not.
+TEST(Sph, ViscosityActsOnApproachingPairsOnly) {
+  RunParams p = small_failure_run();
+  p.material.failure = false;
+  p.loading.platen_velocity = 0;
+  const double xc = 0.5 * p.geometry.width, yc = 0.5 * p.geometry.height;
+  for (double e : {1.0, -1.0}) {  // 1/s: expansion, then compression
+    Particles part = make_specimen(p);
+    for (std::size_t i = 0; i < part.size(); ++i) part.vx[i] = e * (part.x[i] - xc), part.vy[i] = e * (part.y[i] - yc);
+    auto run = [&](double av) {
+      RunParams q = p;
+      q.numerics.av_alpha = q.numerics.av_beta = av;
+      SphSolver s(q, part, BoundaryConfig{false, false, false}, 1);
+      StepEvents ev;
+      for (int k = 0; k < 3; ++k) s.step(ev);
+      return s.particles();
+    };
+    const Particles with = run(1.0), without = run(0.0);
+    if (e > 0) {
+      EXPECT_TRUE(same_bytes(with.vx, without.vx) && same_bytes(with.vy, without.vy)) << "expansion";
+    } else {
+      EXPECT_FALSE(same_bytes(with.vx, without.vx)) << "compression";
+      // Viscosity resists the approach: the corner particle (0, 0) moves inward less with it.
+      EXPECT_LT(with.vx[0], without.vx[0]);
+    }
+  }
+}
+
 // The Jaumann terms (numerics.jaumann, off by default): a rigid rotation v = omega x (r - r_c) of a
 // uniformly pre-stressed specimen has no strain rate, only the spin Omega_xy = (dvx/dy - dvy/dx)/2 =
 // -omega, which the SPH gradient sees times the lattice factor 0.9452 (SPEC.md §4). One step with

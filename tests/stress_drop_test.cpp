@@ -234,6 +234,43 @@ TEST(StressDrop, ExactlyOnTheTensionCutOffStaysIntact) {
   EXPECT_NEAR(mohr_of(t.stress).radius, centre + rt1, 1e-12);  // onto the residual cut-off
 }
 
+// Exactly on the initial line (r0 = (Rt + C) sin(phi0) to the bit, below the cut-offs): an intact
+// particle fails in shear and a tensile-failed one changes mode (SPEC.md §5: "r0 >= the line").
+TEST(StressDrop, ExactlyOnTheInitialLineFailsInShear) {
+  const double centre = 40.0;                           // compression 40 MPa: sx = sy = -40
+  const double line = (rt + centre) * std::sin(paper.phi0);  // 45.98, below C + Rt1 = 54.43
+  const Stress2 at{-40.0, -40.0, line};
+  ASSERT_EQ(mohr_of(at).centre, centre);
+  ASSERT_EQ(mohr_of(at).radius, line);
+  ASSERT_LT(line, centre + rt1);
+  const DropResult intact = stress_drop(at, paper, FailureState::intact);
+  EXPECT_EQ(intact.event, FailureEvent::shear);
+  EXPECT_EQ(intact.state, FailureState::shear);
+  const DropResult tensile = stress_drop(at, paper, FailureState::tensile);
+  EXPECT_EQ(tensile.event, FailureEvent::mode_change);
+  EXPECT_EQ(tensile.state, FailureState::shear);
+  EXPECT_NEAR(mohr_of(tensile.stress).radius, (rt + centre) * std::sin(paper.phi1), 1e-12);
+  const Stress2 inside{-40.0, -40.0, std::nextafter(line, 0.0)};
+  EXPECT_EQ(stress_drop(inside, paper, FailureState::intact).event, FailureEvent::none);
+  EXPECT_EQ(stress_drop(inside, paper, FailureState::tensile).event, FailureEvent::none);
+}
+
+// A shear-failed particle whose target radius is exactly 0 (C = -Rt1: the residual cut-off's apex)
+// is scaled to k = 0, not capped: the cap is for a target below 0 (SPEC.md §5.5).
+TEST(StressDrop, TargetExactlyZeroIsNotCapped) {
+  const double centre = -rt1;  // mean in-plane tension Rt1
+  const Stress2 at{rt1, rt1, 0.5};  // r0 = 0.5
+  ASSERT_EQ(mohr_of(at).centre, centre);
+  ASSERT_EQ(yield_radius(FailureState::shear, centre, paper), 0.0);
+  const DropResult r = stress_drop(at, paper, FailureState::shear);
+  EXPECT_FALSE(r.capped);
+  EXPECT_EQ(r.k, 0.0);
+  EXPECT_EQ(r.r1, 0.0);
+  const double more = std::nextafter(rt1, 100.0);  // C one ulp below -Rt1: the target is negative
+  const Stress2 beyond{more, more, 0.5};
+  EXPECT_TRUE(stress_drop(beyond, paper, FailureState::shear).capped);
+}
+
 TEST(StressDrop, KClampsToOneWhenNewRadiusIsNotSmaller) {
   // φ1 = φ0 and a circle exactly on the initial line (cut-off not binding): the particle fails
   // (AE event, state shear) but its shear radius equals r0, so the stress is untouched.
