@@ -10,8 +10,11 @@ if(DEFINED ENV{RC_PARAMS})
 else()
   set(ROCKSPH_RC_PARAMS "seed=20200077 max_success=1000")
 endif()
-gtest_discover_tests(rocksph_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "RC_PARAMS=${ROCKSPH_RC_PARAMS};ROCKSPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}" LABELS unit)
+# One environment variable only: gtest_discover_tests flattens PROPERTIES into name-value pairs, so a
+# ';'-separated ENVIRONMENT list shifted LABELS out of place and no test had the label 'unit'. The
+# tests find the source folder from their compile definition (and provenance from the build's).
+gtest_discover_tests(rocksph_tests DISCOVERY_TIMEOUT 120
+  PROPERTIES LABELS unit ENVIRONMENT "RC_PARAMS=${ROCKSPH_RC_PARAMS}")
 
 # Command-line tests: tests/cli/NAME.sh runs against the built binary (label 'cli'); NAME.LABEL.sh
 # gets the label LABEL: 'long' for studies left out of the default suite, 'golden' for the full-run
@@ -27,3 +30,5 @@ foreach(script ${ROCKSPH_CLI_TESTS})
   set_tests_properties(cli.${name} PROPERTIES LABELS ${label} TIMEOUT 1500
     ENVIRONMENT "ROCKSPH=$<TARGET_FILE:rocksph>;ROCKSPH_SOURCE_DIR=${CMAKE_SOURCE_DIR};ROCKSPH_BUILD_DIR=${CMAKE_BINARY_DIR}")
 endforeach()
+# Mutation testing builds its own copy and runs the suite once per mutant: more than 25 minutes.
+set_tests_properties(cli.mutate PROPERTIES TIMEOUT 5400)

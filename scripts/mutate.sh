@@ -1,0 +1,143 @@
+#!/usr/bin/env bash
+# Mutation testing of the default suite (issue 10): a fixed list of one-character slips in the
+# stress-drop map, the solver, the neighbour list, the trend checks and the golden comparison. Each
+# mutant is applied to a scratch copy of the source tree (the working tree is never touched), built
+# incrementally in a dedicated build folder, run against the default unit tests (those of ctest -L
+# unit, run as one GoogleTest process that stops at the first failure) and the quick command-line
+# tests, and reverted. Prints each mutant's fate and the kill rate.
+#   scripts/mutate.sh [WORK_DIR] [MUTANT_NUMBER...]   (default WORK_DIR build-mutate; all mutants)
+# A mutant is KILLED when a test fails (or times out), SURVIVED when every test passes, and
+# STILLBORN when it does not compile (not counted). Mutants marked `equivalent` change no result
+# the suite could see, with the reason in the list; they are reported, not counted. Exit 1 when a
+# non-equivalent mutant survives. About 25 min on 2 cores (one build of the copy, then one or two
+# translation units and two links per mutant, and the tests).
+set -uo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+work=${1:-$root/build-mutate}
+shift || true
+only=("$@")
+per_mutant_timeout=${ROCKSPH_MUTANT_TIMEOUT:-600}
+jobs=${ROCKSPH_MUTATE_JOBS:-2}
+tests_cli='^cli\.(drop|compare|run_small|run_errors|verify)$'
+
+# file | original text (must occur exactly once) | replacement | expected (killed|equivalent: why)
+mutants=(
+  'solver/stress_drop.cpp|if (centre + d.rt0 < r0) {|if (centre + d.rt0 <= r0) {|killed'
+  'solver/stress_drop.cpp|    } else if (r0 >= line0) {|    } else if (r0 > line0) {|killed'
+  'solver/stress_drop.cpp|if (state == FailureState::tensile && r0 >= line0) {|if (state == FailureState::tensile && r0 > line0) {|killed'
+  'solver/stress_drop.cpp|case FailureState::tensile: return std::min(initial_line(centre, d), centre + d.rt1);|case FailureState::tensile: return std::min(initial_line(centre, d), centre + d.rt0);|killed'
+  'solver/stress_drop.cpp|case FailureState::shear: return std::min((d.rt + centre) * d.sin1, centre + d.rt1);|case FailureState::shear: return std::min((d.rt + centre) * d.sin0, centre + d.rt1);|killed'
+  'solver/stress_drop.cpp|  if (target < 0.0) {|  if (target <= 0.0) {|killed'
+  'solver/stress_drop.cpp|out.stress = Stress2{mean + k * half_diff, mean - k * half_diff, k * s.txy};|out.stress = Stress2{mean - k * half_diff, mean + k * half_diff, k * s.txy};|killed'
+  'solver/stress_drop.cpp|return Mohr{-0.5 * (s.sx + s.sy),|return Mohr{0.5 * (s.sx + s.sy),|killed'
+  'solver/stress_drop.cpp|  const double rt0 = m.k1 * rt;|  const double rt0 = m.k2 * rt;|killed'
+  'solver/stress_drop.cpp|    out.stress = Stress2{d.rt1, d.rt1, 0.0};|    out.stress = Stress2{d.rt0, d.rt0, 0.0};|killed'
+  'solver/sph.cpp|const double pi_ij = (-av_c * mu + beta * mu * mu)|const double pi_ij = (av_c * mu + beta * mu * mu)|killed'
+  'solver/sph.cpp|const double visc = vr < 0 ? pi_ij : 0.0;|const double visc = vr > 0 ? pi_ij : 0.0;|killed'
+  'solver/sph.cpp|  const bool jaumann = params_.numerics.jaumann;|  const bool jaumann = false;|killed'
+  'solver/sph.cpp|      dsxx += 2 * p_.sxy[i] * w;|      dsxx -= 2 * p_.sxy[i] * w;|killed'
+  'solver/sph.cpp|      dsxy += w * (p_.syy[i] - p_.sxx[i]);|      dsxy += w * (p_.sxx[i] - p_.syy[i]);|killed'
+  'solver/sph.cpp|const double kick = step_ == 0 ? 0.5 * dt_ : dt_;|const double kick = step_ == 0 ? 1.0 * dt_ : dt_;|killed'
+  'solver/sph.cpp|    p_.rho[i] -= dt_ * p_.rho[i] * (lxx + lyy);|    p_.rho[i] += dt_ * p_.rho[i] * (lxx + lyy);|killed'
+  'solver/sph.cpp|exy = 0.5 * (lxy + lyx);|exy = 0.5 * (lxy - lyx);|killed'
+  'solver/sph.cpp|    double dsxy = 2 * shear_ * exy;|    double dsxy = 1 * shear_ * exy;|killed'
+  'solver/sph.cpp|const double txy = (sxy[i] + sign * sxy[j]) * inv;|const double txy = (sxy[i] - sign * sxy[j]) * inv;|killed'
+  'solver/sph.cpp|events.ae_modes.push_back((f & flag_ae_tensile) ? FailureState::tensile : FailureState::shear);|events.ae_modes.push_back((f & flag_ae_tensile) ? FailureState::shear : FailureState::tensile);|killed'
+  'solver/sph.cpp|      if (code > i) {|      if (code >= i) {|equivalent: code == i never occurs (a particle is not its own candidate), so the pair list is the same'
+  'solver/sph.cpp|bad \|= !(vx[i] * vx[i] + vy[i] * vy[i] < v2_limit);|bad \|= !(vx[i] * vx[i] + vy[i] * vy[i] > v2_limit);|killed'
+  'solver/neighbours.cpp|  return 2.0 * dmax > list.skin;|  return 1.0 * dmax > list.skin;|killed'
+  'solver/neighbours.cpp|          if (dx * dx + dy * dy < r2max) mine.push_back(q.entry);|          if (dx * dx + dy * dy <= r2max) mine.push_back(q.entry);|equivalent: a candidate exactly at 2h + skin lies beyond the support (skin > 0) or on it (skin = 0), where the kernel gradient is exactly 0; no lattice distance equals the radius here'
+  'verification/trends.cpp|out.push_back(trend("trend.peak_stress_rises", peak, true,|out.push_back(trend("trend.peak_stress_rises", peak, false,|killed'
+  'verification/trends.cpp|ok += rising ? v[k + 1] > v[k] : v[k + 1] < v[k];|ok += rising ? v[k + 1] >= v[k] : v[k + 1] < v[k];|killed'
+  'verification/trends.cpp|"ae_rate_max_strain") > num(r, "summary", "peak_strain")|"ae_rate_max_strain") < num(r, "summary", "peak_strain")|killed'
+  'verification/trends.cpp|const double holds = (mx == 1) + (mn == 3);|const double holds = (mx == 1) + (mn == 2);|killed'
+  'verification/trends.cpp|out.push_back(trend("trend.ae_total_falls", ae_total, false,|out.push_back(trend("trend.ae_total_falls", ae_total, true,|killed'
+  'verification/golden.cpp|      row.pass = equal \|\| std::abs(av - gv) <= rule.value;|      row.pass = equal \|\| std::abs(av - gv) < rule.value;|killed'
+  'verification/golden.cpp|rule.value * std::max(std::abs(gv), rule.floor);|rule.value * std::min(std::abs(gv), rule.floor);|killed'
+  'verification/golden.cpp|(std::isfinite(row.difference) && row.difference <= rule.value);|(std::isfinite(row.difference) && row.difference >= rule.value);|killed'
+  'verification/golden.cpp|    bool equal = ints ? (*g == *a) : (av == gv);|    bool equal = ints ? (*g != *a) : (av == gv);|killed'
+)
+
+# Replaces the one occurrence of $2 in file $1 by $3; 1 if absent, 2 if not unique.
+apply() {
+  local f=$1 old=$2 new=$3 text rest
+  text=$(cat "$f"; printf x) && text=${text%x}
+  rest=${text#*"$old"}
+  [[ "$rest" != "$text" ]] || return 1
+  [[ "$rest" != *"$old"* ]] || return 2
+  printf '%s' "${text%%"$old"*}$new$rest" >"$f"
+}
+
+src=$work/src
+build=$work/build
+log=$work/logs
+mkdir -p "$src" "$log"
+# A scratch copy of the tracked and untracked (not ignored) files: mutants never touch $root.
+(cd "$root" && git ls-files -co --exclude-standard -z | xargs -0 tar -cf - 2>/dev/null) | (cd "$src" && tar -xf -)
+echo "mutate: building the copy in $build (once)" >&2
+cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DROCKSPH_MPI=OFF -DROCKSPH_BENCH=OFF >"$log/configure.log" 2>&1 ||
+  { cat "$log/configure.log"; exit 1; }
+build_it() { cmake --build "$build" -j"$jobs" --target rocksph rocksph_tests >"$1" 2>&1; }
+export build jobs tests_cli rc_params
+build_it "$log/build.log" || { tail -30 "$log/build.log"; echo "mutate: the unmutated copy does not build" >&2; exit 1; }
+# The default unit tests (every test of ctest -L unit: the GoogleTest binary, run directly in one
+# process with CTest's RapidCheck seed, stopping at the first failure), then the quick
+# command-line tests through ctest.
+rc_params=$(sed -n 's/.*set(ROCKSPH_RC_PARAMS "\(.*\)").*/\1/p' "$root/tests/CMakeLists.txt" | tail -1)
+run_tests() {
+  (cd "$build/tests" && RC_PARAMS="$rc_params" ./rocksph_tests --gtest_fail_fast --gtest_brief=1) >"$1" 2>&1 &&
+    ctest --test-dir "$build" -R "$tests_cli" --stop-on-failure --timeout 300 >>"$1" 2>&1
+}
+export -f build_it run_tests
+run_tests "$log/baseline.log" || { tail -30 "$log/baseline.log"; echo "mutate: the unmutated copy fails its tests" >&2; exit 1; }
+
+killed=0 survived=0 stillborn=0 equivalent_survived=0 equivalent_killed=0 counted=0
+report=()
+for idx in "${!mutants[@]}"; do
+  n=$((idx + 1))
+  if ((${#only[@]})) && [[ " ${only[*]} " != *" $n "* ]]; then continue; fi
+  IFS='|' read -r file old new expect <<<"$(sed 's/\\|/\x01/g' <<<"${mutants[$idx]}")"
+  old=${old//$'\x01'/|} new=${new//$'\x01'/|} expect=${expect//$'\x01'/|}
+  cp "$src/$file" "$work/original"
+  apply "$src/$file" "$old" "$new"
+  rc=$?
+  if ((rc)); then
+    echo "mutate: mutant $n: '$old' $( ((rc == 1)) && echo "not found" || echo "not unique") in $file" >&2
+    exit 1
+  fi
+  start=$SECONDS
+  if ! timeout "$per_mutant_timeout" bash -c 'build_it "$0"' "$log/mutant$n.build.log"; then
+    fate=STILLBORN
+    ((stillborn++))
+  elif timeout "$per_mutant_timeout" bash -c 'run_tests "$0"' "$log/mutant$n.test.log"; then
+    fate=SURVIVED
+  else
+    fate=KILLED
+  fi
+  cp "$work/original" "$src/$file"  # reverted (a fresh timestamp: the next build recompiles it)
+  by=""
+  if [ "$fate" = KILLED ]; then
+    by=$( (grep -E '^\[  FAILED  \] [A-Za-z0-9_.]+' "$log/mutant$n.test.log" | sed -E 's/^\[  FAILED  \] ([A-Za-z0-9_.]+).*/\1/';
+           grep -E '^[[:space:]]*[0-9]+ - [^ ]+ \(' "$log/mutant$n.test.log" | sed -E 's/^[[:space:]]*[0-9]+ - //; s/ \(.*//') |
+          sort -u | head -3 | paste -sd, -)
+    [ -n "$by" ] || by="timeout"
+  fi
+  case "$expect" in
+    equivalent*)
+      if [ "$fate" = SURVIVED ]; then ((equivalent_survived++)); elif [ "$fate" = KILLED ]; then ((equivalent_killed++)); fi ;;
+    *)
+      if [ "$fate" != STILLBORN ]; then ((counted++)); fi
+      if [ "$fate" = KILLED ]; then ((killed++)); elif [ "$fate" = SURVIVED ]; then ((survived++)); fi ;;
+  esac
+  line=$(printf '%2d %-9s %4ds  %s: %s -> %s' "$n" "$fate" $((SECONDS - start)) "$file" "$old" "$new")
+  [ -n "$by" ] && line+="  [by ${by}]"
+  [[ "$expect" == equivalent* ]] && line+="  (${expect})"
+  echo "$line"
+  report+=("$line")
+done
+
+echo
+echo "mutate: ${#report[@]} mutants run: $killed of $counted non-equivalent killed" \
+  "($( ((counted)) && echo "$((100 * killed / counted))" || echo 0)%), $survived survived, $stillborn stillborn;" \
+  "equivalent: $equivalent_survived survived as expected, $equivalent_killed killed"
+((survived == 0))
