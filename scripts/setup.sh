@@ -4,6 +4,7 @@
 set -euo pipefail
 packages=(
   g++ cmake make git pkg-config
+  clang-14 libomp-14-dev libclang-rt-14-dev
   libeigen3-dev libgsl-dev nlohmann-json3-dev libcli11-dev libssl-dev
   libgtest-dev librapidcheck-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin
