@@ -6,6 +6,8 @@
 # unit, run as one GoogleTest process that stops at the first failure) and the quick command-line
 # tests, and reverted. Prints each mutant's fate and the kill rate.
 #   scripts/mutate.sh [WORK_DIR] [MUTANT_NUMBER...]   (default WORK_DIR build-mutate; all mutants)
+#   ROCKSPH_MUTATE_IN_PLACE_BUILD=build scripts/mutate.sh ...   mutates the working tree itself,
+#   built in that existing build folder (each file restored after its mutant and on any exit).
 # A mutant is KILLED when a test fails (or times out), SURVIVED when every test passes, and
 # STILLBORN when it does not compile (not counted). Mutants marked `equivalent` change no result
 # the suite could see, with the reason in the list; they are reported, not counted. Exit 1 when a
@@ -68,15 +70,28 @@ apply() {
   printf '%s' "${text%%"$old"*}$new$rest" >"$f"
 }
 
-src=$work/src
-build=$work/build
 log=$work/logs
-mkdir -p "$src" "$log"
-# A scratch copy of the tracked and untracked (not ignored) files: mutants never touch $root.
-(cd "$root" && git ls-files -co --exclude-standard -z | xargs -0 tar -cf - 2>/dev/null) | (cd "$src" && tar -xf -)
-echo "mutate: building the copy in $build (once)" >&2
-cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DROCKSPH_MPI=OFF -DROCKSPH_BENCH=OFF >"$log/configure.log" 2>&1 ||
-  { cat "$log/configure.log"; exit 1; }
+mkdir -p "$log"
+if [ -n "${ROCKSPH_MUTATE_IN_PLACE_BUILD:-}" ]; then
+  # In place, for a machine too loaded for a second full build: the mutants go into the working
+  # tree itself, built in its existing build folder; the file is restored after each mutant and on
+  # any exit (trap), and the folder is left to rebuild the restored files.
+  src=$root
+  build=$ROCKSPH_MUTATE_IN_PLACE_BUILD
+  restore() { [ -n "${current:-}" ] && cp "$work/original" "$src/$current" && current=""; }
+  trap restore EXIT
+  trap 'exit 130' INT TERM
+  echo "mutate: in place in $root, building in $build" >&2
+else
+  src=$work/src
+  build=$work/build
+  mkdir -p "$src"
+  # A scratch copy of the tracked and untracked (not ignored) files: mutants never touch $root.
+  (cd "$root" && git ls-files -co --exclude-standard -z | xargs -0 tar -cf - 2>/dev/null) | (cd "$src" && tar -xf -)
+  echo "mutate: building the copy in $build (once)" >&2
+  cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DROCKSPH_MPI=OFF -DROCKSPH_BENCH=OFF >"$log/configure.log" 2>&1 ||
+    { cat "$log/configure.log"; exit 1; }
+fi
 build_it() { cmake --build "$build" -j"$jobs" --target rocksph rocksph_tests >"$1" 2>&1; }
 export build jobs tests_cli rc_params
 build_it "$log/build.log" || { tail -30 "$log/build.log"; echo "mutate: the unmutated copy does not build" >&2; exit 1; }
@@ -99,6 +114,7 @@ for idx in "${!mutants[@]}"; do
   IFS='|' read -r file old new expect <<<"$(sed 's/\\|/\x01/g' <<<"${mutants[$idx]}")"
   old=${old//$'\x01'/|} new=${new//$'\x01'/|} expect=${expect//$'\x01'/|}
   cp "$src/$file" "$work/original"
+  current=$file
   apply "$src/$file" "$old" "$new"
   rc=$?
   if ((rc)); then
@@ -114,7 +130,7 @@ for idx in "${!mutants[@]}"; do
   else
     fate=KILLED
   fi
-  cp "$work/original" "$src/$file"  # reverted (a fresh timestamp: the next build recompiles it)
+  cp "$work/original" "$src/$file" && current=""  # reverted (a fresh timestamp: the next build recompiles it)
   by=""
   if [ "$fate" = KILLED ]; then
     by=$( (grep -E '^\[  FAILED  \] [A-Za-z0-9_.]+' "$log/mutant$n.test.log" | sed -E 's/^\[  FAILED  \] ([A-Za-z0-9_.]+).*/\1/';
