@@ -11,8 +11,9 @@
 # A mutant is KILLED when a test fails (or times out), SURVIVED when every test passes, and
 # STILLBORN when it does not compile (not counted). Mutants marked `equivalent` change no result
 # the suite could see, with the reason in the list; they are reported, not counted. Exit 1 when a
-# non-equivalent mutant survives. About 25 min on 2 cores (one build of the copy, then one or two
-# translation units and two links per mutant, and the tests).
+# non-equivalent mutant survives. Cost: one full build of the copy, then per mutant one translation
+# unit, two links and the tests (7-10 min per mutant on a 2-core machine loaded 5-6 times over;
+# not yet timed idle).
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 work=${1:-$root/build-mutate}
