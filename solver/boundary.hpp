@@ -20,6 +20,8 @@ struct Walls {
   double platen_y;         // y_w(t) = H - v t
   double platen_velocity;  // downward speed v >= 0
   bool bonded;             // bonded platen: no slip (ghost v_x flipped, tau copied)
+  bool unilateral_top = false;     // the platen pushes, never pulls (SphSolver::kick_and_drift)
+  bool unilateral_bottom = false;  // the bottom roller likewise
 };
 
 struct Image {

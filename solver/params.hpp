@@ -15,6 +15,11 @@ struct InputError : std::runtime_error {
 
 enum class Platen { frictionless, bonded };
 
+// How a mirror wall holds the specimen (SPEC.md §3 Boundaries). bilateral (default): the ghosts act
+// whatever their sign, so the wall can pull. unilateral: the wall pushes and never pulls, as a real
+// loading platen or base plate; see SphSolver::kick_and_drift for the rule.
+enum class Contact { bilateral, unilateral };
+
 struct Geometry {
   double width = 0.05;    // m
   double height = 0.10;   // m
@@ -51,6 +56,8 @@ struct Heterogeneity {
 struct Loading {
   double platen_velocity = 0.2; // m/s, downward
   Platen platen = Platen::frictionless;
+  Contact contact = Contact::bilateral;         // the top platen
+  Contact bottom_contact = Contact::bilateral;  // the bottom roller
 };
 
 struct Numerics {

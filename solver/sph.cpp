@@ -53,7 +53,16 @@ SphSolver::SphSolver(const RunParams& params, Particles particles, BoundaryConfi
   trig_ = friction_trig(phi0_, phi1_);
   walls_ = {p_.nx * params.geometry.dx, height_, params.loading.platen_velocity,
             params.loading.platen == Platen::bonded};
+  walls_.unilateral_top = params.loading.contact == Contact::unilateral;
+  walls_.unilateral_bottom = params.loading.bottom_contact == Contact::unilateral;
+  unilateral_ = walls_.unilateral_top || walls_.unilateral_bottom;
   const std::size_t n = p_.size();
+  if (unilateral_) {
+    released_.assign(n, 0);
+    release_gap_top_.assign(n, 0.0);
+    release_gap_bottom_.assign(n, 0.0);
+    wall_force_y_.assign(n, 0.0);
+  }
   correction_.assign(4 * n, 0.0);
   ae_flag_.assign(n, 0);
   volume_.assign(n, 0.0);
@@ -154,14 +163,68 @@ ROCKSPH_SIMD_CLONES void SphSolver::pair_forces() {
   }
 }
 
-void SphSolver::kick_and_drift(double kick, double& d2max) {
+// Unilateral walls (loading.contact / loading.bottom_contact = unilateral). A loading platen, or the
+// plate under the specimen, can push but not pull. In the mirror treatment (SPEC.md §3) the wall
+// *is* the ghosts: the only force it exerts on real particle i is the sum of i's ghost terms, and
+// the only kinematic hold it has on i is the ghosts' share of i's velocity gradient. So contact is
+// decided per real particle and per wall, from that force, and switching it off means dropping
+// exactly those links, which turns i into a free-face particle like those of the lateral faces
+// (no ghosts): the wall's traction on it is zero, and its strain rate no longer sees the wall
+// either. Keeping the ghosts in the rate while dropping their force would let a receding wall
+// keep stretching the top layer and fail it in tension, the very artefact the option removes.
+//   - In contact, the wall acts as the bilateral mirror does, term for term and in the same order,
+//     as long as the force it exerts on i (mass times the gathered ghost terms) pushes i into the
+//     specimen (F_y <= 0 at the platen, >= 0 at the bottom). A compressed specimen never reaches
+//     the other branch, so its results are the bilateral ones bit for bit.
+//   - When that force would pull (tension across the interface), i lets go of that wall: the
+//     wall's force on i is zero from this step on, and i's distance from the wall is recorded.
+//   - i takes hold again when that distance has closed (the platen has caught up, or i has come
+//     back), and from then on the first rule applies again, in the same step.
+// Momentum: only real-ghost links are dropped; every real-real pair term is still applied to both
+// particles with opposite signs, so the specimen's internal forces still sum to zero and its
+// momentum changes only by the walls' forces, now compressive particle by particle. Energy: the
+// rule never creates, scales or reverses a term, it only omits the wall's pull; and it re-engages
+// only on contact (gap closed), so the wall never pushes a particle it is not touching — the
+// complementarity of a unilateral contact (gap >= 0, pressure >= 0, gap x pressure = 0). The wall
+// does work only by pushing, as the bilateral one does while pushing; what it no longer does is
+// hold (and damp) the specimen through tension after a brittle drop.
+void SphSolver::gather_unilateral_walls(std::int32_t i, double& ax, double& ay, long& releases) {
+  const auto n = static_cast<std::int32_t>(p_.size());
+  const PairView gv(ghosts_);
+  unsigned char& rel = released_[i];
+  const double gap_top = walls_.platen_y - p_.y[i], gap_bottom = p_.y[i];
+  if ((rel & 1) && gap_top <= release_gap_top_[i]) rel &= static_cast<unsigned char>(~1u);
+  if ((rel & 2) && gap_bottom <= release_gap_bottom_[i]) rel &= static_cast<unsigned char>(~2u);
+  double f_top = 0, f_bottom = 0;  // the would-be force of each wall (over m^2)
+  for (std::int32_t k = ghost_[i]; k < ghost_[i + 1]; ++k) {
+    const int ym = (gv.j[k] / n) % 3;
+    if (ym == my_top) f_top += gv.ty[k];
+    if (ym == my_bottom) f_bottom += gv.ty[k];
+  }
+  if (walls_.unilateral_top && !(rel & 1) && f_top > 0) rel |= 1, release_gap_top_[i] = gap_top, ++releases;
+  if (walls_.unilateral_bottom && !(rel & 2) && f_bottom < 0) rel |= 2, release_gap_bottom_[i] = gap_bottom, ++releases;
+  double fy = 0;
+  for (std::int32_t k = ghost_[i]; k < ghost_[i + 1]; ++k) {
+    if (rel && skips_ghost(i, gv.j[k])) continue;
+    ax += gv.tx[k], ay += gv.ty[k];
+    fy += gv.ty[k];
+  }
+  wall_force_y_[i] = p_.mass * p_.mass * fy;
+}
+
+bool SphSolver::skips_ghost(std::int32_t i, std::int32_t code) const {
+  const int ym = (code / static_cast<std::int32_t>(p_.size())) % 3;
+  return (ym == my_top && (released_[i] & 1)) || (ym == my_bottom && (released_[i] & 2));
+}
+
+void SphSolver::kick_and_drift(double kick, double& d2max, long& releases) {
   const auto n = static_cast<std::int32_t>(p_.size());
   const PairView pv(pairs_), gv(ghosts_);
   const double m = p_.mass;
   double *vx = p_.vx.data(), *vy = p_.vy.data(), *x = p_.x.data(), *y = p_.y.data();
   const double *x_built = list_.x_built.data(), *y_built = list_.y_built.data();
-  // A maximum is exact in any order: the reduction is deterministic.
-#pragma omp for schedule(static) reduction(max : d2max)
+  // A maximum and an integer count are exact in any order: both reductions are deterministic.
+#pragma omp for schedule(static) reduction(max : d2max) reduction(+ : releases)
   for (std::int32_t i = 0; i < n; ++i) {
     double ax = 0, ay = 0;
     for (std::int32_t k = first_[i]; k < first_[i + 1]; ++k) ax += pv.tx[k], ay += pv.ty[k];
@@ -169,7 +232,11 @@ void SphSolver::kick_and_drift(double kick, double& d2max) {
       const std::int32_t k = second_ref_[s];
       ax -= pv.tx[k], ay -= pv.ty[k];
     }
-    for (std::int32_t k = ghost_[i]; k < ghost_[i + 1]; ++k) ax += gv.tx[k], ay += gv.ty[k];
+    if (unilateral_) {
+      gather_unilateral_walls(i, ax, ay, releases);
+    } else {
+      for (std::int32_t k = ghost_[i]; k < ghost_[i + 1]; ++k) ax += gv.tx[k], ay += gv.ty[k];
+    }
     vx[i] += kick * (m * ax);
     vy[i] += kick * (m * ay);
     x[i] += dt_ * vx[i];
@@ -234,6 +301,7 @@ void SphSolver::moment_matrices() {
     }
     for (std::int32_t k = ghost_[i]; k < ghost_[i + 1]; ++k) {
       const std::int32_t code = ghosts_.j[k], j = code % n;
+      if (unilateral_ && released_[i] && skips_ghost(i, code)) continue;  // a wall i has let go
       const Image im = mirror(code / n, x[j], y[j], 0.0, 0.0, walls_);
       add(ghosts_, k, volume_[j], x[i] - im.x, y[i] - im.y);
     }
@@ -264,7 +332,12 @@ void SphSolver::update_stress() {
     };
     for (std::int32_t k = first_[i]; k < first_[i + 1]; ++k) add(pv, k, volume[pv.j[k]]);
     for (std::int32_t s = second_[i]; s < second_[i + 1]; ++s) add(pv, second_ref_[s], volume[pv.i[second_ref_[s]]]);
-    for (std::int32_t k = ghost_[i]; k < ghost_[i + 1]; ++k) add(gv, k, volume[gv.j[k] % n]);
+    if (unilateral_ && released_[i]) {  // a wall i has let go: a free face, as the lateral ones
+      for (std::int32_t k = ghost_[i]; k < ghost_[i + 1]; ++k)
+        if (!skips_ghost(i, gv.j[k])) add(gv, k, volume[gv.j[k] % n]);
+    } else {
+      for (std::int32_t k = ghost_[i]; k < ghost_[i + 1]; ++k) add(gv, k, volume[gv.j[k] % n]);
+    }
     if (correct) {  // L <- L (M^-1)^T
       const double* c = &correction_[4 * static_cast<std::size_t>(i)];
       const double a = lxx * c[0] + lxy * c[1], b = lxx * c[2] + lxy * c[3];
@@ -326,14 +399,15 @@ std::size_t SphSolver::memory_bytes() const {
   std::size_t b = 0;
   auto add = [&](const auto& v) { b += v.capacity() * sizeof(v[0]); };
   for (const auto* v : {&p_.x, &p_.y, &p_.x0, &p_.y0, &p_.vx, &p_.vy, &p_.rho, &p_.sxx, &p_.syy, &p_.sxy,
-                        &p_.cohesion, &correction_, &volume_, &inv_rho_, &list_.x_built, &list_.y_built})
+                        &p_.cohesion, &correction_, &volume_, &inv_rho_, &list_.x_built, &list_.y_built,
+                        &release_gap_top_, &release_gap_bottom_, &wall_force_y_})
     add(*v);
   for (const PairGeometry* g : {&pairs_, &ghosts_}) {
     add(g->i), add(g->j);
     for (const auto* v : {&g->gx, &g->gy, &g->tx, &g->ty, &g->txy, &g->tyx}) add(*v);
   }
   add(p_.state), add(p_.fail_step), add(list_.offset), add(list_.entry), add(first_), add(second_), add(second_ref_);
-  add(ghost_), add(ae_flag_);
+  add(ghost_), add(ae_flag_), add(released_);
   return b;
 }
 
@@ -342,11 +416,12 @@ std::size_t SphSolver::memory_bytes() const {
 void SphSolver::step(StepEvents& events) {
   const double kick = step_ == 0 ? 0.5 * dt_ : dt_;  // v(1/2) = v(0) + dt/2 a(0)
   double d2max = 0;
+  long releases = 0;
 #pragma omp parallel num_threads(threads_)
   {
     // 1. a(n) and the leap-frog update to v(n + 1/2), x(n + 1).
     pair_forces();
-    kick_and_drift(kick, d2max);
+    kick_and_drift(kick, d2max, releases);
     // 2. The platen moves; the neighbour list is rebuilt if the skin no longer covers the motion.
 #pragma omp single
     {
@@ -364,6 +439,7 @@ void SphSolver::step(StepEvents& events) {
     update_stress();
     refresh_density_terms();  // rho(n + 1) for the next step's sums, after every read of the old ones
   }
+  releases_ += releases;
   sweep_events(events);
 }
 

@@ -37,6 +37,11 @@ class SphSolver {
   double time() const { return step_ * dt_; }
   double platen_y() const { return walls_.platen_y; }
   int rebuilds() const { return rebuilds_; }
+  // Unilateral walls (loading.contact, loading.bottom_contact): how often a particle let go of a
+  // wall so far, and per particle the y-force the walls applied in the last step (the mass times the
+  // gathered ghost terms; empty when both walls are bilateral).
+  long releases() const { return releases_; }
+  const std::vector<double>& wall_force_y() const { return wall_force_y_; }
   const NeighbourList& neighbours() const { return list_; }
   int threads() const { return threads_; }
   std::size_t memory_bytes() const;  // the solver's arrays: particles, list, pair data
@@ -48,7 +53,10 @@ class SphSolver {
   void rebuild_pairs();            // unique pairs and ghost links from the neighbour list
   void refresh_density_terms();    // volume_ and inv_rho_ from the current densities
   void pair_forces();              // per-pair terms of a(n): sigma(n), viscosity with v(n - 1/2)
-  void kick_and_drift(double kick, double& d2max);  // v(n + 1/2), x(n + 1); largest displacement^2
+  void kick_and_drift(double kick, double& d2max, long& releases);  // v(n + 1/2), x(n + 1); largest displacement^2
+  // The ghost terms of particle i that its walls apply, added to (ax, ay) (unilateral walls only).
+  void gather_unilateral_walls(std::int32_t i, double& ax, double& ay, long& releases);
+  bool skips_ghost(std::int32_t i, std::int32_t code) const;  // link of a wall that i has let go
   void pair_geometry_and_rates();  // kernel gradients at x(n + 1) and (v_j - v_i) (x) grad W
   void moment_matrices();          // the gradient correction's inverse moment matrices (option)
   void update_stress();            // sigma(n + 1), rho(n + 1), then the stress-drop map
@@ -63,6 +71,8 @@ class SphSolver {
   int threads_;
   int step_ = 0;
   int rebuilds_ = 0;
+  long releases_ = 0;
+  bool unilateral_ = false;
   double dt_, lambda_, shear_, c_sound_, h_, height_, eta2h2_;
   double phi0_, phi1_;
   FrictionTrig trig_;
@@ -94,6 +104,10 @@ class SphSolver {
   std::vector<double> correction_;  // inverse kernel-gradient moment matrix per particle (option)
   std::vector<double> volume_, inv_rho_;  // m/rho_j and 1/rho_j at the start of a pass
   std::vector<unsigned char> ae_flag_;
+  // Unilateral walls: per particle, which walls it has let go (bit 1 the platen, bit 2 the bottom),
+  // its distance from that wall when it let go, and the wall force applied in the last step.
+  std::vector<unsigned char> released_;
+  std::vector<double> release_gap_top_, release_gap_bottom_, wall_force_y_;
 };
 
 }  // namespace rocksph

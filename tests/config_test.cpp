@@ -56,6 +56,8 @@ RunParams unusual() {
   p.heterogeneity.uniform_cohesion = 1.2345678901234567e7;
   p.loading.platen_velocity = 0.1 * 3;
   p.loading.platen = Platen::bonded;
+  p.loading.contact = Contact::unilateral;
+  p.loading.bottom_contact = Contact::unilateral;
   p.numerics.dt = 1.0e-7 / 3.0;
   p.numerics.steps = 12345;
   p.numerics.av_alpha = 0.7;
@@ -74,13 +76,18 @@ TEST(Config, EveryParamsFieldHasAKey) {
   EXPECT_EQ(field_count<Geometry>(), 6u);
   EXPECT_EQ(field_count<Material>(), 8u);
   EXPECT_EQ(field_count<Heterogeneity>(), 5u);
-  EXPECT_EQ(field_count<Loading>(), 2u);
+  EXPECT_EQ(field_count<Loading>(), 4u);
   EXPECT_EQ(field_count<Numerics>(), 9u);
   EXPECT_EQ(field_count<RunParams>(), 5u);
   const auto j = params_to_json(RunParams{});
   std::size_t keys = 0;
   for (const auto& [group, obj] : j.items()) keys += obj.size();
+  // loading.contact and loading.bottom_contact are written only when unilateral (see below).
   EXPECT_EQ(keys, 6u + 8u + 5u + 2u + 9u);
+  std::size_t unusual_keys = 0;
+  const auto ju = params_to_json(unusual());
+  for (const auto& [group, obj] : ju.items()) unusual_keys += obj.size();
+  EXPECT_EQ(unusual_keys, 6u + 8u + 5u + 4u + 9u);
 }
 
 TEST(Config, RoundTripIsExact) {
@@ -94,8 +101,12 @@ TEST(Config, RoundTripIsExact) {
   EXPECT_EQ(params_to_json(q).dump(), j.dump());
   EXPECT_EQ(q.heterogeneity.seed, std::numeric_limits<std::uint64_t>::max());
   EXPECT_EQ(q.geometry.skin_over_dx, 0.1 + 0.2);
-  // Defaults, too, and into a different base.
-  EXPECT_TRUE(params_equal(params_from_json(params_to_json(RunParams{}), p), RunParams{}));
+  // Defaults, too, and into a different base: every key but the two that the default leaves out
+  // (loading.contact, loading.bottom_contact), which keep the base's value.
+  RunParams expected;
+  expected.loading.contact = p.loading.contact;
+  expected.loading.bottom_contact = p.loading.bottom_contact;
+  EXPECT_TRUE(params_equal(params_from_json(params_to_json(RunParams{}), p), expected));
 }
 
 TEST(Config, LayoutAndUnits) {
@@ -158,6 +169,32 @@ TEST(Config, PlatenMustBeNamed) {
   EXPECT_EQ(field_of(R"({"loading":{"platen":1}})"), "loading.platen");
   EXPECT_EQ(params_from_json(nlohmann::json::parse(R"({"loading":{"platen":"bonded"}})")).loading.platen,
             Platen::bonded);
+}
+
+// Unilateral walls (issue 12). The default writes no key, so the parameters of the goldens and of
+// every result from before the option compare equal key for key, and a missing key reads as
+// bilateral, so their ensembles resume.
+TEST(Config, ContactKeysOnlyWhenUnilateral) {
+  const auto j = params_to_json(RunParams{});
+  EXPECT_FALSE(j.at("loading").contains("contact"));
+  EXPECT_FALSE(j.at("loading").contains("bottom_contact"));
+  const RunParams d = params_from_json(nlohmann::json::parse(R"({"loading":{"platen_velocity":0.2}})"));
+  EXPECT_EQ(d.loading.contact, Contact::bilateral);
+  EXPECT_EQ(d.loading.bottom_contact, Contact::bilateral);
+  const RunParams u = params_from_json(nlohmann::json::parse(R"({"loading":{"contact":"unilateral"}})"));
+  EXPECT_EQ(u.loading.contact, Contact::unilateral);
+  EXPECT_EQ(u.loading.bottom_contact, Contact::bilateral);
+  EXPECT_FALSE(params_equal(u, RunParams{}));
+  EXPECT_EQ(params_to_json(u).at("loading").at("contact"), "unilateral");
+  EXPECT_FALSE(params_to_json(u).at("loading").contains("bottom_contact"));
+  const RunParams b = params_from_json(nlohmann::json::parse(R"({"loading":{"bottom_contact":"unilateral"}})"));
+  EXPECT_EQ(b.loading.bottom_contact, Contact::unilateral);
+  EXPECT_FALSE(params_equal(b, u));
+  // Naming the default explicitly is the default.
+  EXPECT_TRUE(params_equal(params_from_json(nlohmann::json::parse(R"({"loading":{"contact":"bilateral"}})")),
+                           RunParams{}));
+  EXPECT_EQ(field_of(R"({"loading":{"contact":"sticky"}})"), "loading.contact");
+  EXPECT_EQ(field_of(R"({"loading":{"bottom_contact":true}})"), "loading.bottom_contact");
 }
 
 TEST(Config, FilesMissingOrMalformed) {

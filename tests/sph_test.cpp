@@ -108,4 +108,94 @@ TEST(Sph, UniformCompressionOfTheLatticeGivesTheLatticeFactor) {
   }
 }
 
+
+// Unilateral walls (loading.contact, issue 12).
+namespace {
+RunParams small_elastic_run(Contact top, Contact bottom) {
+  RunParams p = small_failure_run();
+  p.material.failure = false;
+  p.loading.contact = top;
+  p.loading.bottom_contact = bottom;
+  return p;
+}
+// Mean sigma_yy (tension-positive) of the top two rows, or of the bottom two.
+double rows_syy(const Particles& q, bool top) {
+  double s = 0;
+  const std::size_t first = top ? static_cast<std::size_t>(q.ny - 2) * q.nx : 0;
+  for (std::size_t i = first; i < first + 2 * static_cast<std::size_t>(q.nx); ++i) s += q.syy[i];
+  return s / (2 * q.nx);
+}
+}  // namespace
+
+// While every wall only pushes, a unilateral wall is the bilateral mirror term for term: the same
+// bits. The specimen starts under a uniform uniaxial compression of 20 MPa (an equilibrium of the
+// mirror walls) and the platen then loads it further, failure on.
+TEST(Sph, UnilateralWallsUnderCompressionAreBitIdentical) {
+  std::uint64_t reference = 0;
+  for (Contact c : {Contact::bilateral, Contact::unilateral}) {
+    RunParams p = small_failure_run();
+    p.loading.contact = c, p.loading.bottom_contact = c;
+    p.loading.platen_velocity = 0.2;  // 600 steps: 0.75e-3 of strain, well before the peak
+    p.numerics.steps = 600;
+    Particles q = make_specimen(p);
+    for (auto& s : q.syy) s = -20e6;
+    SphSolver solver(p, std::move(q), BoundaryConfig{true, true, false}, 1);
+    StepEvents ev;
+    long events = 0;
+    for (int k = 0; k < p.numerics.steps; ++k) {
+      solver.step(ev), events += static_cast<long>(ev.ae_particles.size());
+      if (c == Contact::unilateral)
+        for (std::size_t i = 0; i < solver.particles().size(); ++i) {
+          const double f = solver.wall_force_y()[i];
+          ASSERT_TRUE(solver.particles().y[i] > 0.5 * p.geometry.height ? f <= 0 : f >= 0) << "step " << k;
+        }
+    }
+    ASSERT_GT(events, 0) << "the test must exercise the failure map";
+    EXPECT_EQ(solver.releases(), 0);
+    if (c == Contact::bilateral) reference = fingerprint(solver.particles());
+    EXPECT_EQ(fingerprint(solver.particles()), reference);
+  }
+}
+
+// A specimen held in uniform uniaxial tension (5 MPa) between the platen and the bottom: the
+// bilateral mirror holds it there (the walls pull); a unilateral wall lets go at once, never pulls,
+// and the rows at it unload, as at a free face; the specimen recoils (about 4 um), the platen
+// closes the gap, and the wall takes hold again (pushes).
+TEST(Sph, PulledUnilateralWallTransmitsNoTension) {
+  for (bool top : {true, false}) {
+    double bilateral_tension = 0, unilateral_tension = 0;
+    for (Contact c : {Contact::bilateral, Contact::unilateral}) {
+      RunParams p = top ? small_elastic_run(c, Contact::bilateral) : small_elastic_run(Contact::bilateral, c);
+      p.loading.platen_velocity = 0.2;  // closes the gap the recoil opens: 12 um in 400 steps
+      Particles q = make_specimen(p);
+      for (auto& s : q.syy) s = 5e6;
+      SphSolver solver(p, std::move(q), BoundaryConfig{true, true, false}, 1);
+      StepEvents ev;
+      double tension = 0;
+      bool pushed = false;
+      for (int k = 0; k < 400; ++k) {
+        solver.step(ev);
+        // After the unloading wave has crossed the rows at the wall, before the recoil returns.
+        if (k >= 20 && k < 100) tension = std::max(tension, rows_syy(solver.particles(), top));
+        if (c != Contact::unilateral) continue;
+        for (std::size_t i = 0; i < solver.particles().size(); ++i) {
+          if ((solver.particles().y[i] > 0.5 * p.geometry.height) != top) continue;  // the other wall
+          const double f = solver.wall_force_y()[i];
+          ASSERT_TRUE(top ? f <= 0 : f >= 0) << (top ? "platen" : "bottom") << " pulls particle " << i << " at step " << k;
+          pushed |= f != 0;
+        }
+      }
+      if (c == Contact::bilateral) bilateral_tension = tension;
+      else {
+        unilateral_tension = tension;
+        EXPECT_GT(solver.releases(), 0);
+        EXPECT_TRUE(pushed) << "the specimen comes back and the wall takes hold again";
+      }
+    }
+    // 5 MPa held (less the platen's loading wave, rho c v = 1.8 MPa, in the rows it strikes first).
+    EXPECT_GT(bilateral_tension, 3e6) << (top ? "platen" : "bottom");
+    EXPECT_LT(unilateral_tension, 0.2 * bilateral_tension) << (top ? "platen" : "bottom");
+  }
+}
+
 }  // namespace rocksph

@@ -14,6 +14,7 @@ namespace rocksph {
 namespace {
 
 const char* platen_name(Platen p) { return p == Platen::bonded ? "bonded" : "frictionless"; }
+const char* contact_name(Contact c) { return c == Contact::unilateral ? "unilateral" : "bilateral"; }
 
 // Levenshtein distance, for "did you mean" on unknown keys.
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -101,6 +102,16 @@ class Group {
       else throw InputError(field(key), std::string(msg) + ", not \"" + s + "\"");
     }
   }
+  void contact(const char* key, Contact& out) {
+    if (auto* v = find(key)) {
+      const char* msg = "must be \"bilateral\" or \"unilateral\"";
+      if (!v->is_string()) throw InputError(field(key), msg);
+      const auto& s = v->get_ref<const std::string&>();
+      if (s == "bilateral") out = Contact::bilateral;
+      else if (s == "unilateral") out = Contact::unilateral;
+      else throw InputError(field(key), std::string(msg) + ", not \"" + s + "\"");
+    }
+  }
   // After every key has been declared: anything left over is unknown.
   void finish() const {
     for (const auto& [k, v] : obj_.items())
@@ -143,6 +154,10 @@ nlohmann::json params_to_json(const RunParams& p) {
                         {"seed", h.seed},
                         {"uniform_cohesion", h.uniform_cohesion}};
   j["loading"] = {{"platen_velocity", l.platen_velocity}, {"platen", platen_name(l.platen)}};
+  // Written only when not the default: the goldens and every result from before the option have no
+  // such key, and a missing key reads as bilateral, so they stay the same parameters key for key.
+  if (l.contact != Contact::bilateral) j["loading"]["contact"] = contact_name(l.contact);
+  if (l.bottom_contact != Contact::bilateral) j["loading"]["bottom_contact"] = contact_name(l.bottom_contact);
   j["numerics"] = {{"dt", n.dt},
                    {"steps", n.steps},
                    {"av_alpha", n.av_alpha},
@@ -196,6 +211,8 @@ RunParams params_from_json(const nlohmann::json& j, RunParams p) {
     Group g("loading", *it);
     g.number("platen_velocity", p.loading.platen_velocity);
     g.platen("platen", p.loading.platen);
+    g.contact("contact", p.loading.contact);
+    g.contact("bottom_contact", p.loading.bottom_contact);
     g.finish();
   }
   if (auto it = j.find("numerics"); it != j.end()) {
@@ -246,7 +263,7 @@ bool params_equal(const RunParams& a, const RunParams& b) {
          ma.k1 == mb.k1 && ma.k2 == mb.k2 && ma.failure == mb.failure && ha.weibull_m == hb.weibull_m &&
          ha.weibull_x0 == hb.weibull_x0 && ha.mean_matched == hb.mean_matched && ha.seed == hb.seed &&
          ha.uniform_cohesion == hb.uniform_cohesion && la.platen_velocity == lb.platen_velocity &&
-         la.platen == lb.platen && na.dt == nb.dt && na.steps == nb.steps && na.av_alpha == nb.av_alpha &&
+         la.platen == lb.platen && la.contact == lb.contact && la.bottom_contact == lb.bottom_contact && na.dt == nb.dt && na.steps == nb.steps && na.av_alpha == nb.av_alpha &&
          na.av_beta == nb.av_beta && na.av_eta == nb.av_eta && na.gradient_correction == nb.gradient_correction &&
          na.jaumann == nb.jaumann && na.curve_every == nb.curve_every && na.ae_bin == nb.ae_bin;
 }
