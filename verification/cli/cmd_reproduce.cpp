@@ -19,6 +19,7 @@
 #include "solver/fingerprint.hpp"
 #include "solver/params.hpp"
 #include "solver/run.hpp"
+#include "verification/alternatives_section.hpp"
 #include "verification/analytic_checks.hpp"
 #include "verification/cli/command.hpp"
 #include "verification/elastic_checks.hpp"
@@ -148,6 +149,7 @@ int reproduce(const Opts& o) {
   for (auto& s : reproduce_extra_sections(in, runs, out, o.ensemble_seeds, o.jobs,
                                           [&](const std::string& m) { stage.say(m); }))
     in.extra.push_back(std::move(s));
+  in.extra.push_back(alternatives_report_section());  // the committed alternatives study (reference/alternatives)
 
   // 6. the report
   stage.say("step 6/6: writing the report to " + out.string());
