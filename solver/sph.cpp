@@ -171,7 +171,7 @@ ROCKSPH_SIMD_CLONES void SphSolver::pair_forces() {
 // exactly those links, which turns i into a free-face particle like those of the lateral faces
 // (no ghosts): the wall's traction on it is zero, and its strain rate no longer sees the wall
 // either. Keeping the ghosts in the rate while dropping their force would let a receding wall
-// keep stretching the top layer and fail it in tension, the very artefact the option removes.
+// keep stretching the top layer (and could fail it in tension), the very artefact in question.
 //   - In contact, the wall acts as the bilateral mirror does, term for term and in the same order,
 //     as long as the force it exerts on i (mass times the gathered ghost terms) pushes i into the
 //     specimen (F_y <= 0 at the platen, >= 0 at the bottom). A compressed specimen never reaches

@@ -157,6 +157,25 @@ TEST(Sph, UnilateralWallsUnderCompressionAreBitIdentical) {
   }
 }
 
+// Releases and re-engagements are per particle, decided by each particle's own gather: the same bits
+// on any thread count. Ten times the paper's speed fails the specimen and rings it within 600 steps.
+TEST(Sph, UnilateralWallsBitIdenticalOnOneAndTwoThreads) {
+  RunParams p = small_failure_run();
+  p.loading.contact = Contact::unilateral, p.loading.bottom_contact = Contact::unilateral;
+  p.numerics.steps = 600;
+  std::uint64_t fp[2];
+  long releases[2];
+  for (int t : {1, 2}) {
+    SphSolver solver(p, make_specimen(p), BoundaryConfig{true, true, false}, t);
+    StepEvents ev;
+    for (int k = 0; k < p.numerics.steps; ++k) solver.step(ev);
+    fp[t - 1] = fingerprint(solver.particles()), releases[t - 1] = solver.releases();
+  }
+  EXPECT_GT(releases[0], 0) << "the test must exercise the release";
+  EXPECT_EQ(releases[0], releases[1]);
+  EXPECT_EQ(fp[0], fp[1]);
+}
+
 // A specimen held in uniform uniaxial tension (5 MPa) between the platen and the bottom: the
 // bilateral mirror holds it there (the walls pull); a unilateral wall lets go at once, never pulls,
 // and the rows at it unload, as at a free face; the specimen recoils (about 4 um), the platen
