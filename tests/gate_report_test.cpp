@@ -57,7 +57,7 @@ TEST(GateReport, SectionFromACalibration) {
   cs.sizes = {4, 8};
   cs.trials = 50;
   json doc = json::parse(calibrate_gate(pool, gate_settings_from_json(margins), cs).dump());
-  doc["cost"] = {{"mean_run_wall_seconds_single_thread", 6.6}, {"jobs", 2}, {"estimated_gate_seconds_8_seeds", 105.6}};
+  doc["cost"] = {{"measured_gate_16_seeds", {{"wall_seconds", 238.0}, {"jobs", 2}}}};
 
   const fs::path dir = fs::temp_directory_path() / ("rocksph_gate_report_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -66,7 +66,7 @@ TEST(GateReport, SectionFromACalibration) {
   EXPECT_NE(sec.markdown.find("**False alarms**"), std::string::npos);
   EXPECT_NE(sec.markdown.find("material.phi1_deg = 6 |"), std::string::npos) << sec.markdown;
   EXPECT_NE(sec.markdown.find("100.0% [") , std::string::npos) << "a shift of 24 chaos SDs is always detected";
-  EXPECT_NE(sec.markdown.find("a gate of 8 seeds x 4 schemes about 1.8 min"), std::string::npos) << sec.markdown;
+  EXPECT_NE(sec.markdown.find("took 4.0 min on 2 jobs"), std::string::npos) << sec.markdown;
   ASSERT_EQ(sec.figures.size(), 1u);
   EXPECT_TRUE(fs::exists(sec.figures[0]));
   EXPECT_GT(fs::file_size(sec.figures[0]), 1000u);

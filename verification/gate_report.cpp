@@ -113,14 +113,11 @@ ReportSection gate_calibration_section(const json& c, const json& margins, const
     }
     md << "\n";
   }
-  if (c.contains("cost")) {
-    md << "\n**Cost** on this machine (" << c["cost"].value("jobs", 0) << " jobs): one run "
-       << f(number(c["cost"].at("mean_run_wall_seconds_single_thread")), "%.1f") << " s single-threaded";
-    for (const auto& [k, v] : c["cost"].items())
-      if (k.rfind("estimated_gate_seconds_", 0) == 0)
-        md << "; a gate of " << k.substr(23, k.find("_seeds") - 23) << " seeds x 4 schemes about "
-           << f(number(v) / 60, "%.1f") << " min";
-    md << ".\n";
+  if (c.contains("cost") && c["cost"].contains("measured_gate_16_seeds")) {
+    const json& m = c["cost"]["measured_gate_16_seeds"];
+    md << "\n**Cost**: a default gate (16 seeds x 4 schemes, 64 fresh runs) took "
+       << f(number(m.at("wall_seconds")) / 60, "%.1f") << " min on " << m.value("jobs", 0)
+       << " jobs on this machine (measured by scripts/calibrate_gate.sh).\n";
   }
   sec.markdown = md.str();
 

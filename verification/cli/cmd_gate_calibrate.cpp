@@ -32,7 +32,7 @@ using clock_type = std::chrono::steady_clock;
 
 struct CalibrateOpts {
   std::string golden, margins, base, pool = "out/calibration", out, sizes = "8,16";
-  long perturbations = 3, null_seeds = 16, trials = 400;
+  long perturbations = 2, null_seeds = 16, trials = 400;
   std::optional<long> change_seeds;
   std::uint64_t perturbation_seed = 20201010, trial_seed = 20201215;
   int jobs = 2;
@@ -165,14 +165,11 @@ int calibrate_command(const CalibrateOpts& o) {
       std::to_string(cs.trials) + " trials per case");
   nlohmann::ordered_json doc = calibrate_gate(pool, settings, cs);
   doc["perturbations"] = nlohmann::ordered_json::parse(perturbations.dump());
-  const double per_run = walls ? wall / static_cast<double>(walls) : 0.0;
-  nlohmann::ordered_json cost = {{"mean_run_wall_seconds_single_thread", per_run},
+  // The pool's run times are what the runs took beside whatever else ran: a record, not a speed
+  // measurement (scripts/calibrate_gate.sh times a default gate on its own and adds it).
+  nlohmann::ordered_json cost = {{"pool_mean_run_wall_seconds", walls ? wall / static_cast<double>(walls) : 0.0},
                                  {"runs_timed", walls},
                                  {"jobs", o.jobs}};
-  for (std::size_t n : cs.sizes) {
-    const double runs = static_cast<double>(n * golden.schemes.size());
-    cost["estimated_gate_seconds_" + std::to_string(n) + "_seeds"] = std::ceil(runs / o.jobs) * per_run;
-  }
   doc["cost"] = cost;
   doc["commands"] = {"scripts/calibrate_gate.sh", process_command_line()};
   doc["golden"] = {{"file", golden_file.string()}, {"sha256", sha256_file(golden_file)}, {"blessed_utc", golden.blessed_utc}};
@@ -189,7 +186,7 @@ const bool registered = register_command(
     [](CLI::App& sub) {
       auto o = std::make_shared<CalibrateOpts>();
       sub.add_option("--pool", o->pool, "Where the pool's ensembles go, resumable (default out/calibration)");
-      sub.add_option("--perturbations", o->perturbations, "Harmless realisations per seed (default 3)");
+      sub.add_option("--perturbations", o->perturbations, "Harmless realisations per seed (default 2)");
       sub.add_option("--perturbation-seed", o->perturbation_seed, "Seed of the perturbations' draws");
       sub.add_option("--change-seeds", o->change_seeds, "Seeds 1..N under every real change (default 16 for phi1 = 6 "
                      "deg, 8 for the others)");
