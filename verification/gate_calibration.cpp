@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <numeric>
 #include <stdexcept>
@@ -283,30 +284,25 @@ ojson calibrate_gate(const CalibrationPool& pool, const GateSettings& settings, 
       {"per_size", mde}};
 
   // --- null trials ---------------------------------------------------------------------------------
-  ojson null = ojson::object();
   Rng rng(cs.trial_seed);
+  // cs.trials gate trials of n seeds, each on the pairs `draw` picks (fixed: one look; sequential:
+  // looks of cs.sequential_batch seeds): the tally's document.
+  auto trials = [&](std::size_t n, bool sequential, const std::function<Pick()>& draw) {
+    Tally t;
+    for (std::size_t i = 0; i < cs.trials; ++i) {
+      std::size_t used = 0;
+      const GateLook look = run_trial(pool, draw(), n, cs.sequential_batch, settings, sequential, &used);
+      t.add(look, used);
+    }
+    return t.json(pool, settings);
+  };
+  ojson null = ojson::object();
   const std::size_t largest = *std::max_element(cs.sizes.begin(), cs.sizes.end());
-  for (std::size_t n : cs.sizes) {
-    if (n > eligible.size()) continue;
-    Tally t;
-    for (std::size_t i = 0; i < cs.trials; ++i) {
-      const Pick pick = null_pick(pool, draw_eligible(rng, n), rng);
-      std::size_t used = 0;
-      const GateLook look = run_trial(pool, pick, n, cs.sequential_batch, settings, false, &used);
-        t.add(look, used);
-    }
-    null[std::to_string(n)] = t.json(pool, settings);
-  }
-  if (largest <= eligible.size()) {
-    Tally t;
-    for (std::size_t i = 0; i < cs.trials; ++i) {
-      const Pick pick = null_pick(pool, draw_eligible(rng, largest), rng);
-      std::size_t used = 0;
-      const GateLook look = run_trial(pool, pick, largest, cs.sequential_batch, settings, true, &used);
-        t.add(look, used);
-    }
-    null["sequential"] = t.json(pool, settings);
-  }
+  for (std::size_t n : cs.sizes)
+    if (n <= eligible.size())
+      null[std::to_string(n)] = trials(n, false, [&] { return null_pick(pool, draw_eligible(rng, n), rng); });
+  if (largest <= eligible.size())
+    null["sequential"] = trials(largest, true, [&] { return null_pick(pool, draw_eligible(rng, largest), rng); });
   j["null"] = {{"what", "gate trials on harmless realisations: per trial n seeds drawn without replacement from the "
                         "perturbed seeds, and per scheme and seed an ordered pair of distinct realisations (reference, "
                         "candidate); 'changed' is a false alarm"},
@@ -347,27 +343,10 @@ ojson calibrate_gate(const CalibrationPool& pool, const GateSettings& settings, 
         moved = std::max(moved, elastic_difference(pool.realisations[s][k][0], pool.changes[c][s][k]).max_of_peak);
     pj["elastic_max_difference_of_peak"] = moved;
     ojson rates = ojson::object();
-    for (std::size_t n : cs.sizes) {
-      if (n > have) continue;
-      Tally t;
-      for (std::size_t i = 0; i < cs.trials; ++i) {
-        const Pick pick = change_pick(pool, c, rng.draw(have, n), rng);
-        std::size_t used = 0;
-        const GateLook look = run_trial(pool, pick, n, cs.sequential_batch, settings, false, &used);
-        t.add(look, used);
-      }
-      rates[std::to_string(n)] = t.json(pool, settings);
-    }
-    if (largest <= have) {
-      Tally t;
-      for (std::size_t i = 0; i < cs.trials; ++i) {
-        const Pick pick = change_pick(pool, c, rng.draw(have, largest), rng);
-        std::size_t used = 0;
-        const GateLook look = run_trial(pool, pick, largest, cs.sequential_batch, settings, true, &used);
-        t.add(look, used);
-      }
-      rates["sequential"] = t.json(pool, settings);
-    }
+    for (std::size_t n : cs.sizes)
+      if (n <= have) rates[std::to_string(n)] = trials(n, false, [&] { return change_pick(pool, c, rng.draw(have, n), rng); });
+    if (largest <= have)
+      rates["sequential"] = trials(largest, true, [&] { return change_pick(pool, c, rng.draw(have, largest), rng); });
     pj["per_size"] = rates;
     power.push_back(pj);
   }

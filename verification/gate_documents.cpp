@@ -1,5 +1,7 @@
 #include "verification/gate_documents.hpp"
 
+#include "verification/report.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -21,19 +23,6 @@ ojson number(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
 
 double percent(double v, double scale) { return scale != 0 ? 100 * v / std::abs(scale) : NAN; }
 
-std::string xml_escape(const std::string& s) {
-  std::string o;
-  for (char ch : s) {
-    switch (ch) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += ch;
-    }
-  }
-  return o;
-}
 
 const char* procedure_text =
     "paired differences (candidate minus golden, same seed); per scheme and metric a two-sided t-test "
@@ -205,15 +194,15 @@ std::string gate_junit(const GateRecord& r) {
   auto add = [&](const std::string& cls, const std::string& name, const std::string& failure,
                  const std::string& skip, const std::string& out) {
     ++tests;
-    cases << "    <testcase classname=\"" << xml_escape(cls) << "\" name=\"" << xml_escape(name) << "\">\n";
+    cases << "    <testcase classname=\"" << html_escape(cls) << "\" name=\"" << html_escape(name) << "\">\n";
     if (!failure.empty()) {
       ++failures;
-      cases << "      <failure message=\"" << xml_escape(failure) << "\"/>\n";
+      cases << "      <failure message=\"" << html_escape(failure) << "\"/>\n";
     } else if (!skip.empty()) {
       ++skipped;
-      cases << "      <skipped message=\"" << xml_escape(skip) << "\"/>\n";
+      cases << "      <skipped message=\"" << html_escape(skip) << "\"/>\n";
     }
-    cases << "      <system-out>" << xml_escape(out) << "</system-out>\n    </testcase>\n";
+    cases << "      <system-out>" << html_escape(out) << "</system-out>\n    </testcase>\n";
   };
   const bool strict = !r.expect_changed;  // each cell is a test only when nothing should change
   for (const auto& e : f.elastic) {

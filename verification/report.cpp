@@ -598,19 +598,6 @@ std::string provenance_value(const json& p, const std::string& key) {
 
 // ---------------------------------------------------------------- Markdown to HTML
 
-std::string html_escape(std::string_view s) {
-  std::string o;
-  for (char ch : s) {
-    switch (ch) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += ch;
-    }
-  }
-  return o;
-}
 
 std::string image_src(const std::string& src, const fs::path& base) {
   if (src.rfind("http", 0) == 0 || src.rfind("data:", 0) == 0) return src;
@@ -692,6 +679,20 @@ std::vector<std::string> table_cells(const std::string& line) {
 std::string sha_entry_path(const fs::path& p) { return p.string(); }
 
 }  // namespace
+
+std::string html_escape(std::string_view s) {
+  std::string o;
+  for (char ch : s) {
+    switch (ch) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += ch;
+    }
+  }
+  return o;
+}
 
 // ---------------------------------------------------------------- public
 

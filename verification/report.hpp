@@ -15,6 +15,7 @@
 // it has one, else png). Without gnuplot write_report throws std::runtime_error saying so.
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -51,6 +52,9 @@ struct ReportInputs {
   std::vector<ReportSection> extra;        // after the golden comparisons, before provenance
   std::vector<std::filesystem::path> input_files;  // other inputs to hash (goldens, tolerances, ...)
 };
+
+// &, <, > and " as entities: for HTML text and attributes, and for XML (the gate's JUnit file).
+std::string html_escape(std::string_view s);
 
 // True when every verify and trend check and every golden comparison passes.
 bool report_passes(const ReportInputs& in);
