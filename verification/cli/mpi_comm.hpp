@@ -105,7 +105,7 @@ class Comm {
   }
 
  private:
-  static constexpr int result_tag = 6;
+  [[maybe_unused]] static constexpr int result_tag = 6;
   bool active_ = false;
   int rank_ = 0, size_ = 1;
 };
