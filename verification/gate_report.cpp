@@ -131,13 +131,14 @@ ReportSection gate_calibration_section(const json& c, const json& margins, const
       if (n == "sequential") continue;
       plot += std::string(first ? "" : ", \\\n     ") + "'gate_oc.dat' index " + std::to_string(block++) +
               " using 1:2:3:4 with yerrorbars pt " + (n == "8" ? "6" : "7") + " ps 1.5 title " +
-              gp_str(ch.at("name").get<std::string>() + ", " + n + " seeds");
+              gp_str(ch.at("parameter").get<std::string>() + " = " + f(number(ch.at("value")), "%g") + ", " + n + " seeds");
       first = false;
     }
   const std::string body =
       "set title 'Operating characteristic of rocksph gate: rate of \"changed\" against the size of the change'\n"
       "set xlabel 'relative change of the parameter (%)'\nset ylabel 'rate of \"changed\"'\n"
-      "set yrange [-0.05:1.05]\nset logscale x\nset grid lc rgb '#dddddd'\nset key bottom right box opaque\n" +
+      "set termoption noenhanced\nset yrange [-0.05:1.05]\nset logscale x\nset grid lc rgb '#dddddd'\n"
+      "set key bottom right box opaque\n" +
       plot + "\n";
   sec.figures.push_back(gp.render("gate_operating_characteristic", 1000, 600,
                                   "# gate_operating_characteristic: the gate section of rocksph's report "
