@@ -249,7 +249,7 @@ ExistingRun check_existing_run(const fs::path& result_json, const RunParams& pla
     std::string d = first_difference(params_to_json(found), params_to_json(planned), "");
     return {false, "parameters differ: " + (d.empty() ? std::string("(field-by-field)") : d)};
   }
-  return {true, "complete"};
+  return {true, "complete", std::move(r)};
 }
 
 std::vector<std::size_t> runs_to_do(const EnsemblePlan& plan, const fs::path& out, std::vector<std::string>* reasons) {
@@ -802,7 +802,7 @@ std::string write_ensemble_json(const EnsemblePlan& plan, const fs::path& out, n
     const fs::path file = out / r.dir / "result.json";
     const ExistingRun e = check_existing_run(file, r.params);
     if (!e.keep) throw std::runtime_error(file.string() + ": " + e.reason);
-    per_run.push_back(run_metrics(read_result(file)));
+    per_run.push_back(run_metrics(e.result));
     if (hashes) (*hashes)[r.dir] = sha256_file(file);
   }
   const std::string text = ensemble_json_text(ensemble_json(plan, per_run));

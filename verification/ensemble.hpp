@@ -68,6 +68,7 @@ EnsemblePlan plan_ensemble(const RunParams& base, std::vector<EnsembleScheme> sc
 struct ExistingRun {
   bool keep = false;
   std::string reason;
+  nlohmann::json result;  // the document read back, when keep (so that it is parsed once)
 };
 ExistingRun check_existing_run(const std::filesystem::path& result_json, const RunParams& planned);
 

@@ -47,15 +47,20 @@ struct PoolPart {
 };
 
 // Per scheme, per seed of the plan: the complete run's member, or nothing (a pool still being run:
-// with --no-run the calibration uses what is complete, and says how much that is).
+// with --no-run the calibration uses what is complete, and says how much that is). Each result is
+// read once; the single-threaded runs' wall times are summed into wall / walls on the way.
 using Found = std::vector<std::vector<std::optional<EnsembleMember>>>;
-Found read_complete(const EnsemblePlan& plan, const fs::path& dir, bool require_all) {
+Found read_complete(const EnsemblePlan& plan, const fs::path& dir, bool require_all, double& wall, std::size_t& walls) {
   Found out(plan.schemes.size());
   for (const auto& r : plan.runs) {
     const fs::path file = dir / r.dir / "result.json";
     const ExistingRun e = check_existing_run(file, r.params);
     if (!e.keep && require_all) throw InputError("--pool", file.string() + ": " + e.reason);
-    out[r.scheme_index].push_back(e.keep ? std::optional(member_of_result(read_result(file))) : std::nullopt);
+    if (e.keep && e.result.at("performance").value("threads", 0) == 1) {
+      wall += e.result.at("performance").at("wall_seconds").get<double>();
+      ++walls;
+    }
+    out[r.scheme_index].push_back(e.keep ? std::optional(member_of_result(e.result)) : std::nullopt);
   }
   return out;
 }
@@ -123,7 +128,7 @@ int calibrate_command(const CalibrateOpts& o) {
   for (std::size_t s = 0; s < golden.schemes.size(); ++s)
     for (const auto& m : golden.members[s]) pool.realisations[s].push_back({m});
   for (std::size_t k = 0; k < eps.size(); ++k) {
-    const Found found = read_complete(parts[k].plan, fs::path(o.pool) / parts[k].name, !o.no_run);
+    const Found found = read_complete(parts[k].plan, fs::path(o.pool) / parts[k].name, !o.no_run, wall, walls);
     std::size_t n = 0;
     for (std::size_t s = 0; s < found.size(); ++s)
       for (std::size_t i = 0; i < found[s].size(); ++i)
@@ -133,7 +138,7 @@ int calibrate_command(const CalibrateOpts& o) {
   std::vector<CalibrationChange> used;
   for (std::size_t c = 0; c < changes.size(); ++c) {
     const auto& part = parts[eps.size() + c];
-    const Found found = read_complete(part.plan, fs::path(o.pool) / part.name, !o.no_run);
+    const Found found = read_complete(part.plan, fs::path(o.pool) / part.name, !o.no_run, wall, walls);
     std::size_t prefix = found.front().size();  // seeds 1..prefix complete in every scheme
     for (const auto& per_scheme : found)
       for (std::size_t i = 0; i < per_scheme.size(); ++i)
@@ -150,16 +155,6 @@ int calibrate_command(const CalibrateOpts& o) {
     used.back().seeds = prefix;
   }
   pool.change_list = used;
-  for (const auto& part : parts)
-    for (const auto& r : part.plan.runs) {
-      const fs::path file = fs::path(o.pool) / part.name / r.dir / "result.json";
-      if (!check_existing_run(file, r.params).keep) continue;
-      const auto doc = read_result(file);
-      if (doc.at("performance").value("threads", 0) == 1) {
-        wall += doc.at("performance").at("wall_seconds").get<double>();
-        ++walls;
-      }
-    }
   say("pool read: " + std::to_string(eps.size()) + " perturbations x " + std::to_string(golden.seeds.size()) +
       " seeds, " + std::to_string(changes.size()) + " changes; " +
       std::to_string(cs.trials) + " trials per case");
