@@ -59,6 +59,7 @@ mutants=(
   'verification/golden.cpp|rule.value * std::max(std::abs(gv), rule.floor);|rule.value * std::min(std::abs(gv), rule.floor);|killed'
   'verification/golden.cpp|(std::isfinite(row.difference) && row.difference <= rule.value);|(std::isfinite(row.difference) && row.difference >= rule.value);|killed'
   'verification/golden.cpp|    bool equal = ints ? (*g == *a) : (av == gv);|    bool equal = ints ? (*g != *a) : (av == gv);|killed'
+  'solver/kernel.hpp|const double inner = 3.0 * q * q - 6.0, outer = -3.0 * t * t;|const double inner = 3.0 * q * q - 6.0, outer = -1.0 * t * t;|killed'
 )
 
 # Replaces the one occurrence of $2 in file $1 by $3; 1 if absent, 2 if not unique.

@@ -4,6 +4,7 @@
 #include <gsl/gsl_rng.h>
 #include <gsl/gsl_sf_gamma.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -35,6 +36,30 @@ std::vector<double> weibull_cohesion(const std::vector<double>& u, const Heterog
     if (!(std::isfinite(c[i]) && c[i] > 0))
       throw InputError("heterogeneity.weibull_m", "gives the cohesion " + std::to_string(c[i]) + " Pa at u = " +
                                                       std::to_string(u[i]) + ": not a finite positive value");
+  }
+  return c;
+}
+
+int cell_index(int i, double dx, double cell, int cells) {
+  // dx / cell is exact for the study's ratios (powers of two), so a centre on a cell edge lands on
+  // it exactly and floor puts it in the upper cell, as documented.
+  const double k = std::floor((i + 0.5) * (dx / cell));
+  return static_cast<int>(std::clamp(k, 0.0, static_cast<double>(cells - 1)));
+}
+
+std::vector<double> specimen_cohesion(int nx, int ny, const Geometry& g, const Heterogeneity& h) {
+  const std::size_t n = static_cast<std::size_t>(nx) * ny;
+  if (!(h.cell > 0)) return weibull_cohesion(uniform_field(n, h.seed), h);
+  // As many cells as cover the specimen; a side within 1e-9 of a whole number of cells is that number.
+  auto cells_along = [&](double side) { return std::max(1, static_cast<int>(std::ceil(side / h.cell - 1e-9))); };
+  const int cx = cells_along(g.width), cy = cells_along(g.height);
+  const std::vector<double> field = weibull_cohesion(uniform_field(static_cast<std::size_t>(cx) * cy, h.seed), h);
+  std::vector<int> col_cell(nx);
+  for (int col = 0; col < nx; ++col) col_cell[col] = cell_index(col, g.dx, h.cell, cx);
+  std::vector<double> c(n);
+  for (int row = 0; row < ny; ++row) {
+    const std::size_t base = static_cast<std::size_t>(cell_index(row, g.dx, h.cell, cy)) * cx;
+    for (int col = 0; col < nx; ++col) c[static_cast<std::size_t>(row) * nx + col] = field[base + col_cell[col]];
   }
   return c;
 }

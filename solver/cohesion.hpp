@@ -15,6 +15,13 @@ std::vector<double> uniform_field(std::size_t n, std::uint64_t seed);
 // x0 / Gamma(1 + 1/m) when mean_matched (so that the mean is x0).
 std::vector<double> weibull_cohesion(const std::vector<double>& u, const Heterogeneity& h);
 
+// The cohesion of every particle of the nx x ny lattice of spacing g.dx (row-major from the bottom
+// left): one draw per particle, or with h.cell > 0 the draw of the cell each centre lies in.
+std::vector<double> specimen_cohesion(int nx, int ny, const Geometry& g, const Heterogeneity& h);
+
+// The cell (0-based, along one side) holding the centre (i + 1/2) dx, of `cells` cells of side `cell`.
+int cell_index(int i, double dx, double cell, int cells);
+
 // The scale actually used (x0, or the mean-matched scale).
 double weibull_scale(const Heterogeneity& h);
 

@@ -141,6 +141,13 @@ void validate(const RunParams& p) {
   }
   require(std::isfinite(h.uniform_cohesion) && h.uniform_cohesion >= 0, "heterogeneity.uniform_cohesion",
           "must be finite and >= 0 (Pa; 0 = Weibull)");
+  require(std::isfinite(h.cell) && h.cell >= 0, "heterogeneity.cell", "must be finite and >= 0 (m; 0 = one draw per particle)");
+  if (h.cell > 0) {
+    const double cells = std::ceil(g.width / h.cell) * std::ceil(g.height / h.cell);
+    require(cells <= static_cast<double>(kMaxParticles) && cells * sizeof(double) * 2 <= static_cast<double>(memory_limit()),
+            "heterogeneity.cell", "gives " + std::to_string(cells) + " cells: too many for the field (at most " +
+                                      std::to_string(kMaxParticles) + " and within memory)");
+  }
 
   const auto& l = p.loading;
   require(std::isfinite(l.platen_velocity) && l.platen_velocity >= 0 && l.platen_velocity < 100,

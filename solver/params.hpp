@@ -59,6 +59,12 @@ struct Heterogeneity {
   bool mean_matched = false;    // option: x0 / Gamma(1 + 1/m) so that the mean is 33 MPa
   std::uint64_t seed = 2020;    // the one uniform field shared by every scheme
   double uniform_cohesion = 0;  // > 0: every particle gets this c (Pa) instead of a Weibull draw
+  // 0 (default): one draw per particle. > 0: the field is drawn on square cells of this side (m),
+  // row by row from the bottom left as the particles are, and each particle takes the cohesion of
+  // the cell its centre lies in (a centre on a cell edge belongs to the cell above / to the right).
+  // The material then stays the same when dx is refined (SPEC.md §6); cell = dx gives the same
+  // draws, particle for particle, as the default.
+  double cell = 0;
 };
 
 struct Loading {

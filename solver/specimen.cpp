@@ -23,7 +23,7 @@ Particles make_specimen(const RunParams& params) {
       p.rho[i] = params.material.density;
     }
   }
-  p.cohesion = weibull_cohesion(uniform_field(n, params.heterogeneity.seed), params.heterogeneity);
+  p.cohesion = specimen_cohesion(p.nx, p.ny, g, params.heterogeneity);
   return p;
 }
 

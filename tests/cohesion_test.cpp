@@ -109,5 +109,50 @@ TEST(Cohesion, EveryAcceptedShapeGivesFinitePositiveCohesionsAtTheGeneratorsExtr
   }
 }
 
+// The fixed physical grid (heterogeneity.cell): the material is the same whatever dx.
+TEST(Cohesion, CellFieldAtTheLatticeSpacingIsTheParticleField) {
+  Geometry g;  // the paper's 50 x 100 lattice at dx = 1 mm
+  Heterogeneity h = shape(3.0);
+  const auto per_particle = specimen_cohesion(50, 100, g, h);
+  h.cell = 1e-3;
+  EXPECT_EQ(specimen_cohesion(50, 100, g, h), per_particle);  // bit for bit: the goldens rest on it
+}
+
+TEST(Cohesion, CellFieldIsTheSameMaterialOnAFinerAndACoarserLattice) {
+  Heterogeneity h = shape(2.5);
+  h.seed = 11;
+  h.cell = 1e-3;
+  Geometry g1, g05, g2;
+  g05.dx = 0.5e-3;
+  g2.dx = 2e-3;
+  const auto c1 = specimen_cohesion(50, 100, g1, h);
+  const auto c05 = specimen_cohesion(100, 200, g05, h);
+  const auto c2 = specimen_cohesion(25, 50, g2, h);
+  for (int row = 0; row < 200; ++row)  // four half-size particles in each 1 mm cell
+    for (int col = 0; col < 100; ++col) ASSERT_EQ(c05[row * 100 + col], c1[(row / 2) * 50 + col / 2]) << row << "," << col;
+  for (int row = 0; row < 50; ++row)  // a 2 mm particle's centre is the corner of four cells: the upper right one
+    for (int col = 0; col < 25; ++col) ASSERT_EQ(c2[row * 25 + col], c1[(2 * row + 1) * 50 + 2 * col + 1]) << row << "," << col;
+}
+
+TEST(Cohesion, CellIndexPutsAnEdgeInTheUpperCellAndClampsTheLast) {
+  EXPECT_EQ(cell_index(0, 2e-3, 1e-3, 50), 1);    // centre 1 mm: on the edge between cells 0 and 1
+  EXPECT_EQ(cell_index(3, 0.25e-3, 1e-3, 50), 0); // centre 0.875 mm
+  EXPECT_EQ(cell_index(4, 0.25e-3, 1e-3, 50), 1); // centre 1.125 mm
+  EXPECT_EQ(cell_index(24, 3e-3, 1e-3, 50), 49);  // 73.5 mm lies past the 50 mm side: the last cell
+}
+
+TEST(Cohesion, CellMustBeFiniteAndNonNegative) {
+  for (double bad : {-1e-3, std::nan(""), HUGE_VAL, 1e-12}) {
+    RunParams p;
+    p.heterogeneity.cell = bad;
+    try {
+      validate(p);
+      ADD_FAILURE() << "cell " << bad << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field, "heterogeneity.cell") << bad;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace rocksph

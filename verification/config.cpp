@@ -153,6 +153,8 @@ nlohmann::json params_to_json(const RunParams& p) {
                         {"mean_matched", h.mean_matched},
                         {"seed", h.seed},
                         {"uniform_cohesion", h.uniform_cohesion}};
+  // Written only when set, for the reason given for loading.contact below.
+  if (h.cell > 0) j["heterogeneity"]["cell"] = h.cell;
   j["loading"] = {{"platen_velocity", l.platen_velocity}, {"platen", platen_name(l.platen)}};
   // Written only when not the default: the goldens and every result from before the option have no
   // such key, and a missing key reads as bilateral, so they stay the same parameters key for key.
@@ -205,6 +207,7 @@ RunParams params_from_json(const nlohmann::json& j, RunParams p) {
     g.boolean("mean_matched", p.heterogeneity.mean_matched);
     g.unsigned64("seed", p.heterogeneity.seed);
     g.number("uniform_cohesion", p.heterogeneity.uniform_cohesion);
+    g.number("cell", p.heterogeneity.cell);
     g.finish();
   }
   if (auto it = j.find("loading"); it != j.end()) {
@@ -353,7 +356,7 @@ bool params_equal(const RunParams& a, const RunParams& b) {
          ma.poisson == mb.poisson && ma.phi0_deg == mb.phi0_deg && ma.phi1_deg == mb.phi1_deg &&
          ma.k1 == mb.k1 && ma.k2 == mb.k2 && ma.failure == mb.failure && ha.weibull_m == hb.weibull_m &&
          ha.weibull_x0 == hb.weibull_x0 && ha.mean_matched == hb.mean_matched && ha.seed == hb.seed &&
-         ha.uniform_cohesion == hb.uniform_cohesion && la.platen_velocity == lb.platen_velocity &&
+         ha.uniform_cohesion == hb.uniform_cohesion && ha.cell == hb.cell && la.platen_velocity == lb.platen_velocity &&
          la.platen == lb.platen && la.contact == lb.contact && la.bottom_contact == lb.bottom_contact && na.dt == nb.dt && na.steps == nb.steps && na.av_alpha == nb.av_alpha &&
          na.av_beta == nb.av_beta && na.av_eta == nb.av_eta && na.gradient_correction == nb.gradient_correction &&
          na.jaumann == nb.jaumann && na.curve_every == nb.curve_every && na.ae_bin == nb.ae_bin;

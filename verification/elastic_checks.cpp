@@ -75,7 +75,29 @@ std::string fmt(const char* pattern, double a, double b = 0, double c = 0) {
   return buf;
 }
 
+// The slope over eps_a >= 0.3e-3: the first few transits of the start-up wave are left out.
+double modulus_slope(const RunResult& r) {
+  std::vector<double> strain, stress;
+  for (const auto& c : r.curve) {
+    if (c.strain < 0.3e-3) continue;
+    strain.push_back(c.strain);
+    stress.push_back(c.stress);
+  }
+  return slope(strain, stress);
+}
+
 }  // namespace
+
+double measured_p_wave_speed(const RunParams& p, int threads) {
+  // The confined column is 1D strain whatever its width; at least 4 particles keep the lattice valid.
+  return front_speed(p, true, std::max(4e-3, 4 * p.geometry.dx), 0.2, 20e-3, threads);
+}
+double measured_bar_wave_speed(const RunParams& p, int threads) { return front_speed(p, false, 10e-3, 0.6, 80e-3, threads); }
+double measured_modulus(const RunParams& p, int threads) {
+  RunParams q = p;
+  q.material.failure = false;
+  return modulus_slope(run_specimen(q, threads));
+}
 
 std::vector<Check> elastic_checks(int threads, const RunParams& base, const RunParams* solver) {
   const RunParams& run = solver ? *solver : base;
@@ -87,7 +109,7 @@ std::vector<Check> elastic_checks(int threads, const RunParams& base, const RunP
   {
     const double continuum = e.p_wave;
     const double expected = speed_factor(base) * continuum;
-    const double measured = front_speed(run, true, 4e-3, 0.2, 20e-3, threads);
+    const double measured = measured_p_wave_speed(run, threads);
     checks.push_back(make_check(
         "p_wave_speed", expected, measured, 0.01 * expected, "m/s",
         fmt("1D-strain front in a 4 x 200 mm confined column, stations 20-100 mm below the platen; "
@@ -99,7 +121,7 @@ std::vector<Check> elastic_checks(int threads, const RunParams& base, const RunP
   {
     const double continuum = std::sqrt(e.bar_modulus / rho);
     const double expected = speed_factor(base) * continuum;
-    const double measured = front_speed(run, false, 10e-3, 0.6, 80e-3, threads);
+    const double measured = measured_bar_wave_speed(run, threads);
     checks.push_back(make_check(
         "bar_wave_speed", expected, measured, 0.05 * expected, "m/s",
         fmt("front in a 10 x 600 mm bar with free faces, stations 80-400 mm below the platen; continuum "
@@ -113,15 +135,9 @@ std::vector<Check> elastic_checks(int threads, const RunParams& base, const RunP
     RunParams p = run;
     p.material.failure = false;
     const RunResult r = run_specimen(p, threads);
-    std::vector<double> strain, stress;
-    for (const auto& c : r.curve) {
-      if (c.strain < 0.3e-3) continue;  // the first few transits of the start-up wave
-      strain.push_back(c.strain);
-      stress.push_back(c.stress);
-    }
     const double continuum = e.bar_modulus;
     const double expected = modulus_factor(base) * continuum;
-    const double measured = slope(strain, stress);
+    const double measured = modulus_slope(r);
     checks.push_back(make_check(
         "elastic_modulus", expected / 1e9, measured / 1e9, 0.03 * expected / 1e9, "GPa",
         fmt("slope of sigma_a-eps_a over eps_a in [0.3e-3, %.2g] of the 50 x 100 mm specimen, failure off; "

@@ -11,6 +11,15 @@ namespace rocksph {
 // The expected values come from `base`; the solver runs `*solver` when given (else `base`), so that
 // a test can break the solver on purpose (a wrong modulus, a wrong smoothing length) and watch the
 // checks fail.
+// The measurements behind the checks, each on the lattice of p (p.geometry.dx, h_over_dx, the
+// gradient correction; the specimen's own sizes are fixed in mm so that a refined lattice measures
+// the same physical column): the front speed in a laterally confined 4 x 200 mm column (1D
+// strain; 4 dx wide when dx > 1 mm), in a free 10 x 600 mm bar, and the slope of sigma_a-eps_a of p's specimen with failure
+// off over eps_a in [0.3e-3, end]. Each returns 0 when the front never reaches every station.
+double measured_p_wave_speed(const RunParams& p, int threads);
+double measured_bar_wave_speed(const RunParams& p, int threads);
+double measured_modulus(const RunParams& p, int threads);
+
 std::vector<Check> elastic_checks(int threads, const RunParams& base = RunParams{}, const RunParams* solver = nullptr);
 
 }  // namespace rocksph

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "solver/fingerprint.hpp"
+#include "verification/convergence_report.hpp"
 #include "verification/ensemble.hpp"
 #include "verification/ensemble_report.hpp"
 #include "verification/gate_report.hpp"
@@ -87,6 +88,12 @@ std::vector<ReportSection> reproduce_extra_sections(const ReportInputs& in, cons
     sections.push_back(gate_calibration_section(load_json_file(calibration),
                                                 load_json_file(source_dir() / "reference" / "gate.json"),
                                                 out_dir / "gate"));
+  }
+  // The committed solution-verification study (a long study, not re-run here).
+  const std::filesystem::path convergence = source_dir() / "reference" / "convergence" / "convergence.json";
+  if (std::filesystem::exists(convergence)) {
+    say("convergence: the committed study " + convergence.string());
+    sections.push_back(convergence_section(load_json_file(convergence), out_dir / "convergence"));
   }
   return sections;
 }

@@ -127,6 +127,7 @@ ShearBand main_shear_band(const json& r) {
   if (angle <= -90) angle += 180;
   if (angle > 90) angle -= 180;
   band.angle_deg = angle;
+  band.width_spacings = std::sqrt(12.0 * std::max(0.0, eig.eigenvalues()(0)) / static_cast<double>(best.size()) + 1.0);
   std::vector<std::string> faces;
   if (left) faces.push_back("left");
   if (right) faces.push_back("right");

@@ -18,6 +18,9 @@ struct ShearBand {
   std::string faces;          // e.g. "left+right", "top+left"
   double angle_deg = 0;       // principal axis from the horizontal, in (-90, 90]
   double outside_share = 0;   // failed particles outside the band / failed
+  // sqrt(12 var + 1), var the variance across the principal axis in lattice spacings squared: a
+  // straight band k rows thick has var (k^2 - 1) / 12, so this is its thickness k in spacings.
+  double width_spacings = 0;
 };
 
 ShearBand main_shear_band(const nlohmann::json& result);

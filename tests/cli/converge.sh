@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# rocksph converge end to end on a small specimen (20 x 40 mm, dx = 2 and 1 mm, two seeds of scheme
+# 1): convergence.json with the elastic series and the failure levels, the Markdown and its figures;
+# a second invocation resumes (runs nothing); the fixed-grid cohesion at dx = 1 mm reproduces the
+# ordinary run bit for bit; bad options give one line naming the option and exit 2.
+set -u
+ROCKSPH=${ROCKSPH:-${ROCKSPH_BUILD_DIR:-build}/rocksph}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+fail=0
+die() { echo "FAIL $*"; fail=1; }
+
+echo '{"geometry": {"width": 0.02, "height": 0.04}, "numerics": {"steps": 3000}}' >small.json
+"$ROCKSPH" converge --config small.json --dx 2,1 --h-over-dx 1.2 --h-dx 2,1 --schemes 1 --seeds 2 --jobs 2 --threads 2 \
+  --out study >out.txt 2>err.txt || die "converge: exit $? $(tail -3 err.txt)"
+for f in convergence.json convergence.md figures/convergence_elastic.png figures/convergence_failure.png \
+  elastic/h1.2-plain/dx1.json elastic/h1.2-corrected/dx2.json failure/dx2/scheme1/seed2/result.json; do
+  [ -s "study/$f" ] || die "study/$f missing"
+done
+jq -e '.schema == "rocksph.convergence/1" and (.elastic | length) == 2 and (.failure[0].quantities | length) == 8' \
+  study/convergence.json >/dev/null || die "document layout"
+# The plain series' P-wave speed tends to the lattice factor times the continuum (SPEC.md §4).
+jq -e '.elastic[0].quantities[0] | .quantity == "p_wave_speed" and (.limit_factor - 0.9452 | fabs) < 1e-4
+  and (.levels[1].error_vs_limit | fabs) < 0.01' study/convergence.json >/dev/null || die "p-wave limit"
+grep -q 'failure runs at dx = 1 mm' err.txt || die "no progress line"
+grep -q '^scheme 1, peak_stress: ' out.txt || die "no summary on stdout"
+
+# Resumed: nothing re-run, the same elastic numbers.
+jq -S .elastic study/convergence.json >e1.json
+"$ROCKSPH" converge --config small.json --dx 2,1 --h-over-dx 1.2 --h-dx 2,1 --schemes 1 --seeds 2 --jobs 2 --threads 2 \
+  --out study >out2.txt 2>err2.txt || die "resume: exit $?"
+[ "$(grep -c '2 runs, 2 complete, 0 to do' err2.txt)" -eq 2 ] || die "resume re-ran: $(head -5 err2.txt)"
+[ "$(jq -S .elastic study/convergence.json)" = "$(cat e1.json)" ] || die "elastic changed on resume"
+
+# The fixed 1 mm grid at dx = 1 mm is the ordinary field: the same fingerprint.
+fp() { jq -r .summary.fingerprint "$1"; }
+echo '{"geometry": {"width": 0.02, "height": 0.04}, "numerics": {"steps": 600}}' >a.json
+echo '{"geometry": {"width": 0.02, "height": 0.04}, "numerics": {"steps": 600}, "heterogeneity": {"cell": 0.001}}' >b.json
+"$ROCKSPH" run --config a.json --quiet --out ra || die "run a"
+"$ROCKSPH" run --config b.json --quiet --out rb || die "run b"
+[ "$(fp ra/result.json)" = "$(fp rb/result.json)" ] || die "cell = dx changed the run"
+jq -e '.parameters.heterogeneity.cell == 0.001' rb/result.json >/dev/null || die "cell not recorded"
+jq -e '.parameters.heterogeneity | has("cell") | not' ra/result.json >/dev/null || die "default cell written"
+
+# Bad options.
+bad() {
+  local want=$1
+  shift
+  "$ROCKSPH" converge --out bad "$@" >/dev/null 2>bad.txt
+  local rc=$?
+  [ $rc -eq 2 ] || die "converge $*: exit $rc, want 2"
+  [ "$(wc -l <bad.txt)" -eq 1 ] || die "converge $*: $(wc -l <bad.txt) lines"
+  grep -q -- "$want" bad.txt || die "converge $*: $(cat bad.txt)"
+}
+bad --dx --dx 2,1,0.3
+bad --dx --dx 2,x
+bad --dx --dx 3,1.5
+bad --seeds --seeds 1
+bad --cell --cell -1
+bad --elastic-only --elastic-only --failure-only
+exit $fail

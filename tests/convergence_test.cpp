@@ -1,0 +1,155 @@
+#include "verification/convergence.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "solver/kernel.hpp"
+#include "verification/elastic_checks.hpp"
+
+namespace rocksph {
+namespace {
+
+TEST(Convergence, LatticeFactorIsSpecsValueAndTendsToOne) {
+  EXPECT_NEAR(lattice_factor(1.2), 0.9452, 5e-5);  // SPEC.md §4
+  // The lattice sum approaches the integral (1) as the support covers more spacings, not monotonically.
+  EXPECT_NEAR(lattice_factor(1.5), 0.98327, 1e-5);
+  EXPECT_NEAR(lattice_factor(2.0), 0.99159, 1e-5);
+  EXPECT_LT(std::abs(1 - lattice_factor(4.0)), std::abs(1 - lattice_factor(2.0)));
+  EXPECT_NEAR(speed_limit_factor(1.2, true), std::sqrt(lattice_factor(1.2)), 1e-15);
+  EXPECT_EQ(modulus_limit_factor(1.2, true), 1.0);
+}
+
+TEST(Convergence, LatticeFactorAgreesWithTheSolversKernel) {
+  // The same sum through the solver's kernel class: the two codes of SPEC.md's formula agree.
+  for (double h : {1.2, 1.5, 2.0}) {
+    const HyperbolicKernel k(h);
+    double sum = 0;
+    for (int i = -5; i <= 5; ++i)
+      for (int j = -5; j <= 5; ++j) {
+        const double r = std::hypot(i, j);
+        if (r == 0 || r >= k.support()) continue;
+        sum += static_cast<double>(i) * k.gradW_factor(r) * static_cast<double>(-i);
+      }
+    EXPECT_NEAR(sum, lattice_factor(h), 1e-12) << h;
+  }
+}
+
+TEST(Convergence, RichardsonRecoversASecondOrderSequence) {
+  auto f = [](double dx) { return 3.0 + 0.7 * dx * dx; };
+  const Richardson r = richardson(f(0.25), f(0.5), f(1.0), 2.0);
+  EXPECT_EQ(r.behaviour, "monotone");
+  EXPECT_NEAR(r.order, 2.0, 1e-9);
+  EXPECT_NEAR(r.extrapolated, 3.0, 1e-9);
+  // GCI_fine = 1.25 |e21 / f1| / (r^p - 1) (Roache).
+  EXPECT_NEAR(r.gci_fine, 1.25 * std::abs((f(0.25) - f(0.5)) / f(0.25)) / 3.0, 1e-12);
+}
+
+TEST(Convergence, RichardsonNamesOscillationDivergenceAndAConstant) {
+  EXPECT_EQ(richardson(1.0, 2.0, 1.5, 2.0).behaviour, "oscillatory");
+  EXPECT_TRUE(std::isnan(richardson(1.0, 2.0, 1.5, 2.0).order));
+  EXPECT_EQ(richardson(0.0, 1.0, 1.5, 2.0).behaviour, "diverging");  // the changes grow with refinement
+  EXPECT_EQ(richardson(5.0, 5.0, 5.0, 2.0).behaviour, "constant");
+  EXPECT_NEAR(observed_order(0.04, 0.01, 2.0), 2.0, 1e-12);
+}
+
+TEST(Convergence, AtResolutionKeepsCourantStrainAndSampling) {
+  const RunParams base;
+  const RunParams p = at_resolution(base, 0.5e-3);
+  EXPECT_EQ(p.geometry.dx, 0.5e-3);
+  EXPECT_DOUBLE_EQ(p.numerics.dt, 0.75e-7);
+  EXPECT_EQ(p.numerics.steps, 18000);
+  EXPECT_EQ(p.numerics.curve_every, 40);
+  EXPECT_EQ(p.numerics.ae_bin, 40);
+  EXPECT_DOUBLE_EQ(p.numerics.dt * p.numerics.steps, base.numerics.dt * base.numerics.steps);
+  const RunParams c = at_resolution(base, 2e-3);
+  EXPECT_EQ(c.numerics.steps, 4500);
+  EXPECT_EQ(c.numerics.ae_bin, 10);
+  try {
+    at_resolution(base, 3e-3);  // 20 / 3 steps per bin
+    ADD_FAILURE() << "dx = 3 mm accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field, "--dx");
+  }
+}
+
+TEST(Convergence, ElasticStudyReportsErrorsAgainstContinuumAndLimitWithTheirOrder) {
+  RunParams base;
+  const Elastic e(base.material);
+  const double cp = e.p_wave, f = lattice_factor(1.2);
+  ElasticSeries s;
+  // A first-order approach to the limit f c from below: -4%, -2%, -1%.
+  for (double dx : {2e-3, 1e-3, 0.5e-3}) s.levels.push_back({dx, f * cp * (1 - 0.02 * dx / 1e-3), 0, 0, 1.0});
+  const auto j = elastic_study_json(base, {s});
+  const auto& q = j[0]["quantities"][0];
+  EXPECT_EQ(q["quantity"], "p_wave_speed");
+  EXPECT_NEAR(q["levels"][2]["error_vs_limit"].get<double>(), -0.01, 1e-12);
+  EXPECT_NEAR(q["levels"][2]["error_vs_continuum"].get<double>(), f * 0.99 - 1, 1e-12);
+  EXPECT_NEAR(q["levels"][2]["observed_order_vs_limit"].get<double>(), 1.0, 1e-9);
+  EXPECT_NE(q["statement"].get<std::string>().find("falls monotonically"), std::string::npos);
+  EXPECT_EQ(j[0]["quantities"][1]["levels"].size(), 0u);  // not measured: left out
+}
+
+TEST(Convergence, FailureStudyExtrapolatesTheSeedMeansAndPairsTheSeeds) {
+  FailureScheme s;
+  s.scheme = 1;
+  s.m = 2.5;
+  // Peak stress 60 + 4 dx^2 (dx in mm) plus a per-seed offset: monotone, order 2, limit 60 + offset mean.
+  const double offsets[3] = {-1.0, 0.0, 1.0};
+  for (double dx : {2.0, 1.0, 0.5, 0.25}) {
+    FailureLevel l;
+    l.dx = dx * 1e-3;
+    for (int k = 0; k < 3; ++k) {
+      FailureValues v;
+      v.peak_MPa = 60 + 4 * dx * dx + offsets[k];
+      v.band_width_mm = 3 * dx;  // a band as wide as three spacings: tracks dx
+      v.band_width_over_dx = 3;
+      v.seconds = 1;
+      l.seeds.push_back(static_cast<std::uint64_t>(k + 1));
+      l.runs.push_back(v);
+    }
+    s.levels.push_back(l);
+  }
+  const auto j = failure_study_json({s});
+  const auto& peak = j[0]["quantities"][0];
+  EXPECT_EQ(peak["quantity"], "peak_stress");
+  EXPECT_EQ(peak["richardson_finest"]["behaviour"], "monotone");
+  EXPECT_NEAR(peak["richardson_finest"]["observed_order"].get<double>(), 2.0, 1e-9);
+  EXPECT_NEAR(peak["richardson_finest"]["extrapolated"].get<double>(), 60.0, 1e-9);
+  EXPECT_NEAR(peak["paper_resolution_error"].get<double>(), 4.0 / 60.0, 1e-9);
+  // The seed offsets cancel in the pairing: the change from 1 mm to 0.25 mm is resolved.
+  EXPECT_TRUE(peak["levels"][1]["change_to_finest"]["resolved"].get<bool>());
+  EXPECT_NEAR(peak["levels"][1]["change_to_finest"]["mean"].get<double>(), 4 - 0.25, 1e-9);
+  const auto& width = j[0]["quantities"][6];
+  EXPECT_EQ(width["quantity"], "band_width");
+  // Linear in dx: Richardson extrapolates a zero width at first order, and the statement says why.
+  EXPECT_NEAR(width["richardson_finest"]["observed_order"].get<double>(), 1.0, 1e-9);
+  EXPECT_NEAR(width["richardson_finest"]["extrapolated"].get<double>(), 0.0, 1e-9);
+  EXPECT_NE(width["statement"].get<std::string>().find("tracks dx"), std::string::npos) << width["statement"];
+}
+
+// The short elastic study of the default suite: the plain scheme at h/dx 1.2 on dx = 2 and 1 mm,
+// measured, against SPEC.md §4's theory. The confined column has no free face: its front speed is
+// at the limit f c_p at both resolutions (the half-amplitude pick resolves about 1%). The free bar's
+// faces have truncated kernel support in a layer about 2h = 2.4 dx thick, a share of the width that
+// halves with dx: its error against f c_b is first order in dx (measured -7.97% -> -4.02%, 0.99).
+// A broken kernel gradient moves c_p off f c_p, f summed from SPEC.md's formula, not the solver's.
+TEST(Convergence, ElasticOrderAtTwoResolutionsMatchesTheTheory) {
+  const RunParams base;
+  const Elastic e(base.material);
+  const double f = lattice_factor(1.2), cp = e.p_wave, cb = std::sqrt(e.bar_modulus / base.material.density);
+  double bar_error[2];
+  int k = 0;
+  for (double dx : {2e-3, 1e-3}) {
+    const RunParams p = at_resolution(base, dx);
+    EXPECT_NEAR(measured_p_wave_speed(p, 2) / (f * cp), 1.0, 0.01) << dx;
+    bar_error[k++] = measured_bar_wave_speed(p, 2) / (f * cb) - 1.0;
+  }
+  EXPECT_LT(bar_error[1], 0.0);  // the faces soften: below the limit
+  const double order = observed_order(bar_error[0], bar_error[1], 2.0);
+  EXPECT_GT(order, 0.7) << bar_error[0] << " -> " << bar_error[1];
+  EXPECT_LT(order, 1.3) << bar_error[0] << " -> " << bar_error[1];
+}
+
+}  // namespace
+}  // namespace rocksph

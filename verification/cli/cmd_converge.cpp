@@ -1,0 +1,292 @@
+// rocksph converge [--out DIR] [--dx 2,1,0.5,0.25] [--h-over-dx 1.2,1.5,2] [--h-dx 2,1,0.5]
+//                  [--schemes 1,4] [--seeds 3] [--cell 1] [--elastic-only | --failure-only]
+//                  [--jobs J] [--threads T] [--config FILE] [--no-run]
+// The solution-verification study (verification/convergence.hpp). Steps:
+//  1. the plan: elastic series (each h/dx with and without the gradient correction; the first
+//     h/dx over --dx, the others over --h-dx) and failure ensembles (--schemes x seeds 1..N at
+//     every --dx, the cohesion drawn on --cell mm cells so that the material stays the same);
+//  2. the elastic measurements, each kept in DIR/elastic/<series>/dx<mm>.json (resumable);
+//  3. the failure runs, one ensemble folder per dx, DIR/failure/dx<mm> (resumable);
+//  4. DIR/convergence.json, DIR/convergence.md and its figures.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "solver/params.hpp"
+#include "verification/atomic_file.hpp"
+#include "verification/cli/command.hpp"
+#include "verification/config.hpp"
+#include "verification/convergence.hpp"
+#include "verification/convergence_report.hpp"
+#include "verification/elastic_checks.hpp"
+#include "verification/ensemble.hpp"
+#include "verification/provenance.hpp"
+#include "verification/result_io.hpp"
+
+namespace rocksph::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using clock_type = std::chrono::steady_clock;
+using ojson = nlohmann::ordered_json;
+
+struct ConvergeOpts {
+  std::string out = "out/convergence", dx = "2,1,0.5,0.25", h_over_dx = "1.2,1.5,2", h_dx = "2,1,0.5";
+  std::string schemes = "1,4", config;
+  long seeds = 3;
+  double cell_mm = 1.0;
+  bool elastic_only = false, failure_only = false, no_run = false;
+  int jobs = 2, threads = 0;
+};
+
+void say(const std::string& line) { std::cerr << "converge: " << line << "\n" << std::flush; }
+
+std::string mm(double dx) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", dx * 1e3);
+  return b;
+}
+
+// "2,1,0.5" -> metres, coarse to fine, each half the previous (Richardson needs a constant ratio).
+std::vector<double> parse_dx_list(const std::string& text, const char* option) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (item.empty() || used != item.size() || !(std::isfinite(v) && v > 0))
+      throw InputError(option, "'" + item + "' is not a positive number of mm");
+    out.push_back(v * 1e-3);
+  }
+  if (out.empty()) throw InputError(option, "must list at least one value");
+  for (std::size_t k = 1; k < out.size(); ++k)
+    if (std::abs(out[k - 1] / out[k] - 2.0) > 1e-9)
+      throw InputError(option, "must halve from each value to the next, coarse to fine (e.g. 2,1,0.5,0.25)");
+  return out;
+}
+
+std::vector<double> parse_numbers(const std::string& text, const char* option) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (item.empty() || used != item.size() || !std::isfinite(v)) throw InputError(option, "'" + item + "' is not a number");
+    out.push_back(v);
+  }
+  if (out.empty()) throw InputError(option, "must list at least one value");
+  return out;
+}
+
+// --- 2. one elastic level, cached in its own file -------------------------------------------------
+ElasticLevel elastic_level(const RunParams& p, const fs::path& file, bool run, int threads) {
+  ElasticLevel l;
+  l.dx = p.geometry.dx;
+  if (fs::exists(file)) {
+    const nlohmann::json j = read_json_file(file, "elastic level");
+    if (j.contains("parameters") && params_equal(params_from_json(j.at("parameters")), p)) {
+      l.p_wave = j.at("p_wave_speed").get<double>();
+      l.bar_wave = j.at("bar_wave_speed").get<double>();
+      l.modulus = j.at("modulus").get<double>();
+      l.seconds = j.at("seconds").get<double>();
+      return l;
+    }
+  }
+  if (!run) throw InputError("--no-run", file.string() + " is missing or from other parameters");
+  const auto start = clock_type::now();
+  l.p_wave = measured_p_wave_speed(p, threads);
+  l.bar_wave = measured_bar_wave_speed(p, threads);
+  l.modulus = measured_modulus(p, threads);
+  l.seconds = std::chrono::duration<double>(clock_type::now() - start).count();
+  ojson j = {{"parameters", params_to_json(p)}, {"p_wave_speed", l.p_wave}, {"bar_wave_speed", l.bar_wave},
+             {"modulus", l.modulus},            {"seconds", l.seconds}};
+  write_file_atomic(file, j.dump(1) + "\n");
+  return l;
+}
+
+// The headline lines of the study, from its document: the paper's resolution against the limit.
+std::vector<std::string> summary_lines(const ojson& elastic, const ojson& failure) {
+  std::vector<std::string> out;
+  for (const auto& s : elastic) {
+    if (s.at("h_over_dx").get<double>() != 1.2) continue;
+    for (const auto& q : s.at("quantities"))
+      for (const auto& l : q.at("levels"))
+        if (l.at("dx_mm").get<double>() == 1.0) {
+          char b[320];
+          std::snprintf(b, sizeof b, "elastic, h/dx 1.2 %s, %s at dx = 1 mm: %+.2f%% from the continuum, %+.2f%% from the "
+                        "discretisation's limit (%.4f x continuum)",
+                        s.at("gradient_correction").get<bool>() ? "corrected" : "plain", q.at("quantity").get<std::string>().c_str(),
+                        100 * l.at("error_vs_continuum").get<double>(), 100 * l.at("error_vs_limit").get<double>(),
+                        q.at("limit_factor").get<double>());
+          out.push_back(b);
+        }
+  }
+  for (const auto& s : failure)
+    for (const auto& q : s.at("quantities"))
+      out.push_back("scheme " + std::to_string(s.at("scheme").get<int>()) + ", " + q.at("quantity").get<std::string>() + ": " +
+                    q.at("statement").get<std::string>());
+  return out;
+}
+
+int converge_command(const ConvergeOpts& o) {
+  const auto start = clock_type::now();
+  // --- 1. The plan. ----------------------------------------------------------------------------------
+  const RunParams base = o.config.empty() ? RunParams{} : params_from_json(read_json_file(o.config, "--config"));
+  const std::vector<double> dxs = parse_dx_list(o.dx, "--dx"), h_dxs = parse_dx_list(o.h_dx, "--h-dx");
+  const std::vector<double> hs = parse_numbers(o.h_over_dx, "--h-over-dx");
+  if (o.elastic_only && o.failure_only) throw InputError("--elastic-only", "excludes --failure-only");
+  if (o.seeds < 2 || o.seeds > 64) throw InputError("--seeds", "must lie in 2..64 (a spread needs two)");
+  if (!(std::isfinite(o.cell_mm) && o.cell_mm > 0)) throw InputError("--cell", "must be a positive number of mm");
+  if (o.jobs < 1 || o.jobs > 256) throw InputError("--jobs", "must lie in 1..256");
+  const fs::path out(o.out);
+  try {  // the folder must take a file before hours of runs, not after them
+    fs::create_directories(out);
+    write_file_atomic(out / ".rocksph-write-probe", "");
+    fs::remove(out / ".rocksph-write-probe");
+  } catch (const std::exception& e) {
+    throw InputError("--out", "cannot write into " + out.string() + " (" + e.what() + ")");
+  }
+  struct Series {
+    ElasticSeries s;
+    std::vector<RunParams> params;
+  };
+  std::vector<Series> series;
+  if (!o.failure_only)
+    for (std::size_t k = 0; k < hs.size(); ++k)
+      for (bool corrected : {false, true}) {
+        Series s;
+        s.s.h_over_dx = hs[k];
+        s.s.corrected = corrected;
+        for (double dx : k == 0 ? dxs : h_dxs) {
+          RunParams p = base;
+          p.geometry.h_over_dx = hs[k];
+          p.numerics.gradient_correction = corrected;
+          s.params.push_back(at_resolution(p, dx));
+        }
+        series.push_back(std::move(s));
+      }
+  std::vector<std::pair<double, EnsemblePlan>> plans;
+  const auto schemes = parse_scheme_list(o.schemes);
+  if (!o.elastic_only) {
+    RunParams cells = base;
+    cells.heterogeneity.cell = o.cell_mm * 1e-3;
+    for (double dx : dxs) plans.emplace_back(dx, plan_ensemble(at_resolution(cells, dx), schemes, seeds_up_to(o.seeds)));
+  }
+
+  // --- 2. Elastic. -------------------------------------------------------------------------------------
+  for (auto& s : series) {
+    const std::string name = "h" + mm(s.s.h_over_dx * 1e-3) + (s.s.corrected ? "-corrected" : "-plain");
+    for (const auto& p : s.params) {
+      const ElasticLevel l = elastic_level(p, out / "elastic" / name / ("dx" + mm(p.geometry.dx) + ".json"), !o.no_run, o.threads);
+      char line[256];
+      std::snprintf(line, sizeof line, "elastic %s dx %s mm: c_p %.1f m/s, c_bar %.1f m/s, E' %.3f GPa (%.0f s)", name.c_str(),
+                    mm(p.geometry.dx).c_str(), l.p_wave, l.bar_wave, l.modulus / 1e9, l.seconds);
+      say(line);
+      s.s.levels.push_back(l);
+    }
+  }
+
+  // --- 3. Failure. -------------------------------------------------------------------------------------
+  const nlohmann::json prov = provenance(1, process_command_line());
+  std::vector<FailureScheme> failure(schemes.size());
+  for (const auto& [dx, plan] : plans) {
+    const fs::path dir = out / "failure" / ("dx" + mm(dx));
+    if (!o.no_run) {
+      say("failure runs at dx = " + mm(dx) + " mm into " + dir.string());
+      run_local_ensemble(plan, dir, o.jobs, prov, say);
+    }
+    for (std::size_t s = 0; s < plan.schemes.size(); ++s) {
+      failure[s].scheme = plan.schemes[s].scheme;
+      failure[s].m = plan.schemes[s].m;
+      FailureLevel level;
+      level.dx = dx;
+      for (const auto& r : plan.runs) {
+        if (r.scheme_index != s) continue;
+        const ExistingRun e = check_existing_run(dir / r.dir / "result.json", r.params);
+        if (!e.keep) throw InputError("--out", (dir / r.dir).string() + ": " + e.reason);
+        level.seeds.push_back(r.seed);
+        level.runs.push_back(failure_values(e.result));
+      }
+      failure[s].levels.push_back(std::move(level));
+    }
+  }
+
+  // --- 4. The document, the Markdown and the figures. ------------------------------------------------
+  std::vector<ElasticSeries> elastic;
+  double elastic_seconds = 0, failure_seconds = 0;
+  for (const auto& s : series) {
+    elastic.push_back(s.s);
+    for (const auto& l : s.s.levels) elastic_seconds += l.seconds;
+  }
+  for (const auto& s : failure)
+    for (const auto& l : s.levels)
+      for (const auto& r : l.runs) failure_seconds += r.seconds;
+  ojson doc;
+  doc["schema"] = convergence_schema;
+  doc["settings"] = {{"dx_mm", o.dx}, {"h_over_dx", o.h_over_dx}, {"h_dx_mm", o.h_dx}, {"schemes", o.schemes},
+                     {"seeds", o.seeds}, {"cell_mm", o.cell_mm}, {"base_parameters", params_to_json(base)}};
+  doc["elastic"] = elastic_study_json(base, elastic);
+  doc["failure"] = failure_study_json(failure);
+  doc["summary"] = summary_lines(doc["elastic"], doc["failure"]);
+  const double total = elastic_seconds + failure_seconds / std::max(1, o.jobs);
+  doc["cost"] = {{"elastic_seconds", elastic_seconds},
+                 {"failure_run_seconds", failure_seconds},
+                 {"jobs", o.jobs},
+                 {"total_seconds", total},
+                 {"note", "elastic measurements on " + std::string(o.threads > 0 ? std::to_string(o.threads) : "all") +
+                              " threads plus the failure runs' single-threaded wall time divided by " +
+                              std::to_string(o.jobs) + " jobs; this invocation took " +
+                              std::to_string(static_cast<long>(std::chrono::duration<double>(clock_type::now() - start).count())) +
+                              " s (resumed levels are not re-run)"}};
+  doc["provenance"] = prov;
+  write_file_atomic(out / "convergence.json", doc.dump(1) + "\n");
+  const ReportSection sec = convergence_section(nlohmann::json::parse(doc.dump()), out / "figures");
+  std::string md = "# " + sec.title + "\n\n" + sec.markdown;
+  for (const auto& fig : sec.figures) md += "![" + fig.filename().string() + "](figures/" + fig.filename().string() + ")\n\n";
+  write_file_atomic(out / "convergence.md", md);
+  say("wrote " + (out / "convergence.json").string() + " and " + (out / "convergence.md").string());
+  for (const auto& line : doc["summary"]) std::cout << line.get<std::string>() << "\n";
+  return 0;
+}
+
+const bool registered = register_command(
+    "converge", "Refine the lattice: elastic and failure quantities against dx and h/dx (solution verification)",
+    [](CLI::App& sub) {
+      auto o = std::make_shared<ConvergeOpts>();
+      sub.add_option("--out", o->out, "Study folder, resumable (default out/convergence)");
+      sub.add_option("--dx", o->dx, "Lattice spacings in mm, coarse to fine, halving (default 2,1,0.5,0.25)")->type_name("LIST");
+      sub.add_option("--h-over-dx", o->h_over_dx, "h/dx of the elastic series; the first over --dx, the others over "
+                     "--h-dx (default 1.2,1.5,2)")->type_name("LIST");
+      sub.add_option("--h-dx", o->h_dx, "Spacings in mm for the other h/dx (default 2,1,0.5)")->type_name("LIST");
+      sub.add_option("--schemes", o->schemes, "Schemes of the failure study (default 1,4)")->type_name("LIST");
+      sub.add_option("--seeds", o->seeds, "Seeds 1..N per scheme and dx (default 3)");
+      sub.add_option("--cell", o->cell_mm, "Side of the cohesion field's cells in mm (default 1: the paper's lattice)");
+      sub.add_flag("--elastic-only", o->elastic_only, "Only the elastic series");
+      sub.add_flag("--failure-only", o->failure_only, "Only the failure runs");
+      sub.add_option("--jobs", o->jobs, "Failure runs at a time, each single-threaded (default 2)");
+      sub.add_option("--threads", o->threads, "OpenMP threads of the elastic measurements (default all)");
+      sub.add_option("--config", o->config, "Base parameters over the defaults (the paper's)");
+      sub.add_flag("--no-run", o->no_run, "Use what DIR holds, run nothing");
+      return std::function<int()>([o] { return converge_command(*o); });
+    });
+
+}  // namespace
+}  // namespace rocksph::cli
