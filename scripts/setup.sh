@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libgsl-dev nlohmann-json3-dev libcli11-dev libssl-dev
   libgtest-dev librapidcheck-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin
-  gnuplot-nox jq libxml2-utils
+  gnuplot-nox jq libxml2-utils strace
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -215,14 +215,22 @@ std::string ae_csv(const RunResult& r) {
   return out;
 }
 
-void write_result(const std::filesystem::path& dir, const RunResult& r, const nlohmann::json& provenance) {
+std::vector<std::string> result_files() { return {"result.json", "curve.csv", "ae.csv"}; }
+
+void stage_result(const OutputSet& set, const RunResult& r, const nlohmann::json& provenance) {
   // Build everything first, so that a bad result throws before any file is touched.
   const std::string json = result_json_text(result_to_json(r, provenance));
   const std::string curve = curve_csv(r);
   const std::string ae = ae_csv(r);
-  write_file_atomic(dir / "curve.csv", curve);
-  write_file_atomic(dir / "ae.csv", ae);
-  write_file_atomic(dir / "result.json", json);  // last: its presence means a complete set
+  set.write("curve.csv", curve);
+  set.write("ae.csv", ae);
+  set.write("result.json", json);
+}
+
+void write_result(const std::filesystem::path& dir, const RunResult& r, const nlohmann::json& provenance) {
+  OutputSet set(dir, result_files());
+  stage_result(set, r, provenance);
+  set.commit();
 }
 
 nlohmann::json read_result(const std::filesystem::path& path) {

@@ -10,9 +10,11 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "solver/particles.hpp"
 #include "solver/run.hpp"
+#include "verification/output_set.hpp"
 
 namespace rocksph {
 
@@ -26,7 +28,13 @@ std::string result_json_text(const nlohmann::json& result);
 std::string curve_csv(const RunResult& r);
 std::string ae_csv(const RunResult& r);
 
-// Writes DIR/curve.csv, DIR/ae.csv and, last, DIR/result.json, each atomically.
+// The names of the files a run leaves (vtk/ aside): the members of its OutputSet.
+std::vector<std::string> result_files();
+
+// Writes curve.csv, ae.csv and result.json into the set's staging folder (commit() is the caller's).
+void stage_result(const OutputSet& set, const RunResult& r, const nlohmann::json& provenance);
+
+// Replaces DIR's curve.csv, ae.csv and result.json as one set (verification/output_set.hpp).
 void write_result(const std::filesystem::path& dir, const RunResult& r, const nlohmann::json& provenance);
 
 // Reads and checks a result.json: schema, every required key, consistent array lengths and a

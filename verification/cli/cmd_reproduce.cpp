@@ -24,6 +24,7 @@
 #include "verification/cli/command.hpp"
 #include "verification/elastic_checks.hpp"
 #include "verification/golden.hpp"
+#include "verification/output_set.hpp"
 #include "verification/provenance.hpp"
 #include "verification/report.hpp"
 #include "verification/reproduce_extras.hpp"
@@ -101,6 +102,14 @@ int reproduce(const Opts& o) {
   if (o.ensemble_seeds < 0) throw InputError("--ensemble-seeds", "must be >= 0");
   Stage stage(o.quiet);
   const fs::path out(o.out);
+  // A second reproduce into the same folder is refused before anything is computed; each run's
+  // files are then replaced as one set (write_result).
+  try {
+    fs::create_directories(out);
+  } catch (const std::exception& e) {
+    throw InputError("--out", "cannot write into " + out.string() + " (" + e.what() + ")");
+  }
+  const OutputLock lock(out, "--out");
   const fs::path golden_dir = o.golden_dir.empty() ? source_dir() / "reference" / "golden" : fs::path(o.golden_dir);
   ReportInputs in;
   in.provenance = provenance(1, process_command_line());

@@ -2,7 +2,8 @@
 //   rocksph run --scheme 1..4 | --m VALUE  [--config FILE.json] [--steps N] [--threads N] [--seed S]
 //               [--out DIR] [--vtk-every N] [--quiet]
 // Writes DIR/result.json, DIR/curve.csv, DIR/ae.csv (and DIR/vtk/step_NNNNNN.vtk) only when the run
-// has finished; a run that fails leaves nothing behind.
+// has finished, as one set swapped in whole (verification/output_set.hpp); a run that fails leaves
+// nothing behind, and a second run into the same DIR meanwhile is refused.
 #include <omp.h>
 
 #include <chrono>
@@ -17,13 +18,13 @@
 #include <string>
 #include <system_error>
 #include <thread>
-#include <unistd.h>
+#include <vector>
 
 #include "solver/params.hpp"
 #include "solver/run.hpp"
-#include "verification/atomic_file.hpp"
 #include "verification/cli/command.hpp"
 #include "verification/config.hpp"
+#include "verification/output_set.hpp"
 #include "verification/provenance.hpp"
 #include "verification/result_io.hpp"
 #include "verification/run_options.hpp"
@@ -46,19 +47,6 @@ std::string short_number(double v) {
   os << v;
   return os.str();
 }
-
-// Removes the staging folder (and the output folder, if this run made it and left it empty) unless
-// the run got as far as committing its outputs.
-struct Staging {
-  fs::path out, vtk_tmp;
-  bool created_out = false, committed = false;
-  ~Staging() {
-    if (committed) return;
-    std::error_code ec;
-    if (!vtk_tmp.empty()) fs::remove_all(vtk_tmp, ec);
-    if (created_out && fs::is_empty(out, ec)) fs::remove(out, ec);
-  }
-};
 
 int run_command(const RunOpts& o) {
   // --- 2. Build the parameters and validate them (verification/run_options.cpp). -----------------
@@ -93,42 +81,25 @@ int run_command(const RunOpts& o) {
       std::cerr << line << std::flush;
     };
   }
-  Staging staging;
-  staging.out = out;
-  {
-    // The output folder must take a file before the run starts, not after it (issue 10).
-    std::error_code ec;
-    staging.created_out = !fs::exists(out, ec);
-    try {
-      fs::create_directories(out);
-      const fs::path probe = out / ".rocksph-write-probe";
-      write_file_atomic(probe, "");
-      fs::remove(probe);
-    } catch (const std::exception& e) {
-      throw InputError("--out", "cannot write into " + out.string() + " (" + e.what() + ")");
-    }
-  }
+  // The output folder is locked and its staging folder made before the run starts, not after it:
+  // a second writer, or an unwritable --out, fails now.
+  std::vector<std::string> members = result_files();
+  if (o.vtk_every > 0) members.push_back("vtk");
+  OutputSet set(out, members, "--out");
   if (o.vtk_every > 0) {
-    staging.vtk_tmp = out / (".vtk.tmp." + std::to_string(::getpid()));
+    fs::create_directories(set.staging() / "vtk");
     observer.snapshot_every = o.vtk_every;
     observer.snapshot = [&](int step, const Particles& p) {
       char name[32];
-      std::snprintf(name, sizeof name, "step_%06d.vtk", step);
-      write_file_atomic(staging.vtk_tmp / name, vtk_snapshot(p, step));
+      std::snprintf(name, sizeof name, "vtk/step_%06d.vtk", step);
+      set.write(name, vtk_snapshot(p, step));
     };
   }
   RunResult result = run_specimen(params, threads, observer);
 
-  // --- 4. Write the outputs, each atomically; result.json last. ---------------------------------
-  const nlohmann::json prov = provenance(result.threads, process_command_line());
-  if (!staging.vtk_tmp.empty()) {
-    std::error_code ec;
-    fs::remove_all(out / "vtk", ec);
-    if (fs::exists(staging.vtk_tmp)) fs::rename(staging.vtk_tmp, out / "vtk");
-    else fs::create_directories(out / "vtk");
-  }
-  write_result(out, result, prov);
-  staging.committed = true;
+  // --- 4. Write the outputs: staged, then swapped in as one set. --------------------------------
+  stage_result(set, result, provenance(result.threads, process_command_line()));
+  set.commit();
   if (!o.quiet) {
     char line[256];
     std::snprintf(line, sizeof line,
