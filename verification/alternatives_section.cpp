@@ -45,6 +45,6 @@ ReportSection alternatives_report_section(const std::filesystem::path& dir) {
   return sec;
 }
 
-ReportSection alternatives_report_section() { return alternatives_report_section(source_dir() / "reference" / "alternatives"); }
+ReportSection alternatives_report_section() { return alternatives_report_section(reference_dir().path / "alternatives"); }
 
 }  // namespace rocksph

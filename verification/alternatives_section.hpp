@@ -4,7 +4,7 @@
 // hour, too long for `reproduce`; its committed result is read instead:
 //   DIR/study.md     the table written by scripts/study_alternatives.sh (its first "# " line dropped)
 //   DIR/findings.md  what the study shows, with its numbers (written by hand from study.md)
-// DIR is <source>/reference/alternatives by default. A missing file gives a section that says so.
+// DIR is alternatives/ of the reference folder by default. A missing file gives a section that says so.
 #include <filesystem>
 
 #include "verification/report.hpp"
@@ -12,6 +12,6 @@
 namespace rocksph {
 
 ReportSection alternatives_report_section(const std::filesystem::path& dir);
-ReportSection alternatives_report_section();  // <source>/reference/alternatives
+ReportSection alternatives_report_section();  // alternatives/ of the reference folder
 
 }  // namespace rocksph

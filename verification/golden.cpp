@@ -632,12 +632,6 @@ json make_golden(const json& result, int scheme, const std::string& reason) {
   return g;
 }
 
-std::filesystem::path source_dir() {
-  const char* env = std::getenv("ROCKSPH_SOURCE_DIR");
-  if (env && *env) return env;
-  return rocksph::build::source_dir;
-}
-
-std::filesystem::path default_tolerances_path() { return source_dir() / "reference" / "tolerances.json"; }
+std::filesystem::path default_tolerances_path() { return reference_dir().path / "tolerances.json"; }
 
 }  // namespace rocksph

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "verification/reference_dir.hpp"
+
 namespace rocksph {
 
 // One compared metric (or the "parameters" / "provenance" rows).
@@ -77,9 +79,7 @@ nlohmann::json comparison_to_json(const GoldenComparison& c);
 // reason empty, or the result's Weibull shape is not scheme_shape(scheme).
 nlohmann::json make_golden(const nlohmann::json& result, int scheme, const std::string& reason);
 
-// The default tolerance file: $ROCKSPH_SOURCE_DIR/reference/tolerances.json, else the compiled-in
-// source directory's.
+// The default tolerance file: tolerances.json in the reference folder (verification/reference_dir.hpp).
 std::filesystem::path default_tolerances_path();
-std::filesystem::path source_dir();
 
 }  // namespace rocksph

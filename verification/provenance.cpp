@@ -16,6 +16,7 @@
 
 #include "rocksph/build_info.hpp"
 #include "solver/params.hpp"
+#include "verification/reference_dir.hpp"
 
 namespace rocksph {
 
@@ -52,11 +53,6 @@ std::string trim(std::string s) {
   if (b == std::string::npos) return {};
   auto e = s.find_last_not_of(" \t\r\n");
   return s.substr(b, e - b + 1);
-}
-
-std::string source_dir() {
-  if (const char* env = std::getenv("ROCKSPH_SOURCE_DIR"); env && *env) return env;
-  return build::source_dir;
 }
 
 std::string os_description() {
@@ -238,11 +234,18 @@ std::string process_command_line() {
 nlohmann::json provenance(int threads, const std::string& command_line) {
   nlohmann::json j;
   j["version"] = build::version;
-  const std::string dir = source_dir();
-  j["source_dir"] = dir;
+  // The source tree's git state describes this binary only when it runs from the build tree it was
+  // configured in: a copied or installed binary would report whatever that folder holds today.
+  const bool from_build_tree = runs_from_build_tree();
+  const std::string dir = from_build_tree ? source_dir().string() : std::string();
+  j["source_dir"] = from_build_tree ? dir : "unknown (installed build)";
   bool ok = false;
-  std::string commit = trim(capture("git -C " + shell_quote(dir) + " rev-parse HEAD 2>/dev/null", ok));
-  if (ok && commit.size() == 40) {
+  std::string commit =
+      from_build_tree ? trim(capture("git -C " + shell_quote(dir) + " rev-parse HEAD 2>/dev/null", ok)) : std::string();
+  if (!from_build_tree) {
+    j["git_commit"] = "unknown (installed build)";
+    j["git_dirty"] = "unknown";
+  } else if (ok && commit.size() == 40) {
     j["git_commit"] = commit;
     std::string status = capture("git -C " + shell_quote(dir) + " status --porcelain 2>/dev/null", ok);
     if (ok) j["git_dirty"] = !trim(status).empty();
@@ -274,6 +277,7 @@ nlohmann::json provenance(int threads, const std::string& command_line) {
   j["threads"] = threads;
   j["date_utc"] = utc_now();
   j["command"] = command_line;
+  j["reference"] = reference_provenance();
   return j;
 }
 

@@ -13,7 +13,10 @@ namespace rocksph {
 // {eigen, gsl, nlohmann_json, cli11, openssl, openmp}, os, cpu, hardware_threads, threads,
 // date_utc, command. cxx_flags are the flags the build passed (cmake/provenance.cmake, from the
 // list CMakeLists.txt compiles with); compiler_macros what the compiler itself reports.
-// The source folder is $ROCKSPH_SOURCE_DIR when set, else the one the build was configured from.
+// The source folder is $ROCKSPH_SOURCE_DIR when set, else the one the build was configured from; a
+// binary not run from its build tree (copied, installed) records source_dir and git_commit as
+// "unknown (installed build)" and git_dirty "unknown", and runs no git. "reference" is
+// reference_provenance(): the reference folder used, how it was chosen and a digest of its files.
 nlohmann::json provenance(int threads, const std::string& command_line);
 
 // Now, as 2026-12-15T21:30:17Z.

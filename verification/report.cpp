@@ -820,6 +820,9 @@ void write_report(const ReportInputs& in, const fs::path& out_dir) {
      << "`\n";
   md << "- made: " << provenance_value(in.provenance, "date_utc") << " on " << provenance_value(in.provenance, "cpu")
      << "\n";
+  if (const auto r = in.provenance.find("reference"); r != in.provenance.end() && r->is_object() && r->contains("path"))
+    md << "- reference data: `" << provenance_value(*r, "path") << "` (" << provenance_value(*r, "chosen_by")
+       << "; SHA-256 of its " << provenance_value(*r, "files") << " files `" << provenance_value(*r, "sha256") << "`)\n";
   md << "- overall: " << (report_passes(in) ? "**PASS**" : "**FAIL**") << " (details in the summary at the end)\n\n";
 
   Run const* seq = nullptr;

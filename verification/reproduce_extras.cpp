@@ -81,11 +81,11 @@ std::vector<ReportSection> reproduce_extra_sections(const ReportInputs& in, cons
     sections.push_back(std::move(s));
   }
   // The gate's committed calibration (a long study, not re-run here).
-  const std::filesystem::path calibration = source_dir() / "reference" / "gate_calibration.json";
+  const std::filesystem::path calibration = reference_dir().path / "gate_calibration.json";
   if (std::filesystem::exists(calibration)) {
     say("gate: the committed calibration " + calibration.string());
     sections.push_back(gate_calibration_section(load_json_file(calibration),
-                                                load_json_file(source_dir() / "reference" / "gate.json"),
+                                                load_json_file(reference_dir().path / "gate.json"),
                                                 out_dir / "gate"));
   }
   return sections;

@@ -60,7 +60,7 @@ int bless_ensemble(const BlessOpts& o, const fs::path& dir) {
   g.provenance = prov;
   const fs::path file = dir / "ensemble.json";
   write_file_atomic(file, ensemble_json_text(golden_ensemble_json(g)));
-  std::cout << "blessed " << file.string() << " (" << plan.schemes.size() << " schemes x " << plan.seeds.size()
+  std::cout << "blessed into " << file.string() << " (" << plan.schemes.size() << " schemes x " << plan.seeds.size()
             << " seeds; runs in " << o.work << ")\n";
   return 0;
 }
@@ -80,7 +80,12 @@ int bless(const BlessOpts& o) {
       throw InputError("--schemes", std::to_string(n) + " is not a scheme (1-4)");
     }
   }
-  fs::path dir = o.out_dir.empty() ? source_dir() / "reference" / "golden" : fs::path(o.out_dir);
+  // The goldens go into the reference folder this command resolved (or the --out-dir named), and
+  // nowhere else; each line written says where.
+  const ReferenceDir ref = reference_dir();
+  const fs::path dir = o.out_dir.empty() ? ref.path / "golden" : fs::absolute(o.out_dir);
+  std::cerr << "bless: reference folder " << ref.path.string() << " (" << ref.chosen_by << ")"
+            << (o.out_dir.empty() ? "" : "; goldens into --out-dir " + dir.string()) << "\n";
   if (o.ensemble) return bless_ensemble(o, dir);
 
   // All runs first.
@@ -127,7 +132,7 @@ int bless(const BlessOpts& o) {
   for (std::size_t i = 0; i < goldens.size(); ++i) {
     fs::path file = dir / ("scheme" + std::to_string(o.schemes[i]) + ".json");
     write_file_atomic(file, result_json_text(goldens[i]));
-    std::cout << "blessed " << file.string() << "\n";
+    std::cout << "blessed into " << file.string() << "\n";
   }
   return 0;
 }
@@ -136,10 +141,11 @@ const bool registered = register_command(
     "bless", "Re-run the paper's schemes and write their goldens (a person, with a reason; refused under CI)",
     [](CLI::App& sub) -> std::function<int()> {
       auto o = std::make_shared<BlessOpts>();
+      add_reference_option(sub);
       sub.add_option("--reason", o->reason, "why the goldens change (recorded in each golden)")->required();
       sub.add_option("--schemes", o->schemes, "schemes to bless, comma-separated (default 1,2,3,4)")->delimiter(',');
       sub.add_option("--threads", o->threads, "OpenMP threads (0: default; results are identical for any count)");
-      sub.add_option("--out-dir", o->out_dir, "where scheme<N>.json go (default: <source dir>/reference/golden)");
+      sub.add_option("--out-dir", o->out_dir, "where scheme<N>.json go (default: golden/ of the reference folder, see --reference)");
       sub.add_flag("--ensemble", o->ensemble, "bless the golden ensemble (ensemble.json) for rocksph gate instead");
       sub.add_option("--seeds", o->seeds, "with --ensemble: seeds 1..N0 (default 24)");
       sub.add_option("--config", o->config, "with --ensemble: reference parameters over the defaults (gate --base)");

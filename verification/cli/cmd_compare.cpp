@@ -25,13 +25,14 @@ const bool registered = register_command(
     "compare", "Compare a result.json with a golden under the reviewed tolerances (exit 0 pass, 1 moved, 2 bad input)",
     [](CLI::App& sub) -> std::function<int()> {
       auto result = std::make_shared<std::string>();
+      add_reference_option(sub);
       auto golden = std::make_shared<std::string>();
       auto tolerances = std::make_shared<std::string>();
       sub.add_option("result", *result, "result.json of a run (schema rocksph.result/1)")->required();
       sub.add_option("golden", *golden, "golden file (schema rocksph.golden/1), e.g. reference/golden/scheme1.json")
           ->required();
       sub.add_option("--tolerances", *tolerances,
-                     "tolerance rules (default: $ROCKSPH_SOURCE_DIR or the source tree's reference/tolerances.json)");
+                     "tolerance rules (default: tolerances.json of the reference folder, see --reference)");
       return [=]() {
         std::string tol_path = tolerances->empty() ? default_tolerances_path().string() : *tolerances;
         nlohmann::json r = load(*result, validate_result_json);

@@ -198,6 +198,7 @@ const bool registered = register_command(
     "Run the schemes over many Weibull seeds (local jobs or MPI) and judge the paper's trends with confidence",
     [](CLI::App& sub) {
       auto o = std::make_shared<EnsembleOpts>();
+      add_reference_option(sub);
       auto* seeds = sub.add_option("--seeds", o->seeds, "Seeds 1..N");
       sub.add_option("--seed-list", o->seed_list, "Seeds as a list, e.g. 1,7,99 (instead of --seeds)")
           ->type_name("LIST")

@@ -62,8 +62,8 @@ Setup make_setup(const GateOpts& o) {
   if (o.expect != "unchanged" && o.expect != "changed")
     throw InputError("--expect", "must be unchanged or changed, not \"" + o.expect + "\"");
   if (o.jobs && *o.jobs < 1) throw InputError("--jobs", "must be >= 1");
-  s.golden_file = o.golden.empty() ? source_dir() / "reference" / "golden" / "ensemble.json" : fs::path(o.golden);
-  s.margins_file = o.margins.empty() ? source_dir() / "reference" / "gate.json" : fs::path(o.margins);
+  s.golden_file = o.golden.empty() ? reference_dir().path / "golden" / "ensemble.json" : fs::path(o.golden);
+  s.margins_file = o.margins.empty() ? reference_dir().path / "gate.json" : fs::path(o.margins);
   s.settings = gate_settings_from_json(read_json_file(s.margins_file, "--margins"));
   s.golden = golden_ensemble_from_json(read_json_file(s.golden_file, "--golden"));
   // The golden must be of the reference parameters (this build's defaults, or --base over them): the
@@ -231,6 +231,7 @@ const bool registered = register_command(
     "measured error rates",
     [](CLI::App& sub) {
       auto o = std::make_shared<GateOpts>();
+      add_reference_option(sub);
       sub.add_option("--config", o->config, "The change: a JSON parameters file over the reference parameters");
       sub.add_option("--base", o->base, "The reference parameters over the defaults, as the golden was blessed (default none)");
       auto* seeds = sub.add_option("--seeds", o->seeds, "Seeds 1..N of the golden ensemble, one look (default 16)");
@@ -239,8 +240,8 @@ const bool registered = register_command(
       sub.add_option("--schemes", o->schemes, "The schemes to judge, e.g. 1,4 (default: all of the golden's)")
           ->type_name("LIST");
       sub.add_option("--expect", o->expect, "unchanged (default) or changed: what exit status 0 means");
-      sub.add_option("--golden", o->golden, "The golden ensemble (default <source>/reference/golden/ensemble.json)");
-      sub.add_option("--margins", o->margins, "The reviewed margins (default <source>/reference/gate.json)");
+      sub.add_option("--golden", o->golden, "The golden ensemble (default golden/ensemble.json of the reference folder)");
+      sub.add_option("--margins", o->margins, "The reviewed margins (default gate.json of the reference folder)");
       sub.add_option("--jobs", o->jobs, "Runs at a time (local default: all cores; under mpirun: per rank, 1)");
       sub.add_option("--out", o->out, "Output folder: gate.json, gate.md, gate.junit.xml, runs/ (default out/gate)");
       sub.add_flag("--quiet", o->quiet, "No progress lines");

@@ -68,8 +68,8 @@ Found read_complete(const EnsemblePlan& plan, const fs::path& dir, bool require_
 int calibrate_command(const CalibrateOpts& o) {
   const auto start = clock_type::now();
   // --- 1. The golden, the margins, the reference parameters. -------------------------------------
-  const fs::path golden_file = o.golden.empty() ? source_dir() / "reference" / "golden" / "ensemble.json" : fs::path(o.golden);
-  const fs::path margins_file = o.margins.empty() ? source_dir() / "reference" / "gate.json" : fs::path(o.margins);
+  const fs::path golden_file = o.golden.empty() ? reference_dir().path / "golden" / "ensemble.json" : fs::path(o.golden);
+  const fs::path margins_file = o.margins.empty() ? reference_dir().path / "gate.json" : fs::path(o.margins);
   const GateSettings settings = gate_settings_from_json(read_json_file(margins_file, "--margins"));
   const GoldenEnsemble golden = golden_ensemble_from_json(read_json_file(golden_file, "--golden"));
   const RunParams reference = o.base.empty() ? RunParams{} : params_from_json(read_json_file(o.base, "--base"));
@@ -180,6 +180,7 @@ const bool registered = register_command(
     "gate-calibrate", "Measure the gate's false-alarm rate and power by resampling a pool of runs (long)",
     [](CLI::App& sub) {
       auto o = std::make_shared<CalibrateOpts>();
+      add_reference_option(sub);
       sub.add_option("--pool", o->pool, "Where the pool's ensembles go, resumable (default out/calibration)");
       sub.add_option("--perturbations", o->perturbations, "Harmless realisations per seed (default 2)");
       sub.add_option("--perturbation-seed", o->perturbation_seed, "Seed of the perturbations' draws");
@@ -192,8 +193,8 @@ const bool registered = register_command(
       sub.add_option("--jobs", o->jobs, "Runs at a time (default 2)");
       sub.add_flag("--no-run", o->no_run, "Use the complete runs of the pool as it is, run nothing");
       sub.add_option("--out", o->out, "The calibration document (default POOL/gate_calibration.json)");
-      sub.add_option("--golden", o->golden, "The golden ensemble (default <source>/reference/golden/ensemble.json)");
-      sub.add_option("--margins", o->margins, "The margins (default <source>/reference/gate.json)");
+      sub.add_option("--golden", o->golden, "The golden ensemble (default golden/ensemble.json of the reference folder)");
+      sub.add_option("--margins", o->margins, "The margins (default gate.json of the reference folder)");
       sub.add_option("--base", o->base, "Reference parameters over the defaults, as the golden was blessed");
       return std::function<int()>([o] { return calibrate_command(*o); });
     });

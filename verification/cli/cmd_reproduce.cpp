@@ -40,7 +40,7 @@ using clock_type = std::chrono::steady_clock;
 struct Opts {
   std::string out = "out/report";
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::string golden_dir;  // default: <source>/reference/golden
+  std::string golden_dir;  // default: golden/ of the reference folder
   int ensemble_seeds = 8;
   bool quiet = false;
 };
@@ -110,7 +110,7 @@ int reproduce(const Opts& o) {
     throw InputError("--out", "cannot write into " + out.string() + " (" + e.what() + ")");
   }
   const OutputLock lock(out, "--out");
-  const fs::path golden_dir = o.golden_dir.empty() ? source_dir() / "reference" / "golden" : fs::path(o.golden_dir);
+  const fs::path golden_dir = o.golden_dir.empty() ? reference_dir().path / "golden" : fs::path(o.golden_dir);
   ReportInputs in;
   in.provenance = provenance(1, process_command_line());
 
@@ -194,9 +194,10 @@ const bool registered = register_command(
     "reproduce", "Re-run the paper's four schemes, check them, and write the reproducibility report",
     [](CLI::App& sub) {
       auto o = std::make_shared<Opts>();
+      add_reference_option(sub);
       sub.add_option("--out", o->out, "Report folder")->capture_default_str();
       sub.add_option("--jobs", o->jobs, "Runs at once (each single-threaded)")->capture_default_str();
-      sub.add_option("--golden-dir", o->golden_dir, "Goldens to compare with (default <source>/reference/golden)");
+      sub.add_option("--golden-dir", o->golden_dir, "Goldens to compare with (default golden/ of the reference folder)");
       sub.add_option("--ensemble-seeds", o->ensemble_seeds, "Seeds of the ensemble section (0: none)")
           ->capture_default_str();
       sub.add_flag("--quiet", o->quiet, "No progress lines");

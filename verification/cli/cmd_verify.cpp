@@ -76,6 +76,7 @@ const bool registered = rocksph::cli::register_command(
     "verify", "Run the verification checks (analytic stress-drop cases, elastic wave and modulus checks)",
     [](CLI::App& sub) {
       auto opts = std::make_shared<Opts>();
+      rocksph::cli::add_reference_option(sub);
       sub.add_option("--json", opts->json_path, "Also write the checks as JSON to FILE (atomically)")
           ->type_name("FILE");
       sub.add_option("--threads", opts->threads, "Threads for the SPH runs of the elastic checks")
