@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -25,6 +27,17 @@ std::string gp_str(const std::string& s) {
   return q + "'";
 }
 
+namespace {
+// Creates DIR/PREFIXXXXXXX exclusively and returns its file name.
+std::string make_temporary(const fs::path& dir, const std::string& prefix) {
+  std::string path = (dir / (prefix + "XXXXXX")).string();
+  const int fd = ::mkstemp(path.data());
+  if (fd < 0) throw std::runtime_error("cannot create a temporary file in " + dir.string() + ": " + std::strerror(errno));
+  ::close(fd);
+  return fs::path(path).filename().string();
+}
+}  // namespace
+
 Gnuplot::Gnuplot(fs::path dir, const std::string& purpose) : dir_(std::move(dir)) {
   const char* env = std::getenv("ROCKSPH_GNUPLOT");
   exe_ = env && *env ? env : "gnuplot";
@@ -45,8 +58,16 @@ fs::path Gnuplot::render(const std::string& name, int width, int height, const s
                  : "set terminal png size " + std::to_string(width) + "," + std::to_string(height) + " enhanced\n";
   head += "set encoding utf8\nset output out\n";
   write_file_atomic(dir_ / (name + ".gp"), head + body + "\nunset output\n");
-  const std::string tmp = png + ".tmp." + std::to_string(::getpid());
-  const std::string log = name + ".log.tmp." + std::to_string(::getpid());
+  // Both temporaries created exclusively under unpredictable names (mkstemp), never a planted file.
+  const std::string tmp = make_temporary(dir_, png + ".tmp.");
+  std::string log;
+  try {
+    log = make_temporary(dir_, name + ".log.tmp.");
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(dir_ / tmp, ec);
+    throw;
+  }
   const std::string cmd = "cd " + shell_quote(dir_.string()) + " && " + shell_quote(exe_) + " -e " +
                           shell_quote("out='" + tmp + "'") + " " + shell_quote(name + ".gp") + " >" +
                           shell_quote(log) + " 2>&1";

@@ -133,6 +133,11 @@ expect out_unwritable 2 "--out" "$ROCKSPH" run --scheme 1 --steps 300 --threads 
 [ ! -e a_file/run ] || bad "out_unwritable: made a_file/run"
 expect out_not_utf8 2 "--out" "$ROCKSPH" run --scheme 1 --config small.json --threads 1 --out $'run\xff' --quiet
 [ ! -e $'run\xff' ] || bad "out_not_utf8: made the folder"
+# ensemble --out too: refused before the first run (300 steps of the paper's specimen would take
+# minutes under the 20 s limit), with nothing made
+expect ens_out_unwritable 2 "--out" "$ROCKSPH" ensemble --seeds 1 --schemes 1 --steps 300 --jobs 1 --out a_file/ens --quiet
+expect ens_out_not_utf8 2 "--out" "$ROCKSPH" ensemble --seeds 1 --schemes 1 --steps 300 --jobs 1 --out $'ens\xff' --quiet
+[ ! -e $'ens\xff' ] || bad "ens_out_not_utf8: made the folder"
 
 # --- minor: a file read is bounded -------------------------------------------------------------------
 expect dev_zero 2 "config" "$ROCKSPH" run --scheme 1 --config /dev/zero --out o_zero

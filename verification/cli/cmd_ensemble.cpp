@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "solver/params.hpp"
+#include "verification/atomic_file.hpp"
 #include "verification/cli/command.hpp"
 #include "verification/cli/mpi_comm.hpp"
 #include "verification/ensemble.hpp"
@@ -72,6 +73,15 @@ Plan make_plan(const EnsembleOpts& o) {
       !o.shapes.empty() ? parse_shape_list(o.shapes) : parse_scheme_list(o.schemes.empty() ? "1,2,3,4" : o.schemes);
   RunParams base = config_params(o.run);
   validate_options(base, o.run);
+  // The output folder must take a file before the first run, not after the last.
+  try {
+    fs::create_directories(o.out);
+    const fs::path probe = fs::path(o.out) / ".rocksph-write-probe";
+    write_file_atomic(probe, "");
+    fs::remove(probe);
+  } catch (const std::exception& e) {
+    throw InputError("--out", "cannot write into " + o.out + " (" + e.what() + ")");
+  }
   Plan p;
   p.plan = plan_ensemble(base, std::move(schemes), std::move(seeds));
   p.todo = ensemble_todo(p.plan, o.out, &p.redo_reasons);
