@@ -24,6 +24,7 @@
 #include "verification/cli/command.hpp"
 #include "verification/elastic_checks.hpp"
 #include "verification/golden.hpp"
+#include "verification/output_set.hpp"
 #include "verification/provenance.hpp"
 #include "verification/report.hpp"
 #include "verification/reproduce_extras.hpp"
@@ -39,7 +40,7 @@ using clock_type = std::chrono::steady_clock;
 struct Opts {
   std::string out = "out/report";
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::string golden_dir;  // default: <source>/reference/golden
+  std::string golden_dir;  // default: golden/ of the reference folder
   int ensemble_seeds = 8;
   bool quiet = false;
 };
@@ -101,7 +102,15 @@ int reproduce(const Opts& o) {
   if (o.ensemble_seeds < 0) throw InputError("--ensemble-seeds", "must be >= 0");
   Stage stage(o.quiet);
   const fs::path out(o.out);
-  const fs::path golden_dir = o.golden_dir.empty() ? source_dir() / "reference" / "golden" : fs::path(o.golden_dir);
+  // A second reproduce into the same folder is refused before anything is computed; each run's
+  // files are then replaced as one set (write_result).
+  try {
+    fs::create_directories(out);
+  } catch (const std::exception& e) {
+    throw InputError("--out", "cannot write into " + out.string() + " (" + e.what() + ")");
+  }
+  const OutputLock lock(out, "--out");
+  const fs::path golden_dir = o.golden_dir.empty() ? reference_dir().path / "golden" : fs::path(o.golden_dir);
   ReportInputs in;
   in.provenance = provenance(1, process_command_line());
 
@@ -185,9 +194,10 @@ const bool registered = register_command(
     "reproduce", "Re-run the paper's four schemes, check them, and write the reproducibility report",
     [](CLI::App& sub) {
       auto o = std::make_shared<Opts>();
+      add_reference_option(sub);
       sub.add_option("--out", o->out, "Report folder")->capture_default_str();
       sub.add_option("--jobs", o->jobs, "Runs at once (each single-threaded)")->capture_default_str();
-      sub.add_option("--golden-dir", o->golden_dir, "Goldens to compare with (default <source>/reference/golden)");
+      sub.add_option("--golden-dir", o->golden_dir, "Goldens to compare with (default golden/ of the reference folder)");
       sub.add_option("--ensemble-seeds", o->ensemble_seeds, "Seeds of the ensemble section (0: none)")
           ->capture_default_str();
       sub.add_flag("--quiet", o->quiet, "No progress lines");
