@@ -160,7 +160,7 @@ ReportSection convergence_section(const json& study, const std::filesystem::path
   ReportSection sec;
   sec.title = "Solution verification: refinement of the lattice";
   std::ostringstream md;
-  md << "The committed study `reference/convergence/convergence.json` (written by `rocksph converge`, re-run with "
+  md << "The committed study `convergence/convergence.json` of the reference folder (written by `rocksph converge`, re-run with "
         "`scripts/converge.sh`; not re-run by `reproduce`). dt scales with dx (the same Courant number at the same "
         "h/dx), the steps, the curve sampling and the AE-rate bin with 1/dx (the same final strain and the same "
         "bin in time).\n\n";

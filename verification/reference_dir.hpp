@@ -1,6 +1,6 @@
 #pragma once
 // Where the reference data (tolerances.json, golden/, gate.json, gate_calibration.json,
-// alternatives/) comes from, chosen in this order:
+// alternatives/, convergence/) comes from, chosen in this order:
 //   1. option       the --reference DIR option of the command (set_reference_option);
 //   2. environment  $ROCKSPH_REFERENCE_DIR;
 //   3. installed    <prefix>/share/rocksph/reference beside the running binary (<prefix>/bin/rocksph,

@@ -90,7 +90,7 @@ std::vector<ReportSection> reproduce_extra_sections(const ReportInputs& in, cons
                                                 out_dir / "gate"));
   }
   // The committed solution-verification study (a long study, not re-run here).
-  const std::filesystem::path convergence = source_dir() / "reference" / "convergence" / "convergence.json";
+  const std::filesystem::path convergence = reference_dir().path / "convergence" / "convergence.json";
   if (std::filesystem::exists(convergence)) {
     say("convergence: the committed study " + convergence.string());
     sections.push_back(convergence_section(load_json_file(convergence), out_dir / "convergence"));
