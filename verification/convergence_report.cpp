@@ -172,6 +172,12 @@ ReportSection convergence_section(const json& study, const std::filesystem::path
   const bool has_failure = study.contains("failure") && !study.at("failure").empty();
   if (has_elastic) elastic_part(study.at("elastic"), md, elastic_dat, elastic_plot);
   if (has_failure) failure_part(study.at("failure"), md, failure_dat, failure_plot);
+  if (study.contains("failure_golden_check") && study["failure_golden_check"].value("compared", 0) > 0) {
+    const json& g = study["failure_golden_check"];
+    md << "The fixed 1 mm grid at dx = 1 mm is the ordinary per-particle field: " << g.value("identical", 0) << " of "
+       << g.value("compared", 0) << " of the study's 1 mm runs have the golden ensemble's fingerprints "
+       << "(`golden/ensemble.json`), bit for bit.\n\n";
+  }
   if (study.contains("cost")) {
     const json& c = study.at("cost");
     md << "**Cost**: " << f(number(c.value("total_seconds", json(nullptr))) / 60, "%.1f") << " min on this machine ("

@@ -88,9 +88,14 @@ double modulus_slope(const RunResult& r) {
 
 }  // namespace
 
+double p_wave_column_width(const RunParams& p) {
+  // 1D strain whatever the width. At least 8 particles across: with 4 (h/dx = 2, dx = 1 mm) the front
+  // ran 18% slow, with 8 it is at f c_p (measured: 2867 -> 3509 m/s, limit 3500; unchanged at h/dx 1.2).
+  return std::max(4e-3, 8 * p.geometry.dx);
+}
+
 double measured_p_wave_speed(const RunParams& p, int threads) {
-  // The confined column is 1D strain whatever its width; at least 4 particles keep the lattice valid.
-  return front_speed(p, true, std::max(4e-3, 4 * p.geometry.dx), 0.2, 20e-3, threads);
+  return front_speed(p, true, p_wave_column_width(p), 0.2, 20e-3, threads);
 }
 double measured_bar_wave_speed(const RunParams& p, int threads) { return front_speed(p, false, 10e-3, 0.6, 80e-3, threads); }
 double measured_modulus(const RunParams& p, int threads) {
@@ -112,10 +117,10 @@ std::vector<Check> elastic_checks(int threads, const RunParams& base, const RunP
     const double measured = measured_p_wave_speed(run, threads);
     checks.push_back(make_check(
         "p_wave_speed", expected, measured, 0.01 * expected, "m/s",
-        fmt("1D-strain front in a 4 x 200 mm confined column, stations 20-100 mm below the platen; "
+        fmt("1D-strain front in a %.0f x 200 mm confined column, stations 20-100 mm below the platen; "
             "continuum sqrt((lambda+2G)/rho) = %.0f m/s times the lattice factor (%.4f) expected for "
             "this discretisation; tolerance 1%%: the half-amplitude pick on a 1 mm lattice",
-            continuum, speed_factor(base))));
+            p_wave_column_width(run) * 1e3, continuum, speed_factor(base))));
   }
   // 2. Bar wave speed: the same with free lateral faces (plane-strain bar).
   {

@@ -26,6 +26,9 @@
 #include "verification/convergence_report.hpp"
 #include "verification/elastic_checks.hpp"
 #include "verification/ensemble.hpp"
+#include "verification/gate.hpp"
+#include "verification/golden_ensemble.hpp"
+#include "verification/reference_dir.hpp"
 #include "verification/provenance.hpp"
 #include "verification/result_io.hpp"
 
@@ -229,6 +232,33 @@ int converge_command(const ConvergeOpts& o) {
     }
   }
 
+  // The fixed grid at the paper's dx is the ordinary field (heterogeneity.cell = dx): those runs
+  // must be the golden ensemble's, bit for bit, when the golden holds their parameters.
+  ojson golden_check = {{"compared", 0}, {"identical", 0}};
+  const fs::path golden_file = reference_dir().path / "golden" / "ensemble.json";
+  if (fs::exists(golden_file)) {
+    const GoldenEnsemble golden = golden_ensemble_from_json(read_json_file(golden_file, "golden"));
+    for (const auto& [dx, plan] : plans) {
+      RunParams plain = plan.base;
+      plain.heterogeneity.cell = 0;
+      if (dx != golden.base.geometry.dx || !parameter_differences(golden.base, plain).empty()) continue;
+      for (const auto& r : plan.runs) {
+        const int scheme = plan.schemes[r.scheme_index].scheme;
+        for (std::size_t s = 0; s < golden.schemes.size(); ++s)
+          for (std::size_t i = 0; i < golden.seeds.size(); ++i)
+            if (golden.schemes[s] == scheme && golden.seeds[i] == r.seed) {
+              const ExistingRun e = check_existing_run(out / "failure" / ("dx" + mm(dx)) / r.dir / "result.json", r.params);
+              golden_check["compared"] = golden_check["compared"].get<int>() + 1;
+              if (e.keep && e.result.at("summary").at("fingerprint").get<std::string>() == golden.members[s][i].fingerprint)
+                golden_check["identical"] = golden_check["identical"].get<int>() + 1;
+            }
+      }
+    }
+    say("the fixed-grid runs at the golden's dx against " + golden_file.string() + ": " +
+        std::to_string(golden_check["identical"].get<int>()) + " of " + std::to_string(golden_check["compared"].get<int>()) +
+        " bitwise identical");
+  }
+
   // --- 4. The document, the Markdown and the figures. ------------------------------------------------
   std::vector<ElasticSeries> elastic;
   double elastic_seconds = 0, failure_seconds = 0;
@@ -245,6 +275,7 @@ int converge_command(const ConvergeOpts& o) {
                      {"seeds", o.seeds}, {"cell_mm", o.cell_mm}, {"base_parameters", params_to_json(base)}};
   doc["elastic"] = elastic_study_json(base, elastic);
   doc["failure"] = failure_study_json(failure);
+  doc["failure_golden_check"] = golden_check;
   doc["summary"] = summary_lines(doc["elastic"], doc["failure"]);
   const double total = elastic_seconds + failure_seconds / std::max(1, o.jobs);
   doc["cost"] = {{"elastic_seconds", elastic_seconds},
