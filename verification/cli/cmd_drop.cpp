@@ -24,104 +24,28 @@
 #include <unistd.h>
 #include <iostream>
 #include <memory>
-#include <numbers>
 #include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "solver/params.hpp"
-#include "solver/stress_drop.hpp"
 #include "verification/cli/command.hpp"
 #include "verification/config.hpp"
+#include "verification/drop_batch.hpp"
 
 namespace {
 
 using rocksph::InputError;
 using ordered_json = nlohmann::ordered_json;
-
-constexpr double deg = std::numbers::pi / 180.0;
-
-// One input record, in the units of the command line.
-struct Record {
-  double sx = 0, sy = 0, txy = 0, c = 0;
-  std::string state = "intact";
-  double phi0 = 30.0, phi1 = 5.0;  // degrees
-  double k1 = 1.0 / 1.8, k2 = 0.5;
-};
+using Record = rocksph::DropRecord;
+using rocksph::drop_answer;
 
 struct Opts {
   Record defaults;  // sx, sy, txy, c are set from the options in single mode only
   CLI::Option* stress_opts[4] = {};
   bool batch = false;
 };
-
-// Validates (via parse_failure_state and stress_drop: InputError names the field) and applies the map.
-ordered_json apply(const Record& r) {
-  const rocksph::FailureState state = rocksph::parse_failure_state(r.state);
-  for (auto [value, field] : {std::pair{r.phi0, "phi0"}, {r.phi1, "phi1"}})
-    if (!std::isfinite(value)) throw InputError(field, "must be a finite angle in degrees");
-  const rocksph::Strength m{r.c, r.phi0 * deg, r.phi1 * deg, r.k1, r.k2};
-  const rocksph::DropResult d = rocksph::stress_drop({r.sx, r.sy, r.txy}, m, state);
-  ordered_json out;
-  out["state"] = std::string(rocksph::to_string(d.state));
-  out["event"] = d.event == rocksph::FailureEvent::none ? ordered_json(nullptr)
-                                                        : ordered_json(std::string(rocksph::to_string(d.event)));
-  out["sx"] = d.stress.sx;
-  out["sy"] = d.stress.sy;
-  out["txy"] = d.stress.txy;
-  out["k"] = d.k;
-  out["r0"] = d.r0;
-  out["r1"] = d.r1;
-  out["capped"] = d.capped;
-  return out;
-}
-
-double number_field(const nlohmann::json& obj, const char* key, std::optional<double> fallback) {
-  const auto it = obj.find(key);
-  if (it == obj.end()) {
-    if (fallback) return *fallback;
-    throw InputError(key, "missing");
-  }
-  if (!it->is_number()) throw InputError(key, "must be a number (got " + rocksph::json_echo(*it) + ")");
-  return it->get<double>();
-}
-
-Record parse_record(const std::string& line, const Record& defaults) {
-  // The shared JSON layer: depth limit, duplicated keys, NUL bytes, 1e400 (field: the key, or none).
-  const nlohmann::json obj = rocksph::parse_json(line, "");
-  if (!obj.is_object()) throw std::invalid_argument("expected a JSON object");
-  for (const auto& [key, value] : obj.items()) {
-    static const char* known[] = {"sx", "sy", "txy", "c", "state", "phi0", "phi1", "k1", "k2"};
-    bool ok = false;
-    for (const char* k : known) ok = ok || key == k;
-    if (!ok) throw InputError(key, "unknown key (expected sx, sy, txy, c, state, phi0, phi1, k1, k2)");
-  }
-  Record r = defaults;
-  r.sx = number_field(obj, "sx", std::nullopt);
-  r.sy = number_field(obj, "sy", std::nullopt);
-  r.txy = number_field(obj, "txy", std::nullopt);
-  r.c = number_field(obj, "c", std::nullopt);
-  r.phi0 = number_field(obj, "phi0", defaults.phi0);
-  r.phi1 = number_field(obj, "phi1", defaults.phi1);
-  r.k1 = number_field(obj, "k1", defaults.k1);
-  r.k2 = number_field(obj, "k2", defaults.k2);
-  if (const auto it = obj.find("state"); it != obj.end()) {
-    if (!it->is_string()) throw InputError("state", "must be a string (intact, tensile, shear)");
-    r.state = it->get<std::string>();
-  }
-  return r;
-}
-
-ordered_json error_line(const std::string& what, std::optional<std::string> field, long line) {
-  ordered_json e;
-  e["error"] = what;
-  e["field"] = field ? ordered_json(*field) : ordered_json(nullptr);
-  e["line"] = line;
-  return e;
-}
-
-bool blank(const std::string& line) { return line.find_first_not_of(" \t\r\n") == std::string::npos; }
 
 constexpr std::size_t kMaxLine = std::size_t{1} << 20;  // 1 MiB
 
@@ -184,7 +108,7 @@ void check_defaults(const Record& defaults) {
   probe.sx = probe.sy = probe.txy = 0;
   probe.c = 1;
   try {
-    apply(probe);
+    drop_answer(probe);
   } catch (const InputError& e) {
     std::string msg = e.what();
     if (msg.rfind(e.field + ": ", 0) == 0) msg = msg.substr(e.field.size() + 2);
@@ -203,30 +127,13 @@ int run_batch(const Record& defaults) {
     ++number;
     ordered_json out;
     if (too_long) {
-      out = error_line("line longer than " + std::to_string(kMaxLine) + " bytes (not read)", std::nullopt, number);
+      out = rocksph::drop_error_line("line longer than " + std::to_string(kMaxLine) + " bytes (not read)", std::nullopt, number);
       any_bad = true;
       emit(out);
       continue;
     }
-    if (blank(line)) continue;
-    try {
-      out = apply(parse_record(line, defaults));
-    } catch (const InputError& e) {
-      if (e.field.empty()) {
-        std::string msg = e.what();
-        if (msg.rfind(": ", 0) == 0) msg = msg.substr(2);
-        out = error_line(msg, std::nullopt, number);
-      } else {
-        out = error_line(e.what(), e.field, number);
-      }
-      any_bad = true;
-    } catch (const std::invalid_argument& e) {
-      out = error_line(e.what(), std::nullopt, number);
-      any_bad = true;
-    } catch (const nlohmann::json::exception& e) {
-      out = error_line(e.what(), std::nullopt, number);
-      any_bad = true;
-    }
+    if (rocksph::drop_blank_line(line)) continue;
+    out = rocksph::drop_batch_answer(line, defaults, number, any_bad);
     emit(out);  // streaming: a consumer sees each answer at once
   }
   return any_bad ? 1 : 0;
@@ -244,7 +151,7 @@ int run_single(const Opts& o) {
   static const char* names[] = {"sx", "sy", "txy", "c"};
   for (int i = 0; i < 4; ++i)
     if (o.stress_opts[i]->count() == 0) throw InputError(names[i], "required (or use --batch)");
-  std::cout << apply(o.defaults).dump() << '\n';
+  std::cout << drop_answer(o.defaults).dump() << '\n';
   return 0;
 }
 

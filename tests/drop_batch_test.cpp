@@ -1,0 +1,49 @@
+#include "verification/drop_batch.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace rocksph {
+namespace {
+
+// The answer to one line, and whether it counted as bad.
+std::pair<nlohmann::ordered_json, bool> answer(const std::string& line, long number = 7) {
+  bool bad = false;
+  nlohmann::ordered_json out = drop_batch_answer(line, DropRecord{}, number, bad);
+  return {out, bad};
+}
+
+TEST(DropBatch, AGoodLineGetsTheMapsNineKeysInOrder) {
+  const auto [out, bad] = answer(R"({"sx": -10, "sy": -40, "txy": 5, "c": 8})");
+  EXPECT_FALSE(bad);
+  std::string keys;
+  for (const auto& [k, v] : out.items()) keys += k + " ";
+  EXPECT_EQ(keys, "state event sx sy txy k r0 r1 capped ");
+}
+
+TEST(DropBatch, ABadLineNamesItsFieldAndLine) {
+  const auto [out, bad] = answer(R"({"sx": "a", "sy": 0, "txy": 0, "c": 30})", 12);
+  EXPECT_TRUE(bad);
+  EXPECT_EQ(out["field"], "sx");
+  EXPECT_EQ(out["line"], 12);
+  EXPECT_EQ(out["error"].get<std::string>().rfind("sx: must be a number", 0), 0u) << out.dump();
+}
+
+TEST(DropBatch, TextThatIsNotAnObjectHasNoField) {
+  for (const char* line : {"not json", "[1, 2]", "{\"sx\": 0,\x01}"}) {
+    const auto [out, bad] = answer(line);
+    EXPECT_TRUE(bad) << line;
+    EXPECT_TRUE(out["field"].is_null()) << out.dump();
+    EXPECT_NE(out["error"].get<std::string>().rfind(": ", 0), 0u) << out.dump();
+  }
+}
+
+TEST(DropBatch, BlankLinesAreNotRecords) {
+  EXPECT_TRUE(drop_blank_line(""));
+  EXPECT_TRUE(drop_blank_line(" \t\r"));
+  EXPECT_FALSE(drop_blank_line(" {}"));
+}
+
+}  // namespace
+}  // namespace rocksph
