@@ -226,7 +226,12 @@ void write_result(const std::filesystem::path& dir, const RunResult& r, const nl
 }
 
 nlohmann::json read_result(const std::filesystem::path& path) {
-  nlohmann::json j = read_json_file(path, "result");
+  return parse_result(read_file(path, "result"), path);
+}
+
+nlohmann::json parse_result(std::string_view text, const std::filesystem::path& path) {
+  // As read_json_file(path, "result") parses the file's text.
+  nlohmann::json j = parse_json(text, "result", "in " + path.string());
   if (!j.is_object()) bad(path, "not a JSON object");
   auto sch = j.find("schema");
   if (sch == j.end()) bad(path, "missing key \"schema\" (expected \"" + std::string(result_schema) + "\")");

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 #include "solver/particles.hpp"
 #include "solver/run.hpp"
@@ -32,6 +33,8 @@ void write_result(const std::filesystem::path& dir, const RunResult& r, const nl
 // Reads and checks a result.json: schema, every required key, consistent array lengths and a
 // parameters block that is a valid config. Throws InputError("result", ...) naming the problem.
 nlohmann::json read_result(const std::filesystem::path& path);
+// The same checks on the text of a result.json read from `path` (named in the messages).
+nlohmann::json parse_result(std::string_view text, const std::filesystem::path& path);
 
 // Legacy ASCII VTK POLYDATA (ParaView-readable): points (x, y, 0) in mm, one vertex per particle,
 // point data displacement (mm), sxx, syy, sxy, cohesion (MPa), state (0 intact, 1 tensile, 2 shear),
