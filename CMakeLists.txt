@@ -14,6 +14,7 @@ option(ROCKSPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(ROCKSPH_MPI "Build the MPI ensemble driver (OpenMPI)" OFF)
 option(ROCKSPH_TESTS "Build the test suite" ON)
 option(ROCKSPH_BENCH "Build the Google Benchmark target" ON)
+option(ROCKSPH_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; every library instrumented)" OFF)
 
 # ROCKSPH_COMPILE_OPTIONS is the one list of options every target is compiled with; the same list
 # is what cmake/provenance.cmake records as cxx_flags (with CMAKE_CXX_FLAGS, the build type's flags
@@ -29,6 +30,15 @@ if(ROCKSPH_SANITIZE)
   list(APPEND ROCKSPH_COMPILE_OPTIONS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(ROCKSPH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "rocksph: ROCKSPH_FUZZ needs clang (libFuzzer), e.g. CXX=clang++-14 (Debian: clang-14 libclang-rt-14-dev)")
+  endif()
+  # Coverage for libFuzzer in every object; the fuzzer's main() is linked into the targets only.
+  list(APPEND ROCKSPH_COMPILE_OPTIONS -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+       -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 add_compile_options(${ROCKSPH_COMPILE_OPTIONS})
 
 include(cmake/dependencies.cmake)
@@ -42,4 +52,8 @@ if(ROCKSPH_TESTS)
 endif()
 if(ROCKSPH_BENCH)
   add_subdirectory(tests/bench)
+endif()
+if(ROCKSPH_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
