@@ -350,5 +350,30 @@ TEST(Golden, AnEmptyRuleSetIsRefused) {
   }
 }
 
+TEST(Golden, AStepBeyondTheIntsIsRefusedNamingTheSample) {
+  // Found by fuzzing (tests/fuzz/corpus/result/steps_beyond_int.seq): a result and a golden sampled at
+  // steps up to 6e302 that differ made the worst-point report convert the step to int (undefined).
+  json r = small_result();
+  json g = make_golden(r, 4, "x");
+  for (json* doc : {&r, &g})
+    for (auto& s : (*doc)["curve"]["step"]) s = s.get<double>() * 1e300;
+  for (auto& s : g["curve"]["stress_MPa"]) s = s.get<double>() + 1;
+  try {
+    compare_to_golden(r, g, tolerances());
+    ADD_FAILURE() << "steps of 1e300 accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field, "result.curve.step[0]");
+    EXPECT_NE(std::string(e.what()).find("[0, 2147483647]"), std::string::npos) << e.what();
+  }
+  json a = small_result();
+  a["ae"]["step_end"][3] = -1;
+  EXPECT_THROW(validate_result_json(a), InputError);
+  a["ae"]["step_end"][3] = 2147483648.0;
+  EXPECT_THROW(validate_result_json(a), InputError);
+  json ok = small_result();
+  ok["curve"]["step"].back() = 2147483647;  // the largest int step is still a step
+  EXPECT_NO_THROW(validate_result_json(ok));
+}
+
 }  // namespace
 }  // namespace rocksph

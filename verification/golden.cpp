@@ -91,6 +91,19 @@ void require_ascending(const json& j, const std::string& field) {
       throw InputError(field + "[" + std::to_string(i) + "]", "steps not ascending");
 }
 
+// Step numbers are ints in the solver and in the comparison's report (CurvePointDiff::step): one
+// outside that range would make the conversion undefined.
+void require_steps(const json& j, const std::string& field) {
+  const json& v = *lookup(j, field);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const double s = v[i].get<double>();
+    if (!(s >= 0 && s <= std::numeric_limits<int>::max()))
+      throw InputError(field + "[" + std::to_string(i) + "]",
+                       "must be a step number in [0, " + std::to_string(std::numeric_limits<int>::max()) + "], not " +
+                           json_echo(v[i]));
+  }
+}
+
 void require_schema(const json& j, const char* schema) {
   if (!j.is_object()) throw InputError("schema", "not a JSON object");
   auto it = j.find("schema");
@@ -106,11 +119,13 @@ void validate_series(const json& j) {
   require_number_array(j, "curve.stress_MPa");
   require_same_length(j, "curve.step", "curve.strain");
   require_same_length(j, "curve.step", "curve.stress_MPa");
+  require_steps(j, "curve.step");
   require_ascending(j, "curve.step");
   require_object(j, "ae");
   require_number_array(j, "ae.step_end");
   require_number_array(j, "ae.cumulative");
   require_same_length(j, "ae.step_end", "ae.cumulative");
+  require_steps(j, "ae.step_end");
   require_ascending(j, "ae.step_end");
 }
 
