@@ -2,9 +2,9 @@
 // command line has for them: read_result's checks (ensemble, gate, verify --trends, bless), make_golden
 // (bless) and the comparison of the result with its own golden, and compare's: load_json_file's parse,
 // then compare_to_golden, which validates the result or the golden and compares it with the fixed
-// golden or result; two documents separated by an ASCII record separator (0x1e) are a result and a
-// golden compared with each other. Bad input must be an InputError naming
-// its field; anything else escaping is a finding.
+// golden or result. Two documents separated by an ASCII record separator (0x1e) are a result and a
+// golden compared with each other. Bad input must be an InputError naming its field; anything else
+// escaping is a finding.
 #include <cstddef>
 #include <cstdint>
 #include <string>
