@@ -3,7 +3,9 @@
 # SECONDS (default 60): scripts/fuzz.sh [SECONDS] [TARGET...]  (targets: drop_batch config result
 # tolerances; default all). Each grows its work corpus build-fuzz/corpus/TARGET (kept between runs;
 # seeded from tests/fuzz/corpus/TARGET, which is never written); findings land in
-# build-fuzz/artifacts/TARGET/. FUZZ_JOBS=2 runs two targets at a time. Exit 1 on any finding.
+# build-fuzz/artifacts/TARGET/. FUZZ_JOBS=2 runs two targets at a time; FUZZ_TIMEOUT=S makes an
+# input over S seconds of wall time a hang (default 10; raise it on a heavily loaded machine). Exit 1
+# on any finding.
 # Replay a finding: build-fuzz/fuzz/fuzz_TARGET build-fuzz/artifacts/TARGET/crash-...
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

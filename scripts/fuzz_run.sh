@@ -17,13 +17,17 @@ dict=()
 [ -f "$root/tests/fuzz/$name.dict" ] && dict=(-dict="$root/tests/fuzz/$name.dict")
 before=$(find "$corpus" -type f | wc -l)
 nseeds=$(find "$seeds" -type f | wc -l)
-# -timeout: one input over 10 s is a hang; -rss_limit_mb: a process over 2 GiB is a finding.
-"$bin" "$corpus" "$seeds" "${dict[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+# -timeout: one input over FUZZ_TIMEOUT seconds (default 10; the inputs take well under 1 s) is a
+# hang. libFuzzer measures it in wall time: on a machine loaded many times over, a fuzzer at nice 19
+# can wait longer than that for the CPU, so raise it there. -rss_limit_mb: over 2 GiB is a finding.
+"$bin" "$corpus" "$seeds" "${dict[@]}" -max_total_time="$seconds" -timeout="${FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 \
   -print_final_stats=1 -artifact_prefix="$artifacts/" >"$log" 2>&1
 rc=$?
 # CPU seconds of the fuzzer (this shell's children, user + system): on a shared machine the wall time
-# says little about how much fuzzing was done.
-cpu=$(times | tail -1 | awk '{ t = 0; for (i = 1; i <= 2; ++i) { split($i, a, "m"); t += a[1] * 60 + a[2] } printf "%.0f", t }')
+# says little about how much fuzzing was done. `times` runs in this shell: in a pipe it would run in
+# a fork, which has no children.
+times >"$work/logs/$name.times"
+cpu=$(tail -1 "$work/logs/$name.times" | awk '{ t = 0; for (i = 1; i <= 2; ++i) { split($i, a, "m"); t += a[1] * 60 + a[2] } printf "%.0f", t }')
 after=$(find "$corpus" -type f | wc -l)
 stat() { sed -n "s/^stat::$1: *//p" "$log" | tail -1; }
 cov=$(grep -o 'cov: [0-9]* ft: [0-9]*' "$log" | tail -1)
