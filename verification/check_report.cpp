@@ -5,15 +5,9 @@
 #include <cstdio>
 #include <sstream>
 
-namespace rocksph {
+#include "verification/format.hpp"
 
-namespace {
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-}  // namespace
+namespace rocksph {
 
 std::string format_check_table(const std::vector<Check>& checks) {
   constexpr std::size_t ncol = 6;
@@ -22,7 +16,7 @@ std::string format_check_table(const std::vector<Check>& checks) {
   rows.push_back({"check", "expected", "measured", "tolerance", "unit", "verdict"});
   std::size_t failed = 0;
   for (const Check& c : checks) {
-    rows.push_back({c.name, number(c.expected), number(c.measured), number(c.tolerance), c.unit,
+    rows.push_back({c.name, printf_text("%.10g", c.expected), printf_text("%.10g", c.measured), printf_text("%.10g", c.tolerance), c.unit,
                     c.pass ? "PASS" : "FAIL"});
     failed += c.pass ? 0 : 1;
   }

@@ -7,6 +7,7 @@
 #include "solver/run.hpp"
 #include "solver/specimen.hpp"
 #include "solver/sph.hpp"
+#include "verification/format.hpp"
 
 namespace rocksph {
 
@@ -69,12 +70,6 @@ double front_speed(RunParams p, bool confined, double width, double height, doub
   return slope(arrival, distance);
 }
 
-std::string fmt(const char* pattern, double a, double b = 0, double c = 0) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf, pattern, a, b, c);
-  return buf;
-}
-
 // The slope over eps_a >= 0.3e-3: the first few transits of the start-up wave are left out.
 double modulus_slope(const RunResult& r) {
   std::vector<double> strain, stress;
@@ -112,7 +107,7 @@ std::vector<Check> elastic_checks(int threads, const RunParams& base, const RunP
     const double measured = measured_p_wave_speed(run, threads);
     checks.push_back(make_check(
         "p_wave_speed", expected, measured, 0.01 * expected, "m/s",
-        fmt("1D-strain front in a 4 x 200 mm confined column, stations 20-100 mm below the platen; "
+        printf_text("1D-strain front in a 4 x 200 mm confined column, stations 20-100 mm below the platen; "
             "continuum sqrt((lambda+2G)/rho) = %.0f m/s times the lattice factor (%.4f) expected for "
             "this discretisation; tolerance 1%%: the half-amplitude pick on a 1 mm lattice",
             continuum, speed_factor(base))));
@@ -124,7 +119,7 @@ std::vector<Check> elastic_checks(int threads, const RunParams& base, const RunP
     const double measured = measured_bar_wave_speed(run, threads);
     checks.push_back(make_check(
         "bar_wave_speed", expected, measured, 0.05 * expected, "m/s",
-        fmt("front in a 10 x 600 mm bar with free faces, stations 80-400 mm below the platen; continuum "
+        printf_text("front in a 10 x 600 mm bar with free faces, stations 80-400 mm below the platen; continuum "
             "sqrt(E/((1-nu^2) rho)) = %.0f m/s times the lattice factor %.4f; tolerance 5%%: the two "
             "outer layers of each free face have truncated kernel support and are softer (measured "
             "4.0%% low at 10 particles wide, 2.5%% at 20)",
@@ -140,7 +135,7 @@ std::vector<Check> elastic_checks(int threads, const RunParams& base, const RunP
     const double measured = modulus_slope(r);
     checks.push_back(make_check(
         "elastic_modulus", expected / 1e9, measured / 1e9, 0.03 * expected / 1e9, "GPa",
-        fmt("slope of sigma_a-eps_a over eps_a in [0.3e-3, %.2g] of the 50 x 100 mm specimen, failure off; "
+        printf_text("slope of sigma_a-eps_a over eps_a in [0.3e-3, %.2g] of the 50 x 100 mm specimen, failure off; "
             "continuum E' = E/(1-nu^2) = %.2f GPa times the lattice factor %.4f; tolerance 3%%: the free "
             "lateral faces soften the outer layers (measured about 1.4%% low) and the loading wave "
             "oscillates about the quasi-static line",

@@ -1,5 +1,6 @@
 #include "verification/gate_documents.hpp"
 
+#include "verification/format.hpp"
 #include "verification/report.hpp"
 
 #include <cmath>
@@ -12,12 +13,8 @@ namespace {
 
 using ojson = nlohmann::ordered_json;
 
-std::string num(double v, const char* f = "%.4g") {
-  if (!std::isfinite(v)) return "-";
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
+// A number not measured is "-" in the gate's documents.
+std::string num(double v, const char* f) { return format_number(v, f, "-"); }
 
 ojson number(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
 

@@ -7,6 +7,7 @@
 
 #include "solver/params.hpp"
 #include "verification/atomic_file.hpp"
+#include "verification/format.hpp"
 #include "verification/gnuplot.hpp"
 
 namespace rocksph {
@@ -15,12 +16,8 @@ namespace {
 
 using json = nlohmann::json;
 
-std::string f(double v, const char* fmt) {
-  if (!std::isfinite(v)) return "—";
-  char b[64];
-  std::snprintf(b, sizeof b, fmt, v);
-  return b;
-}
+// A number not measured is "—" in the calibration's section.
+std::string f(double v, const char* pattern) { return format_number(v, pattern, "—"); }
 
 double number(const json& j) { return j.is_number() ? j.get<double>() : NAN; }
 

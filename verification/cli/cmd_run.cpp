@@ -24,6 +24,7 @@
 #include "solver/run.hpp"
 #include "verification/cli/command.hpp"
 #include "verification/config.hpp"
+#include "verification/format.hpp"
 #include "verification/output_set.hpp"
 #include "verification/provenance.hpp"
 #include "verification/result_io.hpp"
@@ -40,13 +41,6 @@ struct RunOpts {
   int vtk_every = 0;
   bool quiet = false;
 };
-
-std::string short_number(double v) {
-  std::ostringstream os;
-  os.precision(15);
-  os << v;
-  return os.str();
-}
 
 int run_command(const RunOpts& o) {
   // --- 2. Build the parameters and validate them (verification/run_options.cpp). -----------------
