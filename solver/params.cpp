@@ -172,14 +172,4 @@ void validate(const RunParams& p) {
   }
 }
 
-double scheme_shape(int scheme) {
-  switch (scheme) {
-    case 1: return 2.5;
-    case 2: return 3.0;
-    case 3: return 4.0;
-    case 4: return 5.0;
-    default: throw InputError("scheme", "must be 1, 2, 3 or 4 (m = 2.5, 3, 4, 5)");
-  }
-}
-
 }  // namespace rocksph

@@ -6,11 +6,16 @@
 
 namespace rocksph {
 
-// Bad input names the field it came from (a config key, a CLI option, a JSON Lines key).
+// Bad input names the field it came from (a config key, a CLI option, a JSON Lines key) and says
+// what is wrong with it; what() is "field: reason".
 struct InputError : std::runtime_error {
   std::string field;
-  InputError(std::string field_, const std::string& what)
-      : std::runtime_error(field_ + ": " + what), field(std::move(field_)) {}
+  std::string reason;
+  InputError(std::string field_, std::string reason_)
+      : std::runtime_error(field_ + ": " + reason_), field(std::move(field_)), reason(std::move(reason_)) {}
+  // The same reason filed under another field: the CLI option that set a config key, or the key
+  // with the path of the document it sits in.
+  InputError refiled(std::string new_field) const { return InputError(std::move(new_field), reason); }
 };
 
 // A run that went numerically wrong (SPEC.md §3 is small-deformation, subsonic solid mechanics):
@@ -54,7 +59,7 @@ struct Material {
 };
 
 struct Heterogeneity {
-  double weibull_m = 3.0;       // shape (homogeneity degree); schemes 1-4: 2.5, 3, 4, 5
+  double weibull_m = 3.0;       // shape (homogeneity degree); the paper's schemes: verification/paper.hpp
   double weibull_x0 = 33.0e6;   // Pa; the scale of Eq. 12 (SPEC.md §6)
   bool mean_matched = false;    // option: x0 / Gamma(1 + 1/m) so that the mean is 33 MPa
   std::uint64_t seed = 2020;    // the one uniform field shared by every scheme
@@ -131,8 +136,5 @@ double min_weibull_shape(const Heterogeneity& h);
 // beyond the limits above (no integer wrap), a specimen beyond memory_limit(), and a Weibull shape
 // below min_weibull_shape().
 void validate(const RunParams& p);
-
-// The Weibull shape of the paper's scheme n = 1..4; throws InputError("scheme") otherwise.
-double scheme_shape(int scheme);
 
 }  // namespace rocksph

@@ -37,10 +37,19 @@ TEST(Params, BadFieldsAreNamed) {
   EXPECT_THROW(validate(r), InputError);
 }
 
-TEST(Params, SchemeShapes) {
-  EXPECT_EQ(scheme_shape(1), 2.5);
-  EXPECT_EQ(scheme_shape(4), 5.0);
-  EXPECT_THROW(scheme_shape(5), InputError);
+TEST(Params, InputErrorKeepsFieldAndReasonApart) {
+  const InputError e("numerics.steps", "must lie in [0, 1e8]");
+  EXPECT_EQ(e.field, "numerics.steps");
+  EXPECT_EQ(e.reason, "must lie in [0, 1e8]");
+  EXPECT_STREQ(e.what(), "numerics.steps: must lie in [0, 1e8]");
+  const InputError moved = e.refiled("--steps");
+  EXPECT_EQ(moved.field, "--steps");
+  EXPECT_EQ(moved.reason, e.reason);
+  EXPECT_STREQ(moved.what(), "--steps: must lie in [0, 1e8]");
+  // A reason that itself holds ": " is kept whole (no parsing of what()).
+  const InputError nested = InputError("x", "a: b").refiled("result.x");
+  EXPECT_STREQ(nested.what(), "result.x: a: b");
+  EXPECT_STREQ(InputError("", "bad line").what(), ": bad line");
 }
 
 }  // namespace rocksph

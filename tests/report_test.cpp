@@ -18,6 +18,7 @@
 #include "solver/params.hpp"
 #include "verification/atomic_file.hpp"
 #include "verification/golden.hpp"
+#include "verification/paper.hpp"
 #include "verification/provenance.hpp"
 #include "verification/report.hpp"
 

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "verification/paper.hpp"
+
 namespace rocksph {
 
 double eq13_d21(double centre1, double c1, double centre2, double c2, double phi0, double phi1) {
@@ -36,7 +38,10 @@ namespace {
 constexpr double deg = std::numbers::pi / 180.0;
 
 // The paper's strength (SPEC.md §2) with c = 30 MPa; the map is homogeneous in (σ, c).
-Strength paper_strength(double c = 30.0) { return Strength{c, 30.0 * deg, 5.0 * deg, 1.0 / 1.8, 0.5}; }
+Strength paper_strength(double c = 30.0) {
+  const Material m = paper_material();
+  return Strength{c, m.phi0_deg * deg, m.phi1_deg * deg, m.k1, m.k2};
+}
 
 double as_bool(bool b) { return b ? 1.0 : 0.0; }
 

@@ -23,6 +23,8 @@
 #include "solver/run.hpp"
 #include "verification/atomic_file.hpp"
 #include "verification/config.hpp"
+#include "verification/format.hpp"
+#include "verification/paper.hpp"
 #include "verification/provenance.hpp"
 #include "verification/result_io.hpp"
 #include "verification/trends.hpp"
@@ -33,13 +35,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using ojson = nlohmann::ordered_json;
-
-std::string short_number(double v) {
-  std::ostringstream os;
-  os.precision(15);
-  os << v;
-  return os.str();
-}
 
 // "a,b,c" -> {"a","b","c"}, spaces around entries allowed; an empty entry is an error.
 std::vector<std::string> split_list(const std::string& text, const char* option) {
@@ -131,11 +126,11 @@ void pretty(std::string& out, const J& j, int indent) {
 
 Verdict worst(Verdict a, Verdict b) { return static_cast<int>(a) > static_cast<int>(b) ? a : b; }
 
-std::size_t metric_index(const char* name) {
+std::size_t metric_index(const std::string& name) {
   const auto& ms = ensemble_metrics();
   for (std::size_t k = 0; k < ms.size(); ++k)
-    if (std::string(ms[k].name) == name) return k;
-  throw std::logic_error(std::string("ensemble: unknown metric ") + name);
+    if (ms[k].name == name) return k;
+  throw std::logic_error("ensemble: unknown metric " + name);
 }
 
 }  // namespace
@@ -146,8 +141,8 @@ std::vector<EnsembleScheme> parse_scheme_list(const std::string& text) {
   for (const auto& item : split_list(text, "--schemes")) {
     int n = 0;
     auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), n);
-    if (ec != std::errc{} || ptr != item.data() + item.size() || n < 1 || n > 4)
-      throw InputError("--schemes", "scheme \"" + item + "\": must be 1, 2, 3 or 4 (m = 2.5, 3, 4, 5)");
+    if (ec != std::errc{} || ptr != item.data() + item.size() || n < 1 || n > kPaperSchemes)
+      throw InputError("--schemes", "scheme \"" + item + "\": must be 1, 2, 3 or 4 (m = " + paper_shape_list() + ")");
     out.push_back({"scheme" + std::to_string(n), n, scheme_shape(n)});
   }
   return out;
@@ -213,8 +208,7 @@ EnsemblePlan plan_ensemble(const RunParams& base, std::vector<EnsembleScheme> sc
       run.scheme_index = s;
       run.seed = seed;
       run.dir = plan.schemes[s].label + "/seed" + std::to_string(seed);
-      run.params = base;
-      run.params.heterogeneity.weibull_m = plan.schemes[s].m;
+      run.params = plan.schemes[s].scheme ? scheme_params(plan.schemes[s].scheme, base) : shape_params(plan.schemes[s].m, base);
       run.params.heterogeneity.seed = seed;
       try {
         validate(run.params);
@@ -371,17 +365,14 @@ RunMetrics run_metrics(const nlohmann::json& r) {
 }
 
 const std::vector<TrendInfo>& ensemble_trends() {
-  static const std::vector<TrendInfo> t = {
-      {"peak_stress_rises", "peak_stress_MPa", +1, true, "peak sigma_c rises with m", "rises (values not in the text)"},
-      {"peak_strain_rises", "peak_strain", +1, true, "peak strain eps_c rises with m", "rises (values not in the text)"},
-      {"ae_before_peak_falls", "ae_before_peak", -1, true, "AE before the peak falls with m", "318 -> 105"},
-      {"ae_total_falls", "ae_total", -1, true, "final AE falls with m", "1082 -> 491 (21.6% -> 9.8%)"},
-      {"ae_rate_max_rises", "ae_rate_max", +1, true, "the maximum AE rate rises with m", "rises"},
-      {"ae_rate_max_after_peak", "rate_max_after_peak_strain", +1, false,
-       "the maximum AE rate comes after the peak (in each scheme)", "after the peak in every scheme"},
-      {"scatter_outside_band_falls", "band_outside_share", -1, true,
-       "fewer failed particles outside the main shear band as m rises", "more scattered failure the smaller m"},
-  };
+  // The paper's trends that have a direction to test on paired seeds (an ordering of the schemes
+  // has none).
+  static const std::vector<TrendInfo> t = [] {
+    std::vector<TrendInfo> out;
+    for (const auto& trend : paper_trends())
+      if (trend.direction != 0) out.push_back(trend);
+    return out;
+  }();
   return t;
 }
 
@@ -510,10 +501,11 @@ ojson ensemble_json(const EnsemblePlan& plan, const std::vector<RunMetrics>& per
     trends.push_back(tj);
   }
   j["trends"] = trends;
+  const PaperTable1Row &first = paper_table1_row(1), &last = paper_table1_row(kPaperSchemes);
   j["paper"] = {{"source", "SPEC.md §9: one cohesion field per scheme"},
-                {"ae_before_peak", {{"scheme1", 318}, {"scheme4", 105}}},
-                {"ae_total", {{"scheme1", 1082}, {"scheme4", 491}}},
-                {"ae_percent", {{"scheme1", 21.6}, {"scheme4", 9.8}}}};
+                {"ae_before_peak", {{"scheme1", first.ae_before_peak}, {"scheme4", last.ae_before_peak}}},
+                {"ae_total", {{"scheme1", first.ae_final}, {"scheme4", last.ae_final}}},
+                {"ae_percent", {{"scheme1", first.ae_percent}, {"scheme4", last.ae_percent}}}};
   return j;
 }
 

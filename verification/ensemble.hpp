@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "solver/params.hpp"
+#include "verification/paper.hpp"
 
 namespace rocksph {
 
@@ -133,14 +134,7 @@ RunMetrics run_metrics(const nlohmann::json& result);
 
 // The paper's trends (SPEC.md §9). across_schemes: a paired comparison of consecutive schemes on
 // `metric`; otherwise per scheme, one-sample on metric (the max AE rate comes after the peak).
-struct TrendInfo {
-  const char* name;
-  const char* metric;
-  int direction;
-  bool across_schemes;
-  const char* statement;
-  const char* paper;
-};
+using TrendInfo = PaperTrend;
 const std::vector<TrendInfo>& ensemble_trends();
 
 // The ensemble document. per_run[i] belongs to plan.runs[i]. Throws std::runtime_error when the

@@ -15,6 +15,8 @@
 #include "solver/params.hpp"
 #include "verification/atomic_file.hpp"
 #include "verification/ensemble.hpp"
+#include "verification/format.hpp"
+#include "verification/paper.hpp"
 
 namespace rocksph {
 
@@ -23,12 +25,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string fmt(double v, const char* f) {
-  if (!std::isfinite(v)) return "–";
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
+// A number not measured is "–" in the ensemble's tables.
+std::string fmt(double v, const char* f) { return format_number(v, f, "–"); }
 
 double num(const json& v) { return v.is_number() ? v.get<double>() : std::nan(""); }
 
@@ -171,8 +169,8 @@ ReportSection ensemble_report_section(const json& e, const fs::path& out_dir) {
     }
   }
   if (!any_paper) md << "| – | – | – | – | – | – |\n\n(The ensemble has neither scheme 1 nor scheme 4.)\n";
-  md << "\nThe paper's AE before the peak falls 318 → 105 and its final AE 1082 → 491 from scheme 1 to scheme 4 "
-        "(SPEC.md §9)."
+  md << "\nThe paper's AE before the peak falls " << paper_ae_before_peak_change(" → ") << " and its final AE "
+     << paper_ae_total_change(" → ") << " from scheme 1 to scheme 4 (SPEC.md §9)."
      << (paper_specimen ? "" : " AE counts scale with the specimen and the loading; this ensemble is not the paper's "
                                "set-up, so only the direction of the changes compares.")
      << "\n\n";

@@ -19,6 +19,8 @@
 #include "solver/params.hpp"
 #include "verification/atomic_file.hpp"
 #include "verification/config.hpp"
+#include "verification/format.hpp"
+#include "verification/paper.hpp"
 
 namespace rocksph {
 namespace {
@@ -29,18 +31,11 @@ constexpr const char* kResultSchema = "rocksph.result/1";
 constexpr const char* kGoldenSchema = "rocksph.golden/1";
 constexpr const char* kTolerancesSchema = "rocksph.tolerances/1";
 
-std::string fmt(double v, const char* f = "%.10g") {
-  if (std::isnan(v)) return "nan";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
 std::string fmt_json(const json& v) {
   if (v.is_null()) return "(missing)";
   if (v.is_string()) return v.get<std::string>();
   if (v.is_number_integer() || v.is_number_unsigned()) return v.dump();
-  if (v.is_number_float()) return fmt(v.get<double>());
+  if (v.is_number_float()) return format_number(v.get<double>(), "%.10g");
   return json_echo(v);
 }
 
@@ -114,13 +109,6 @@ void validate_series(const json& j) {
   require_ascending(j, "ae.step_end");
 }
 
-InputError prefixed(const char* prefix, const InputError& e) {
-  std::string what = e.what();
-  std::string head = e.field + ": ";
-  if (what.rfind(head, 0) == 0) what = what.substr(head.size());
-  return InputError(std::string(prefix) + e.field, what);
-}
-
 struct Rule {
   std::string metric, kind, why;
   double value = 0, floor = 0;
@@ -144,9 +132,9 @@ std::vector<Rule> parse_rules(const json& t) {
 
 std::string describe(const Rule& r) {
   if (r.kind == "exact") return "exact";
-  if (r.kind == "absolute") return "absolute " + fmt(r.value, "%g");
-  if (r.kind == "relative") return "relative " + fmt(r.value, "%g") + " (floor " + fmt(r.floor, "%g") + ")";
-  return "curve " + fmt(r.value, "%g") + " of scale (floor " + fmt(r.floor, "%g") + ")";
+  if (r.kind == "absolute") return "absolute " + format_number(r.value, "%g");
+  if (r.kind == "relative") return "relative " + format_number(r.value, "%g") + " (floor " + format_number(r.floor, "%g") + ")";
+  return "curve " + format_number(r.value, "%g") + " of scale (floor " + format_number(r.floor, "%g") + ")";
 }
 
 // Scalars: numbers by the rule's kind, anything else (the fingerprint string) by equality.
@@ -281,13 +269,13 @@ GoldenRow compare_curve(const Rule& rule, const json& result, const json& golden
   } else {
     for (const auto& v : *gy) scale = std::max(scale, group == "ae" ? v.get<double>() : std::abs(v.get<double>()));
   }
-  scale_name = group == "ae" ? "final AE " + fmt(scale, "%g") : "peak " + fmt(scale, "%.6g") + " MPa";
+  scale_name = group == "ae" ? "final AE " + format_number(scale, "%g") : "peak " + format_number(scale, "%.6g") + " MPa";
   const json* gstrain = lookup(golden, group == "ae" ? "ae.strain" : "curve.strain");
   if (gstrain && (!gstrain->is_array() || gstrain->size() != gx->size())) gstrain = nullptr;
   SeriesDiff d = diff_series(*gx, *gy, gstrain, *ax, *ay);
   double denom = std::max(scale, rule.floor);
   row.golden = std::to_string(gy->size()) + " samples, " + scale_name;
-  row.actual = std::to_string(ay->size()) + " samples, max |d| " + fmt(d.max_abs, "%.4g") +
+  row.actual = std::to_string(ay->size()) + " samples, max |d| " + format_number(d.max_abs, "%.4g") +
                (d.max_abs > 0 ? " at step " + std::to_string(d.max_step) : "");
   if (d.compared == 0) {
     row.pass = false;
@@ -426,17 +414,17 @@ GoldenComparison compare_to_golden(const json& result, const json& golden, const
   try {
     validate_result_json(result);
   } catch (const InputError& e) {
-    throw prefixed("result.", e);
+    throw e.refiled("result." + e.field);
   }
   try {
     validate_golden_json(golden);
   } catch (const InputError& e) {
-    throw prefixed("golden.", e);
+    throw e.refiled("golden." + e.field);
   }
   try {
     validate_tolerances_json(tolerances);
   } catch (const InputError& e) {
-    throw prefixed("tolerances.", e);
+    throw e.refiled("tolerances." + e.field);
   }
   GoldenComparison c;
   c.scheme = golden["scheme"].get<int>();
@@ -518,7 +506,7 @@ GoldenComparison compare_to_golden(const json& result, const json& golden, const
 std::string format_comparison(const GoldenComparison& c) {
   std::ostringstream os;
   os << "golden comparison: scheme " << c.scheme;
-  if (c.weibull_m > 0) os << " (m = " << fmt(c.weibull_m, "%g") << ")";
+  if (c.weibull_m > 0) os << " (m = " << format_number(c.weibull_m, "%g") << ")";
   if (!c.label.empty()) os << ": " << c.label;
   os << "\n";
   auto clip = [](const std::string& s, std::size_t n) { return s.size() <= n ? s : s.substr(0, n - 3) + "..."; };
@@ -526,9 +514,9 @@ std::string format_comparison(const GoldenComparison& c) {
   table.push_back({"metric", "golden", "actual", "difference", "tolerance", "result"});
   for (const auto& r : c.rows) {
     std::string verdict = r.pass ? "pass" : (r.informational ? "differs (informational)" : "FAIL");
-    std::string diff = std::isnan(r.difference) ? "-" : fmt(r.difference, "%.3g");
+    std::string diff = std::isnan(r.difference) ? "-" : format_number(r.difference, "%.3g");
     if (r.metric == "parameters" || r.metric == "provenance")
-      diff = fmt(r.difference, "%g") + (r.difference == 1 ? " key" : " keys");
+      diff = format_number(r.difference, "%g") + (r.difference == 1 ? " key" : " keys");
     table.push_back({r.metric, clip(r.golden, 44), clip(r.actual, 44), diff, r.tolerance, verdict});
   }
   std::array<std::size_t, 6> w{};
@@ -614,7 +602,7 @@ json make_golden(const json& result, int scheme, const std::string& reason) {
   if (!rm || !rm->is_number()) throw InputError("parameters.heterogeneity.weibull_m", "missing");
   if (rm->get<double>() != m)
     throw InputError("parameters.heterogeneity.weibull_m", "is " + fmt_json(*rm) + ", scheme " +
-                                                               std::to_string(scheme) + " has m = " + fmt(m, "%g"));
+                                                               std::to_string(scheme) + " has m = " + format_number(m, "%g"));
   json g;
   g["schema"] = kGoldenSchema;
   g["scheme"] = scheme;

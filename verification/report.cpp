@@ -14,7 +14,9 @@
 
 #include "solver/params.hpp"
 #include "verification/atomic_file.hpp"
+#include "verification/format.hpp"
 #include "verification/gnuplot.hpp"
+#include "verification/paper.hpp"
 #include "verification/provenance.hpp"
 
 namespace rocksph {
@@ -24,13 +26,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 // ---------------------------------------------------------------- small helpers
-
-std::string fmt(double v, const char* f = "%.4g") {
-  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 // A gnuplot enhanced-text string in double quotes (title text with \n).
 std::string gp_text(const std::string& s) {
@@ -91,7 +86,7 @@ struct Run {
   int ny() const { return static_cast<int>(number("lattice.ny")); }
   double dx() const { return number("lattice.dx_mm"); }
   std::size_t n() const { return static_cast<std::size_t>(nx()) * static_cast<std::size_t>(ny()); }
-  std::string label() const { return "scheme " + std::to_string(scheme) + ", m = " + fmt(m, "%g"); }
+  std::string label() const { return "scheme " + std::to_string(scheme) + ", m = " + format_number(m, "%g"); }
 };
 
 std::vector<Run> collect_runs(const ReportInputs& in) {
@@ -108,11 +103,11 @@ std::vector<Run> collect_runs(const ReportInputs& in) {
     r.m = m->get<double>();
     r.scheme = s.scheme;
     if (r.scheme == 0)
-      for (int n = 1; n <= 4; ++n)
+      for (int n = 1; n <= kPaperSchemes; ++n)
         if (scheme_shape(n) == r.m) r.scheme = n;
-    if (r.scheme < 1 || r.scheme > 4)
+    if (r.scheme < 1 || r.scheme > kPaperSchemes)
       throw InputError(r.who + ": parameters.heterogeneity.weibull_m",
-                       "m = " + fmt(r.m, "%g") + " is none of the paper's schemes (2.5, 3, 4, 5)");
+                       "m = " + format_number(r.m, "%g") + " is none of the paper's schemes (" + paper_shape_list() + ")");
     if (!seen.insert(r.scheme).second)
       throw InputError(r.who, "a second result for scheme " + std::to_string(r.scheme));
     r.who = "scheme " + std::to_string(r.scheme) + " result (" + r.who + ")";
@@ -172,9 +167,9 @@ double nice_step(double span) {
 std::string map_axes(const Run& r) {
   double w = r.nx() * r.dx(), h = r.ny() * r.dx();
   std::ostringstream os;
-  os << "set size ratio -1\nset xrange [0:" << fmt(w, "%g") << "]\nset yrange [0:" << fmt(h, "%g") << "]\n"
-     << "set xlabel 'x (mm)'\nset ylabel 'y (mm)'\nset xtics " << fmt(nice_step(w), "%g")
-     << " out nomirror\nset ytics " << fmt(nice_step(h), "%g") << " out nomirror\n";
+  os << "set size ratio -1\nset xrange [0:" << format_number(w, "%g") << "]\nset yrange [0:" << format_number(h, "%g") << "]\n"
+     << "set xlabel 'x (mm)'\nset ylabel 'y (mm)'\nset xtics " << format_number(nice_step(w), "%g")
+     << " out nomirror\nset ytics " << format_number(nice_step(h), "%g") << " out nomirror\n";
   return os.str();
 }
 
@@ -183,10 +178,10 @@ std::string map_axes(const Run& r) {
 std::string panel(std::size_t k, std::size_t n, int width, int height, int left, int right, int top, int bottom) {
   double pw = 1.0 / static_cast<double>(n);
   std::ostringstream os;
-  os << "set lmargin at screen " << fmt(k * pw + static_cast<double>(left) / width, "%.5f") << "\n"
-     << "set rmargin at screen " << fmt((k + 1) * pw - static_cast<double>(right) / width, "%.5f") << "\n"
-     << "set tmargin at screen " << fmt(1.0 - static_cast<double>(top) / height, "%.5f") << "\n"
-     << "set bmargin at screen " << fmt(static_cast<double>(bottom) / height, "%.5f") << "\n";
+  os << "set lmargin at screen " << format_number(k * pw + static_cast<double>(left) / width, "%.5f") << "\n"
+     << "set rmargin at screen " << format_number((k + 1) * pw - static_cast<double>(right) / width, "%.5f") << "\n"
+     << "set tmargin at screen " << format_number(1.0 - static_cast<double>(top) / height, "%.5f") << "\n"
+     << "set bmargin at screen " << format_number(static_cast<double>(bottom) / height, "%.5f") << "\n";
   return os.str();
 }
 
@@ -205,7 +200,7 @@ std::string failure_blocks(const std::vector<double>& x0, const std::vector<doub
   for (int b = 0; b < 3; ++b) os[b] << "-1000 -1000\n";
   for (std::size_t i = 0; i < x0.size(); ++i) {
     int s = state[i] < 0 || state[i] > 2 ? 0 : state[i];
-    os[s] << fmt(x0[i], "%.6g") << " " << fmt(y0[i], "%.6g") << "\n";
+    os[s] << format_number(x0[i], "%.6g") << " " << format_number(y0[i], "%.6g") << "\n";
   }
   return "# x0_mm y0_mm: block 0 intact, 1 tensile-failed, 2 shear-failed (first row a dummy outside the plot)\n" +
          os[0].str() + "\n\n" + os[1].str() + "\n\n" + os[2].str();
@@ -220,11 +215,11 @@ std::string mode_legend(int width, int height) {
   double y = 22.0;  // px above the bottom
   for (int k = 0; k < 3; ++k) {
     double cx = width / 2.0 + (k - 1) * 190.0;
-    os << "set object " << 10 + k << " rect from screen " << fmt((cx - 60) / width, "%.5f") << ", screen "
-       << fmt((y - 7) / height, "%.5f") << " to screen " << fmt((cx - 44) / width, "%.5f") << ", screen "
-       << fmt((y + 7) / height, "%.5f") << " fc rgb '" << colours[k] << "' fs solid 1.0 border lc rgb '#777777'\n";
-    os << "set label " << 10 + k << " '" << names[k] << "' at screen " << fmt((cx - 36) / width, "%.5f") << ", screen "
-       << fmt(y / height, "%.5f") << " left\n";
+    os << "set object " << 10 + k << " rect from screen " << format_number((cx - 60) / width, "%.5f") << ", screen "
+       << format_number((y - 7) / height, "%.5f") << " to screen " << format_number((cx - 44) / width, "%.5f") << ", screen "
+       << format_number((y + 7) / height, "%.5f") << " fc rgb '" << colours[k] << "' fs solid 1.0 border lc rgb '#777777'\n";
+    os << "set label " << 10 + k << " '" << names[k] << "' at screen " << format_number((cx - 36) / width, "%.5f") << ", screen "
+       << format_number(y / height, "%.5f") << " left\n";
   }
   return os.str();
 }
@@ -232,7 +227,7 @@ std::string mode_legend(int width, int height) {
 // Intact squares are drawn 3% larger so that antialiasing leaves no seams between them; failed ones
 // are exact 1-dx squares on top.
 std::string failure_plot(const std::string& dat, double half, bool titles) {
-  std::string h = fmt(half, "%g"), hi = fmt(half * 1.03, "%g");
+  std::string h = format_number(half, "%g"), hi = format_number(half * 1.03, "%g");
   auto t = [&](const char* s) { return titles ? std::string("title '") + s + "'" : std::string("notitle"); };
   return "plot " + gp_str(dat) + " index 0 using 1:2:(" + hi + "):(" + hi + ") with boxxyerror fs solid 1.0 noborder lc rgb '" +
          kIntact + "' " + t("intact") + ", \\\n     '' index 1 using 1:2:(" + h + "):(" + h +
@@ -258,8 +253,8 @@ void fig2(Figures& f, const std::vector<Run>& runs) {
   const int height = map_canvas_height(runs.size(), width, 70, 105, 80, 70, aspect_of(runs[0]));
   std::ostringstream body;
   body << "set multiplot title \"Fig. 2  Cohesion c of each scheme: one uniform field, Weibull shape m (common colour scale)\"\n"
-       << map_axes(runs[0]) << "set cblabel 'c (MPa)' offset char 1.5, 0\nset cbrange [" << fmt(std::floor(cmin), "%g") << ":"
-       << fmt(std::ceil(cmax), "%g") << "]\n"
+       << map_axes(runs[0]) << "set cblabel 'c (MPa)' offset char 1.5, 0\nset cbrange [" << format_number(std::floor(cmin), "%g") << ":"
+       << format_number(std::ceil(cmax), "%g") << "]\n"
        << "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#fde725')\n"
        << "set colorbox vertical user origin graph 1.04, graph 0 size graph 0.06, graph 1\n";
   for (std::size_t k = 0; k < runs.size(); ++k) {
@@ -270,8 +265,8 @@ void fig2(Figures& f, const std::vector<Run>& runs) {
     dat << "# x_mm y_mm c_MPa, particle centres of the " << nx << "x" << ny << " lattice, one scan line per row\n";
     for (int row = 0; row < ny; ++row) {
       for (int col = 0; col < nx; ++col)
-        dat << fmt((col + 0.5) * dx, "%.6g") << " " << fmt((row + 0.5) * dx, "%.6g") << " "
-            << fmt(coh[k][static_cast<std::size_t>(row) * nx + col], "%.6g") << "\n";
+        dat << format_number((col + 0.5) * dx, "%.6g") << " " << format_number((row + 0.5) * dx, "%.6g") << " "
+            << format_number(coh[k][static_cast<std::size_t>(row) * nx + col], "%.6g") << "\n";
       dat << "\n";
     }
     std::string name = "fig2_scheme" + std::to_string(r.scheme) + ".dat";
@@ -346,21 +341,21 @@ void fig3(Figures& f, const std::vector<Run>& runs, const Run* seq, const std::v
     std::ostringstream dat;
     dat << "# strain_1e-3 stress_MPa (" << r.label() << ")\n";
     for (std::size_t i = 0; i < strain.size(); ++i)
-      dat << fmt(strain[i] * 1e3, "%.8g") << " " << fmt(stress[i], "%.8g") << "\n";
+      dat << format_number(strain[i] * 1e3, "%.8g") << " " << format_number(stress[i], "%.8g") << "\n";
     f.data("fig3_scheme" + std::to_string(r.scheme) + ".dat", dat.str());
-    peaks << fmt(r.number("summary.peak_strain") * 1e3, "%.8g") << " " << fmt(r.number("summary.peak_stress_MPa"), "%.8g")
+    peaks << format_number(r.number("summary.peak_strain") * 1e3, "%.8g") << " " << format_number(r.number("summary.peak_stress_MPa"), "%.8g")
           << " " << r.scheme << "\n";
   }
   f.data("fig3_peaks.dat", peaks.str());
   body << "set title \"Fig. 3  Axial stress σ_a against axial strain ε_a (peaks marked)\"\n"
        << "set xlabel 'ε_a (10^{-3})'\nset ylabel 'σ_a (MPa)'\nset grid lc rgb '#dddddd'\n"
-       << "set key top left box opaque\nset xrange [0:" << fmt(max_strain * 1e3, "%.8g") << "]\n";
+       << "set key top left box opaque\nset xrange [0:" << format_number(max_strain * 1e3, "%.8g") << "]\n";
   std::string plot = "plot ";
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const Run& r = runs[k];
     plot += gp_str("fig3_scheme" + std::to_string(r.scheme) + ".dat") + " using 1:2 with lines lw 2.5 dt " +
             std::to_string(kSchemeDash[r.scheme]) + " lc rgb '" + kSchemeColour[r.scheme] + "' title " +
-            gp_text("m = " + fmt(r.m, "%g") + " (scheme " + std::to_string(r.scheme) + ")") + ", \\\n     ";
+            gp_text("m = " + format_number(r.m, "%g") + " (scheme " + std::to_string(r.scheme) + ")") + ", \\\n     ";
     plot += "'fig3_peaks.dat' every ::" + std::to_string(k) + "::" + std::to_string(k) +
             " using 1:2 with points pt 7 ps 1.6 lc rgb '" + kSchemeColour[r.scheme] + "' notitle, \\\n     ";
   }
@@ -382,7 +377,7 @@ void fig3(Figures& f, const std::vector<Run>& runs, const Run* seq, const std::v
           if (std::abs(steps[i] - stages[k].step) < std::abs(steps[best] - stages[k].step)) best = i;
         sig = stress[best];
       }
-      pts << fmt(stages[k].strain * 1e3, "%.8g") << " " << fmt(sig, "%.8g") << " " << kPanel[k] << "_1\n";
+      pts << format_number(stages[k].strain * 1e3, "%.8g") << " " << format_number(sig, "%.8g") << " " << kPanel[k] << "_1\n";
     }
     f.data("fig3_fig4_stages.dat", pts.str());
     plot += ", \\\n     'fig3_fig4_stages.dat' using 1:2 with points pt 6 ps 1.4 lw 1.5 lc rgb 'black' title " +
@@ -436,7 +431,7 @@ void fig4(Figures& f, const Run& r, const std::vector<Stage>& stages) {
     std::string name = std::string("fig4_") + kPanel[k] + ".dat";
     f.data(name, failure_blocks(x0, y0, st));
     body << "set title " << gp_text(std::string("(") + kPanel[k] + ") " + stages[k].what + "\nε_a = " +
-                                    fmt(stages[k].strain * 1e3, "%.3f") + "×10^{-3}, step " +
+                                    format_number(stages[k].strain * 1e3, "%.3f") + "×10^{-3}, step " +
                                     std::to_string(stages[k].step) + "\n" + std::to_string(failed) + " failed")
          << "\n"
          << panel(k, stages.size(), width, height, 75, 15, 140, 110) << failure_plot(name, 0.5 * r.dx(), false);
@@ -481,7 +476,7 @@ void fig6(Figures& f, const std::vector<Run>& runs) {
   std::ostringstream body, peaks;
   peaks << "# peak_strain_1e-3 cumulative_AE_at_peak scheme\n";
   for (const Run& r : runs)
-    peaks << fmt(r.number("summary.peak_strain") * 1e3, "%.8g") << " " << fmt(r.number("summary.ae_before_peak"), "%g")
+    peaks << format_number(r.number("summary.peak_strain") * 1e3, "%.8g") << " " << format_number(r.number("summary.ae_before_peak"), "%g")
           << " " << r.scheme << "\n";
   f.data("fig6_peaks.dat", peaks.str());
   body << "set multiplot layout " << rows << "," << cols << " title "
@@ -498,13 +493,13 @@ void fig6(Figures& f, const std::vector<Run>& runs) {
     std::ostringstream dat;
     dat << "# strain_1e-3 events_per_bin cumulative (" << r.label() << ")\n";
     for (std::size_t i = 0; i < strain.size(); ++i)
-      dat << fmt(strain[i] * 1e3, "%.8g") << " " << fmt(events[i], "%g") << " " << fmt(cum[i], "%g") << "\n";
+      dat << format_number(strain[i] * 1e3, "%.8g") << " " << format_number(events[i], "%g") << " " << format_number(cum[i], "%g") << "\n";
     std::string name = "fig6_scheme" + std::to_string(r.scheme) + ".dat";
     f.data(name, dat.str());
     double pk = r.number("summary.peak_strain") * 1e3;
-    body << "set xrange [0:" << fmt(r.number("summary.final_strain") * 1e3, "%.8g") << "]\n";
+    body << "set xrange [0:" << format_number(r.number("summary.final_strain") * 1e3, "%.8g") << "]\n";
     body << "set title " << gp_text(std::string("(") + kPanel[k] + ") " + r.label()) << "\n"
-         << "set arrow 1 from " << fmt(pk, "%.8g") << ", graph 0 to " << fmt(pk, "%.8g")
+         << "set arrow 1 from " << format_number(pk, "%.8g") << ", graph 0 to " << format_number(pk, "%.8g")
          << ", graph 1 nohead dt 2 lw 1.5 lc rgb '#555555'\n"
          << "plot " << gp_str(name) << " using 1:2 with impulses lw 2 lc rgb '" << kTensile << "' title 'AE rate', \\\n"
          << "     '' using 1:3 axes x1y2 with lines lw 2.5 lc rgb '" << kShear << "' title 'cumulative AE', \\\n"
@@ -526,8 +521,8 @@ std::string check_table(const std::vector<Check>& checks) {
   os << "| check | expected | measured | tolerance | unit | result | what is compared |\n"
      << "|---|---|---|---|---|---|---|\n";
   for (const Check& c : checks)
-    os << "| `" << md_cell(c.name) << "` | " << fmt(c.expected, "%.6g") << " | " << fmt(c.measured, "%.6g") << " | "
-       << fmt(c.tolerance, "%.3g") << " | " << md_cell(c.unit) << " | "
+    os << "| `" << md_cell(c.name) << "` | " << format_number(c.expected, "%.6g") << " | " << format_number(c.measured, "%.6g") << " | "
+       << format_number(c.tolerance, "%.3g") << " | " << md_cell(c.unit) << " | "
        << (c.pass ? "pass" : (is_paper_trend(c) ? "*not reproduced*" : "**FAIL**")) << " | " << md_cell(c.note) << " |\n";
   return os.str();
 }
@@ -535,7 +530,7 @@ std::string check_table(const std::vector<Check>& checks) {
 std::string golden_markdown(const GoldenComparison& c) {
   std::ostringstream os;
   os << "### Scheme " << c.scheme;
-  if (c.weibull_m > 0) os << " (m = " << fmt(c.weibull_m, "%g") << ")";
+  if (c.weibull_m > 0) os << " (m = " << format_number(c.weibull_m, "%g") << ")";
   os << "\n\n";
   if (!c.label.empty()) os << md_cell(c.label) << "\n\n";
   os << (c.pass ? "**PASS**: every metric within tolerance" : "**FAIL**: moved beyond tolerance: ");
@@ -544,7 +539,7 @@ std::string golden_markdown(const GoldenComparison& c) {
   os << ". Fingerprint: " << (c.fingerprints_match ? "bitwise identical" : "differs (informational)") << ".\n\n";
   os << "| metric | golden | actual | difference | tolerance | result | note |\n|---|---|---|---|---|---|---|\n";
   for (const auto& r : c.rows) {
-    std::string diff = std::isnan(r.difference) ? "—" : fmt(r.difference, "%.3g");
+    std::string diff = std::isnan(r.difference) ? "—" : format_number(r.difference, "%.3g");
     std::string verdict = r.pass ? "pass" : (r.informational ? "differs (informational)" : "**FAIL**");
     os << "| `" << r.metric << "` | " << md_cell(r.golden) << " | " << md_cell(r.actual) << " | " << diff << " | "
        << md_cell(r.tolerance) << " | " << verdict << " | " << md_cell(r.note) << " |\n";
@@ -555,8 +550,8 @@ std::string golden_markdown(const GoldenComparison& c) {
     os << "\nWorst curve points:\n\n| step | ε_a (10^-3) | golden σ_a (MPa) | actual σ_a (MPa) | difference (MPa) |\n"
        << "|---|---|---|---|---|\n";
     for (const auto& p : c.worst)
-      os << "| " << p.step << " | " << fmt(p.strain * 1e3, "%.4f") << " | " << fmt(p.golden, "%.8g") << " | "
-         << fmt(p.actual, "%.8g") << " | " << fmt(p.difference, "%.4g") << " |\n";
+      os << "| " << p.step << " | " << format_number(p.strain * 1e3, "%.4f") << " | " << format_number(p.golden, "%.8g") << " | "
+         << format_number(p.actual, "%.8g") << " | " << format_number(p.difference, "%.4g") << " |\n";
     os << "\n";
   }
   return os.str();
@@ -576,15 +571,15 @@ std::string table1(const std::vector<Run>& runs) {
     double particles = static_cast<double>(r.n());
     auto paper_int = [](int v) { return v > 0 ? std::to_string(v) : std::string("—"); };
     std::string paper_share = p && p->ae_before_peak > 0 && p->ae_final > 0
-                                  ? fmt(100.0 * p->ae_before_peak / p->ae_final, "%.1f") + "%"
+                                  ? format_number(100.0 * p->ae_before_peak / p->ae_final, "%.1f") + "%"
                                   : "—";
-    os << "| " << r.scheme << " | " << fmt(r.m, "%g") << " | " << fmt(r.number("summary.peak_stress_MPa"), "%.2f")
-       << " | — | " << fmt(r.number("summary.peak_strain") * 1e3, "%.3f") << " | — | " << fmt(before, "%g") << " | "
-       << paper_int(p ? p->ae_before_peak : 0) << " | " << fmt(total, "%g") << " | " << paper_int(p ? p->ae_final : 0)
-       << " | " << fmt(100.0 * total / particles, "%.1f") << "% | "
-       << (p && p->ae_percent > 0 ? fmt(p->ae_percent, "%.1f") + "%" : "—") << " | "
-       << (total > 0 ? fmt(100.0 * before / total, "%.1f") + "%" : "—") << " | " << paper_share << " | "
-       << fmt(r.number("summary.ae_rate_max"), "%g") << " | " << fmt(r.number("summary.ae_rate_max_strain") * 1e3, "%.3f")
+    os << "| " << r.scheme << " | " << format_number(r.m, "%g") << " | " << format_number(r.number("summary.peak_stress_MPa"), "%.2f")
+       << " | — | " << format_number(r.number("summary.peak_strain") * 1e3, "%.3f") << " | — | " << format_number(before, "%g") << " | "
+       << paper_int(p ? p->ae_before_peak : 0) << " | " << format_number(total, "%g") << " | " << paper_int(p ? p->ae_final : 0)
+       << " | " << format_number(100.0 * total / particles, "%.1f") << "% | "
+       << (p && p->ae_percent > 0 ? format_number(p->ae_percent, "%.1f") + "%" : "—") << " | "
+       << (total > 0 ? format_number(100.0 * before / total, "%.1f") + "%" : "—") << " | " << paper_share << " | "
+       << format_number(r.number("summary.ae_rate_max"), "%g") << " | " << format_number(r.number("summary.ae_rate_max_strain") * 1e3, "%.3f")
        << " |\n";
   }
   return os.str();
@@ -695,12 +690,6 @@ std::string html_escape(std::string_view s) {
 }
 
 // ---------------------------------------------------------------- public
-
-const std::vector<PaperTable1Row>& paper_table1() {
-  static const std::vector<PaperTable1Row> rows = {
-      {1, 2.5, 318, 1082, 21.6}, {2, 3.0, 0, 0, 0}, {3, 4.0, 0, 0, 0}, {4, 5.0, 105, 491, 9.8}};
-  return rows;
-}
 
 std::string base64(std::string_view bytes) {
   static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -844,8 +833,11 @@ void write_report(const ReportInputs& in, const fs::path& out_dir) {
     md << "No result was given: no table and no figures.\n\n";
   } else {
     md << table1(runs) << "\n";
-    md << "Measured beside the paper's numbers where its text gives them (SPEC.md §9): AE before the peak 318 → 105 "
-          "and final AE 1082 → 491 (21.6% → 9.8% of the 5000 particles) for m = 2.5 → 5; its intermediate values "
+    md << "Measured beside the paper's numbers where its text gives them (SPEC.md §9): AE before the peak "
+       << paper_ae_before_peak_change(" → ") << " and final AE " << paper_ae_total_change(" → ") << " ("
+       << paper_ae_percent_change(" → ") << " of the 5000 particles) for m = " << format_number(scheme_shape(1), "%g") << " → "
+       << format_number(scheme_shape(kPaperSchemes), "%g")
+       << "; its intermediate values "
           "and its σ_c, ε_c are not in the text (—). The paper: σ_c, ε_c and the maximum AE rate rise with m, the "
           "maximum AE rate comes after the peak, and the before-peak share of the final AE is largest for scheme 2, "
           "then 1 and 3, smallest for scheme 4. σ_c is the maximum of σ_a over every step, ε_c its strain; the AE "
@@ -869,7 +861,7 @@ void write_report(const ReportInputs& in, const fs::path& out_dir) {
           "initial positions (x_mm - ux_mm), to scale. Stages: ";
     for (std::size_t k = 0; k < stages.size(); ++k)
       md << (k ? "; " : "") << "(" << kPanel[k] << ") " << stages[k].what << " at step " << stages[k].step
-         << ", ε_a = " << fmt(stages[k].strain * 1e3, "%.3f") << "×10^-3";
+         << ", ε_a = " << format_number(stages[k].strain * 1e3, "%.3f") << "×10^-3";
     md << ". The two pre-peak stages are where a third and two thirds of the pre-peak failures have happened, the "
           "first post-peak stage where half of the post-peak failures have.\n\n";
     md << "![Fig. 5: final failure maps](figures/fig5_failure_maps.png)\n\n";
@@ -933,15 +925,15 @@ void write_report(const ReportInputs& in, const fs::path& out_dir) {
   std::vector<std::string> failures;
   for (const auto& c : in.verify)
     if (!c.pass)
-      failures.push_back("verify `" + c.name + "`: measured " + fmt(c.measured, "%.6g") + " " + c.unit + ", expected " +
-                         fmt(c.expected, "%.6g") + " ± " + fmt(c.tolerance, "%.3g"));
+      failures.push_back("verify `" + c.name + "`: measured " + format_number(c.measured, "%.6g") + " " + c.unit + ", expected " +
+                         format_number(c.expected, "%.6g") + " ± " + format_number(c.tolerance, "%.3g"));
   std::vector<std::string> findings;
   for (const auto& c : in.trends)
     if (!c.pass && is_paper_trend(c)) findings.push_back("`" + c.name + "`: " + c.note);
   for (const auto& c : in.trends)
     if (!c.pass && !is_paper_trend(c))
-      failures.push_back("sanity `" + c.name + "`: measured " + fmt(c.measured, "%.6g") + " " + c.unit + ", expected " +
-                         fmt(c.expected, "%.6g") + " ± " + fmt(c.tolerance, "%.3g") +
+      failures.push_back("sanity `" + c.name + "`: measured " + format_number(c.measured, "%.6g") + " " + c.unit + ", expected " +
+                         format_number(c.expected, "%.6g") + " ± " + format_number(c.tolerance, "%.3g") +
                          (c.note.empty() ? "" : " (" + c.note + ")"));
   for (const auto& g : in.golden)
     if (!g.pass) {

@@ -63,17 +63,6 @@ bool report_passes(const ReportInputs& in);
 // std::runtime_error when gnuplot is missing or fails (with its message).
 void write_report(const ReportInputs& in, const std::filesystem::path& out_dir);
 
-// The paper's Table 1 numbers as far as the text gives them (SPEC.md §9): AE before the peak and
-// final AE of schemes 1 and 4; 0 where unknown.
-struct PaperTable1Row {
-  int scheme;
-  double m;
-  int ae_before_peak;  // 0: not in the text
-  int ae_final;        // 0: not in the text
-  double ae_percent;   // of the 5000 particles; 0: not in the text
-};
-const std::vector<PaperTable1Row>& paper_table1();
-
 // Markdown (the subset above) to an HTML body; images whose path is relative are read from `base`
 // and embedded as data:image/png;base64 URIs.
 std::string markdown_to_html(const std::string& markdown, const std::filesystem::path& base);

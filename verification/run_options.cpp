@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "verification/config.hpp"
+#include "verification/paper.hpp"
 
 namespace rocksph {
 
@@ -80,12 +81,7 @@ void validate_options(const RunParams& p, const RunOptions& o) {
                         {"heterogeneity.weibull_m", "--m", o.m.has_value()},
                         {"heterogeneity.seed", "--seed", o.seed.has_value()}};
     for (const auto& m : maps) {
-      if (m.set && e.field == m.field) {
-        std::string msg = e.what();
-        const std::string prefix = e.field + ": ";
-        if (msg.rfind(prefix, 0) == 0) msg = msg.substr(prefix.size());
-        throw InputError(m.option, msg + " (" + m.field + ")");
-      }
+      if (m.set && e.field == m.field) throw InputError(m.option, e.reason + " (" + m.field + ")");
     }
     throw;
   }
@@ -97,8 +93,8 @@ RunParams run_params(const RunOptions& o) {
   if (o.scheme && o.m) throw InputError("scheme", "give either --scheme or --m, not both");
   if (!o.scheme && !o.m && !config_sets_shape)
     throw InputError("scheme", "give --scheme 1..4 or --m VALUE (or heterogeneity.weibull_m in --config)");
-  if (o.scheme) params.heterogeneity.weibull_m = scheme_shape(*o.scheme);
-  if (o.m) params.heterogeneity.weibull_m = *o.m;
+  if (o.scheme) params = scheme_params(*o.scheme, params);
+  if (o.m) params = shape_params(*o.m, params);
   if (o.threads && *o.threads < 0) throw InputError("--threads", "must be >= 1 (0: all cores)");
   validate_options(params, o);
   return params;

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "solver/params.hpp"
+#include "verification/paper.hpp"
 
 namespace rocksph {
 
@@ -27,7 +28,7 @@ struct RunOptions {
 template <class App>
 void add_config_options(App& sub, RunOptions& o) {
   sub.add_option("--config", o.config, "JSON parameters file (applied first; options override it)");
-  sub.add_option("--steps", o.steps, "Number of time steps (default 9000)");
+  sub.add_option("--steps", o.steps, "Number of time steps (default " + std::to_string(Numerics{}.steps) + ")");
   sub.add_option("--max-memory", o.max_memory,
                  "Refuse a specimen whose memory estimate exceeds this, e.g. 2G (default: the physical memory)")
       ->type_name("BYTES");
@@ -39,7 +40,7 @@ std::uint64_t parse_byte_size(const std::string& text, const std::string& option
 // --scheme, --m and --seed (one run).
 template <class App>
 void add_shape_seed_options(App& sub, RunOptions& o) {
-  sub.add_option("--scheme", o.scheme, "The paper's scheme: 1..4 (m = 2.5, 3, 4, 5)");
+  sub.add_option("--scheme", o.scheme, "The paper's scheme: 1..4 (m = " + paper_shape_list() + ")");
   sub.add_option("--m", o.m, "Weibull shape m (instead of --scheme)");
   sub.add_option("--seed", o.seed, "Seed of the cohesion field, 0..2^64-1 (default 2020)")->type_name("UINT");
 }

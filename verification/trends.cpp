@@ -4,9 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
 #include "solver/params.hpp"
+#include "verification/format.hpp"
+#include "verification/paper.hpp"
 
 namespace rocksph {
 
@@ -15,14 +16,6 @@ namespace {
 using nlohmann::json;
 
 double num(const json& r, const char* block, const char* key) { return r.at(block).at(key).get<double>(); }
-
-std::string fixed(double v, int digits) {
-  std::ostringstream os;
-  os.setf(std::ios::fixed);
-  os.precision(digits);
-  os << v;
-  return os.str();
-}
 
 std::string series(const std::vector<double>& v, int digits) {
   std::string s;
@@ -50,12 +43,14 @@ std::string noise_note(const std::vector<double>& v) {
                    : "steps within the +-30% seed-to-seed noise (one field cannot decide them): " + s;
 }
 
-Check trend(std::string name, const std::vector<double>& v, bool rising, int digits, const std::string& paper,
-            const std::string& extra = "") {
+// The paper's trend `name` (verification/paper.hpp) on the schemes' values v, in ascending m.
+Check trend(const std::string& name, const std::vector<double>& v, int digits, const std::string& extra = "") {
+  const PaperTrend& t = paper_trend(name);
+  const bool rising = t.direction > 0;
   const double measured = share(v, rising);
-  return make_check(std::move(name), 1.0, measured, 0.0, "share",
+  return make_check("trend." + name, 1.0, measured, 0.0, "share",
                     std::string(rising ? "rises" : "falls") + " with m: measured " + series(v, digits) +
-                        "; paper: " + paper + (extra.empty() ? "" : "; " + extra));
+                        "; paper: " + t.quoted_in_check() + (extra.empty() ? "" : "; " + extra));
 }
 
 // Least-squares slope of the curve over [lo, hi] in strain.
@@ -203,11 +198,11 @@ std::vector<Check> trend_checks(const std::vector<json>& results) {
   }
   std::vector<Check> out;
   const std::string ms = "m = " + series(m, 1);
-  out.push_back(trend("trend.peak_stress_rises", peak, true, 2, "rises (values not in the text)", ms + " (MPa)"));
-  out.push_back(trend("trend.peak_strain_rises", strain, true, 3, "rises (values not in the text)", "x 1e-3"));
-  out.push_back(trend("trend.ae_before_peak_falls", ae_before, false, 0, "318 -> 105", noise_note(ae_before)));
-  out.push_back(trend("trend.ae_total_falls", ae_total, false, 0, "1082 -> 491 (21.6% -> 9.8%)", noise_note(ae_total)));
-  out.push_back(trend("trend.ae_rate_max_rises", rate_max, true, 0, "rises", noise_note(rate_max)));
+  out.push_back(trend("peak_stress_rises", peak, 2, ms + " (MPa)"));
+  out.push_back(trend("peak_strain_rises", strain, 3, "x 1e-3"));
+  out.push_back(trend("ae_before_peak_falls", ae_before, 0, noise_note(ae_before)));
+  out.push_back(trend("ae_total_falls", ae_total, 0, noise_note(ae_total)));
+  out.push_back(trend("ae_rate_max_rises", rate_max, 0, noise_note(rate_max)));
   int after = 0;
   std::string flags;
   for (std::size_t k = 0; k < after_peak.size(); ++k) {
@@ -215,20 +210,19 @@ std::vector<Check> trend_checks(const std::vector<json>& results) {
     flags += (k ? ", " : "") + after_peak[k];
   }
   out.push_back(make_check("trend.ae_rate_max_after_peak", 1.0, rs.empty() ? 0.0 : static_cast<double>(after) / rs.size(),
-                           0.0, "share", "maximum AE rate after the peak, per scheme: " + flags + "; paper: all after"));
-  // Before the peak, the share of the final AE: paper largest for scheme 2, smallest for scheme 4.
-  if (before_share.size() == 4) {
+                           0.0, "share", "maximum AE rate after the peak, per scheme: " + flags + "; paper: " +
+                                             paper_trend("ae_rate_max_after_peak").quoted_in_check()));
+  // Before the peak, the share of the final AE: which scheme has the largest and which the smallest.
+  if (before_share.size() == kPaperSchemes) {
     const auto mx = std::max_element(before_share.begin(), before_share.end()) - before_share.begin();
     const auto mn = std::min_element(before_share.begin(), before_share.end()) - before_share.begin();
-    const double holds = (mx == 1) + (mn == 3);
+    const double holds = (mx + 1 == kPaperPrePeakShareLargest) + (mn + 1 == kPaperPrePeakShareSmallest);
     out.push_back(make_check("trend.pre_peak_share_order", 2.0, holds, 0.0, "of 2",
                              "pre-peak share of final AE " + series(before_share, 3) + ": largest scheme " +
                                  std::to_string(mx + 1) + ", smallest scheme " + std::to_string(mn + 1) +
-                                 "; paper: largest 2, smallest 4"));
+                                 "; paper: " + paper_trend("pre_peak_share_order").quoted_in_check()));
   }
-  out.push_back(trend("trend.scatter_outside_band_falls", outside, false, 3,
-                      "fewer failed particles outside the main band as m rises",
-                      "share of failed particles outside the largest cluster"));
+  out.push_back(trend("scatter_outside_band_falls", outside, 3, "share of failed particles outside the largest cluster"));
   return out;
 }
 

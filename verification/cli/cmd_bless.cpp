@@ -21,6 +21,7 @@
 #include "verification/ensemble.hpp"
 #include "verification/golden.hpp"
 #include "verification/golden_ensemble.hpp"
+#include "verification/paper.hpp"
 #include "verification/provenance.hpp"
 #include "verification/result_io.hpp"
 
@@ -91,8 +92,7 @@ int bless(const BlessOpts& o) {
   // All runs first.
   std::vector<nlohmann::json> goldens;
   for (int n : o.schemes) {
-    RunParams p;
-    p.heterogeneity.weibull_m = scheme_shape(n);
+    const RunParams p = scheme_params(n);
     std::cerr << "bless: running scheme " << n << " (m = " << p.heterogeneity.weibull_m << ")\n";
     RunResult r = run_specimen(p, o.threads);
     nlohmann::json result = result_to_json(r, provenance(r.threads, process_command_line()));

@@ -34,6 +34,7 @@
 #include "solver/stress_drop.hpp"
 #include "verification/cli/command.hpp"
 #include "verification/config.hpp"
+#include "verification/paper.hpp"
 
 namespace {
 
@@ -46,8 +47,9 @@ constexpr double deg = std::numbers::pi / 180.0;
 struct Record {
   double sx = 0, sy = 0, txy = 0, c = 0;
   std::string state = "intact";
-  double phi0 = 30.0, phi1 = 5.0;  // degrees
-  double k1 = 1.0 / 1.8, k2 = 0.5;
+  // The paper's strength (SPEC.md §2), degrees for the angles.
+  double phi0 = rocksph::paper_material().phi0_deg, phi1 = rocksph::paper_material().phi1_deg;
+  double k1 = rocksph::paper_material().k1, k2 = rocksph::paper_material().k2;
 };
 
 struct Opts {
@@ -186,9 +188,7 @@ void check_defaults(const Record& defaults) {
   try {
     apply(probe);
   } catch (const InputError& e) {
-    std::string msg = e.what();
-    if (msg.rfind(e.field + ": ", 0) == 0) msg = msg.substr(e.field.size() + 2);
-    throw InputError("--" + e.field, msg + " (the default of every --batch line)");
+    throw InputError("--" + e.field, e.reason + " (the default of every --batch line)");
   }
 }
 
@@ -213,9 +213,7 @@ int run_batch(const Record& defaults) {
       out = apply(parse_record(line, defaults));
     } catch (const InputError& e) {
       if (e.field.empty()) {
-        std::string msg = e.what();
-        if (msg.rfind(": ", 0) == 0) msg = msg.substr(2);
-        out = error_line(msg, std::nullopt, number);
+        out = error_line(e.reason, std::nullopt, number);
       } else {
         out = error_line(e.what(), e.field, number);
       }

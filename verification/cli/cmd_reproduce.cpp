@@ -25,6 +25,7 @@
 #include "verification/elastic_checks.hpp"
 #include "verification/golden.hpp"
 #include "verification/output_set.hpp"
+#include "verification/paper.hpp"
 #include "verification/provenance.hpp"
 #include "verification/report.hpp"
 #include "verification/reproduce_extras.hpp"
@@ -75,8 +76,7 @@ std::vector<RunResult> run_schemes(int jobs, Stage& stage) {
         k = next++;
       }
       try {
-        RunParams p;
-        p.heterogeneity.weibull_m = scheme_shape(k + 1);
+        const RunParams p = scheme_params(k + 1);
         stage.say("scheme " + std::to_string(k + 1) + " (m = " + std::to_string(p.heterogeneity.weibull_m).substr(0, 3) +
                   ") started");
         results[k] = run_specimen(p, 1);
