@@ -88,11 +88,7 @@ ordered_json drop_batch_answer(const std::string& text, const DropRecord& defaul
     return drop_answer(parse_drop_record(text, defaults));
   } catch (const InputError& e) {
     bad = true;
-    if (e.field.empty()) {
-      std::string msg = e.what();
-      if (msg.rfind(": ", 0) == 0) msg = msg.substr(2);
-      return drop_error_line(msg, std::nullopt, line);
-    }
+    if (e.field.empty()) return drop_error_line(e.reason, std::nullopt, line);
     return drop_error_line(e.what(), e.field, line);
   } catch (const std::invalid_argument& e) {
     bad = true;

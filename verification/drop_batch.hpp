@@ -7,14 +7,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "solver/params.hpp"
+
 namespace rocksph {
 
 // One input record, in the units of the command line (MPa, degrees).
 struct DropRecord {
   double sx = 0, sy = 0, txy = 0, c = 0;
   std::string state = "intact";
-  double phi0 = 30.0, phi1 = 5.0;  // degrees
-  double k1 = 1.0 / 1.8, k2 = 0.5;
+  // The paper's strength (SPEC.md §2), degrees for the angles.
+  double phi0 = Material{}.phi0_deg, phi1 = Material{}.phi1_deg;
+  double k1 = Material{}.k1, k2 = Material{}.k2;
 };
 
 // Validates (InputError names the field) and applies the map: {"state", "event", "sx", "sy", "txy",

@@ -110,9 +110,7 @@ void check_defaults(const Record& defaults) {
   try {
     drop_answer(probe);
   } catch (const InputError& e) {
-    std::string msg = e.what();
-    if (msg.rfind(e.field + ": ", 0) == 0) msg = msg.substr(e.field.size() + 2);
-    throw InputError("--" + e.field, msg + " (the default of every --batch line)");
+    throw InputError("--" + e.field, e.reason + " (the default of every --batch line)");
   }
 }
 
