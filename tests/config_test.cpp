@@ -55,6 +55,7 @@ RunParams unusual() {
   p.heterogeneity.mean_matched = true;
   p.heterogeneity.seed = std::numeric_limits<std::uint64_t>::max();
   p.heterogeneity.uniform_cohesion = 1.2345678901234567e7;
+  p.heterogeneity.cell = 0.1e-3 + 0.2e-3;  // not a round decimal in binary
   p.loading.platen_velocity = 0.1 * 3;
   p.loading.platen = Platen::bonded;
   p.loading.contact = Contact::unilateral;
@@ -76,19 +77,20 @@ TEST(Config, EveryParamsFieldHasAKey) {
   // (params_to_json, params_from_json, params_equal) and set it in unusual() above.
   EXPECT_EQ(field_count<Geometry>(), 6u);
   EXPECT_EQ(field_count<Material>(), 8u);
-  EXPECT_EQ(field_count<Heterogeneity>(), 5u);
+  EXPECT_EQ(field_count<Heterogeneity>(), 6u);
   EXPECT_EQ(field_count<Loading>(), 4u);
   EXPECT_EQ(field_count<Numerics>(), 9u);
   EXPECT_EQ(field_count<RunParams>(), 5u);
   const auto j = params_to_json(RunParams{});
   std::size_t keys = 0;
   for (const auto& [group, obj] : j.items()) keys += obj.size();
-  // loading.contact and loading.bottom_contact are written only when unilateral (see below).
+  // loading.contact and loading.bottom_contact are written only when unilateral, heterogeneity.cell
+  // only when set (see below).
   EXPECT_EQ(keys, 6u + 8u + 5u + 2u + 9u);
   std::size_t unusual_keys = 0;
   const auto ju = params_to_json(unusual());
   for (const auto& [group, obj] : ju.items()) unusual_keys += obj.size();
-  EXPECT_EQ(unusual_keys, 6u + 8u + 5u + 4u + 9u);
+  EXPECT_EQ(unusual_keys, 6u + 8u + 6u + 4u + 9u);
 }
 
 TEST(Config, RoundTripIsExact) {

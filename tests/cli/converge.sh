@@ -37,8 +37,8 @@ jq -S .elastic study/convergence.json >e1.json
 fp() { jq -r .summary.fingerprint "$1"; }
 echo '{"geometry": {"width": 0.02, "height": 0.04}, "numerics": {"steps": 600}}' >a.json
 echo '{"geometry": {"width": 0.02, "height": 0.04}, "numerics": {"steps": 600}, "heterogeneity": {"cell": 0.001}}' >b.json
-"$ROCKSPH" run --config a.json --quiet --out ra || die "run a"
-"$ROCKSPH" run --config b.json --quiet --out rb || die "run b"
+"$ROCKSPH" run --scheme 2 --config a.json --quiet --out ra || die "run a"
+"$ROCKSPH" run --scheme 2 --config b.json --quiet --out rb || die "run b"
 [ "$(fp ra/result.json)" = "$(fp rb/result.json)" ] || die "cell = dx changed the run"
 jq -e '.parameters.heterogeneity.cell == 0.001' rb/result.json >/dev/null || die "cell not recorded"
 jq -e '.parameters.heterogeneity | has("cell") | not' ra/result.json >/dev/null || die "default cell written"

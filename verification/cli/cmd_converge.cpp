@@ -56,30 +56,6 @@ std::string mm(double dx) {
   return b;
 }
 
-// "2,1,0.5" -> metres, coarse to fine, each half the previous (Richardson needs a constant ratio).
-std::vector<double> parse_dx_list(const std::string& text, const char* option) {
-  std::vector<double> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (item.empty() || used != item.size() || !(std::isfinite(v) && v > 0))
-      throw InputError(option, "'" + item + "' is not a positive number of mm");
-    out.push_back(v * 1e-3);
-  }
-  if (out.empty()) throw InputError(option, "must list at least one value");
-  for (std::size_t k = 1; k < out.size(); ++k)
-    if (std::abs(out[k - 1] / out[k] - 2.0) > 1e-9)
-      throw InputError(option, "must halve from each value to the next, coarse to fine (e.g. 2,1,0.5,0.25)");
-  return out;
-}
-
 std::vector<double> parse_numbers(const std::string& text, const char* option) {
   std::vector<double> out;
   std::stringstream ss(text);
@@ -96,6 +72,19 @@ std::vector<double> parse_numbers(const std::string& text, const char* option) {
     out.push_back(v);
   }
   if (out.empty()) throw InputError(option, "must list at least one value");
+  return out;
+}
+
+// "2,1,0.5" -> metres, coarse to fine, each half the previous (Richardson needs a constant ratio).
+std::vector<double> parse_dx_list(const std::string& text, const char* option) {
+  std::vector<double> out = parse_numbers(text, option);
+  for (double& v : out) {
+    if (!(v > 0)) throw InputError(option, "each spacing must be a positive number of mm");
+    v *= 1e-3;
+  }
+  for (std::size_t k = 1; k < out.size(); ++k)
+    if (std::abs(out[k - 1] / out[k] - 2.0) > 1e-9)
+      throw InputError(option, "must halve from each value to the next, coarse to fine (e.g. 2,1,0.5,0.25)");
   return out;
 }
 
