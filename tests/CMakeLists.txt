@@ -32,3 +32,5 @@ foreach(script ${ROCKSPH_CLI_TESTS})
 endforeach()
 # Mutation testing builds its own copy and runs the suite once per mutant: more than 25 minutes.
 set_tests_properties(cli.mutate PROPERTIES TIMEOUT 5400)
+# The full solution-verification study: 40 min idle, up to 90 on a loaded machine.
+set_tests_properties(cli.converge_study PROPERTIES TIMEOUT 7200)
