@@ -104,9 +104,10 @@ TEST(Config, RoundTripIsExact) {
   EXPECT_EQ(params_to_json(q).dump(), j.dump());
   EXPECT_EQ(q.heterogeneity.seed, std::numeric_limits<std::uint64_t>::max());
   EXPECT_EQ(q.geometry.skin_over_dx, 0.1 + 0.2);
-  // Defaults, too, and into a different base: every key but the two that the default leaves out
-  // (loading.contact, loading.bottom_contact), which keep the base's value.
+  // Defaults, too, and into a different base: every key but the three that the default leaves out
+  // (loading.contact, loading.bottom_contact, heterogeneity.cell), which keep the base's value.
   RunParams expected;
+  expected.heterogeneity.cell = p.heterogeneity.cell;
   expected.loading.contact = p.loading.contact;
   expected.loading.bottom_contact = p.loading.bottom_contact;
   EXPECT_TRUE(params_equal(params_from_json(params_to_json(RunParams{}), p), expected));
