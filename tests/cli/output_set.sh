@@ -63,7 +63,8 @@ rc=$?
 
 # --- SIGKILL before each rename of a run: the old set or the new, never a mix. -----------------
 old_set() { rm -rf k && "$ROCKSPH" run --scheme 1 --config tiny.json --steps 60 --vtk-every 2 --threads 1 --quiet --out k; }
-if command -v strace >/dev/null 2>&1; then
+# Under the sanitizers (ASAN_OPTIONS set by scripts/test.sh) ptrace and LeakSanitizer do not mix.
+if command -v strace >/dev/null 2>&1 && [ -z "${ASAN_OPTIONS:-}" ]; then
   seen_old=0 seen_new=0 completed=0
   for n in $(seq 1 80); do
     old_set || { bad "kill: the old run failed"; break; }

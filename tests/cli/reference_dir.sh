@@ -65,7 +65,7 @@ JSON
 traced() {  # NAME ARGS...: the installed binary under strace (when there), to see what it touched
   local name=$1
   shift
-  if command -v strace >/dev/null 2>&1; then
+  if command -v strace >/dev/null 2>&1 && [ -z "${ASAN_OPTIONS:-}" ]; then  # LeakSanitizer cannot run under ptrace
     inst_env strace -f -qq -e trace=%file,execve -o "$work/$name.trace" "$installed" "$@"
   else
     inst_env "$installed" "$@"
