@@ -3,6 +3,7 @@
 // output keeps the exact digits it was written with.
 #include <cstdio>
 #include <string>
+#include <string_view>
 
 namespace rocksph {
 
@@ -30,5 +31,11 @@ std::string short_number(double v);
 
 // v with `digits` decimals (std::fixed).
 std::string fixed(double v, int digits);
+
+// Text for one cell of a Markdown pipe table: '|' escaped, a newline as a space.
+std::string md_cell(std::string s);
+
+// &, <, > and " as entities: for HTML text and attributes, and for XML (the gate's JUnit file).
+std::string html_escape(std::string_view s);
 
 }  // namespace rocksph

@@ -1,7 +1,6 @@
 #include "verification/gate_documents.hpp"
 
 #include "verification/format.hpp"
-#include "verification/report.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -27,6 +27,19 @@ std::string gp_str(const std::string& s) {
   return q + "'";
 }
 
+std::string gp_text(const std::string& s) {
+  std::string q = "\"";
+  for (char ch : s) {
+    if (ch == '\n') {
+      q += "\\n";
+      continue;
+    }
+    if (ch == '"' || ch == '\\') q += '\\';
+    q += ch;
+  }
+  return q + "\"";
+}
+
 namespace {
 // Creates DIR/PREFIXXXXXXX exclusively and returns its file name.
 std::string make_temporary(const fs::path& dir, const std::string& prefix) {

@@ -12,6 +12,8 @@ namespace rocksph {
 std::string shell_quote(const std::string& s);
 // A gnuplot string literal in single quotes (doubles the quote).
 std::string gp_str(const std::string& s);
+// A gnuplot string in double quotes, for enhanced-text titles: a newline becomes \n.
+std::string gp_text(const std::string& s);
 
 class Gnuplot {
  public:

@@ -15,7 +15,6 @@
 // it has one, else png). Without gnuplot write_report throws std::runtime_error saying so.
 #include <filesystem>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -53,19 +52,11 @@ struct ReportInputs {
   std::vector<std::filesystem::path> input_files;  // other inputs to hash (goldens, tolerances, ...)
 };
 
-// &, <, > and " as entities: for HTML text and attributes, and for XML (the gate's JUnit file).
-std::string html_escape(std::string_view s);
-
 // True when every verify and trend check and every golden comparison passes.
 bool report_passes(const ReportInputs& in);
 
 // Throws InputError naming the result and field when a result lacks what a figure needs,
 // std::runtime_error when gnuplot is missing or fails (with its message).
 void write_report(const ReportInputs& in, const std::filesystem::path& out_dir);
-
-// Markdown (the subset above) to an HTML body; images whose path is relative are read from `base`
-// and embedded as data:image/png;base64 URIs.
-std::string markdown_to_html(const std::string& markdown, const std::filesystem::path& base);
-std::string base64(std::string_view bytes);
 
 }  // namespace rocksph

@@ -226,4 +226,6 @@ std::vector<Check> trend_checks(const std::vector<json>& results) {
   return out;
 }
 
+bool is_paper_trend(const Check& c) { return c.name.rfind("trend.", 0) == 0; }
+
 }  // namespace rocksph

@@ -35,6 +35,10 @@ std::vector<Check> run_sanity_checks(const nlohmann::json& result, const std::st
 // pairs that follow it (expected 1).
 std::vector<Check> trend_checks(const std::vector<nlohmann::json>& results);
 
+// A trend check ("trend." + name): a paper trend that one cohesion field does not show is a finding
+// about the paper, not a failure of the software (the sanity checks, named otherwise, must pass).
+bool is_paper_trend(const Check& c);
+
 // AE counts move by about +-30% between cohesion fields (issue 4): a single-field difference of
 // two schemes smaller than this share of their mean is within that noise.
 inline constexpr double ae_seed_noise = 0.30;
