@@ -178,26 +178,22 @@ std::vector<CalibrationChange> default_changes() {
 
 nlohmann::json change_config(const CalibrationChange& c) { return {{c.group, {{c.key, c.value}}}}; }
 
-ojson calibrate_gate(const CalibrationPool& pool, const GateSettings& settings, const CalibrationSettings& cs) {
-  const GoldenEnsemble& g = *pool.golden;
-  const auto& metrics = ensemble_metrics();
-  const std::size_t nseeds = g.seeds.size();
-  std::vector<std::size_t> eligible;  // seeds with two or more realisations in every scheme
-  for (std::size_t k = 0; k < nseeds; ++k) {
+namespace {
+
+// Seeds with two or more harmless realisations in every scheme: the ones a null trial can draw.
+std::vector<std::size_t> perturbed_seeds(const CalibrationPool& pool) {
+  std::vector<std::size_t> eligible;
+  for (std::size_t k = 0; k < pool.golden->seeds.size(); ++k) {
     bool ok = true;
     for (const auto& per_scheme : pool.realisations) ok = ok && per_scheme[k].size() >= 2;
     if (ok) eligible.push_back(k);
   }
-  if (eligible.size() < 2) throw std::invalid_argument("calibrate_gate: fewer than two seeds with harmless realisations");
-  auto draw_eligible = [&](Rng& rng, std::size_t n) {
-    std::vector<std::size_t> out;
-    for (std::size_t i : rng.draw(eligible.size(), n)) out.push_back(eligible[i]);
-    return out;
-  };
-  ojson j;
-  j["schema"] = gate_calibration_schema;
+  return eligible;
+}
 
-  // --- the pool ------------------------------------------------------------------------------
+ojson pool_json(const CalibrationPool& pool, std::size_t eligible) {
+  const GoldenEnsemble& g = *pool.golden;
+  const std::size_t nseeds = g.seeds.size();
   std::size_t realisations = 0, decorrelated = 0, perturbed = 0;
   double elastic = 0;
   for (std::size_t s = 0; s < g.schemes.size(); ++s)
@@ -210,19 +206,23 @@ ojson calibrate_gate(const CalibrationPool& pool, const GateSettings& settings, 
         elastic = std::max(elastic, elastic_difference(r[0], r[i]).max_of_peak);
       }
     }
-  j["pool"] = {{"golden_seeds", nseeds},
-               {"perturbed_seeds", eligible.size()},
-               {"schemes", g.schemes},
-               {"runs", realisations},
-               {"perturbed_runs", perturbed},
-               {"decorrelated",
-                {{"what", "perturbed runs whose final-state fingerprint and final AE both differ from the golden run of "
-                          "their seed"},
-                 {"count", decorrelated},
-                 {"share", perturbed ? static_cast<double>(decorrelated) / static_cast<double>(perturbed) : 0.0}}},
-               {"elastic_max_difference_of_peak", elastic}};
+  return {{"golden_seeds", nseeds},
+          {"perturbed_seeds", eligible},
+          {"schemes", g.schemes},
+          {"runs", realisations},
+          {"perturbed_runs", perturbed},
+          {"decorrelated",
+           {{"what", "perturbed runs whose final-state fingerprint and final AE both differ from the golden run of "
+                     "their seed"},
+            {"count", decorrelated},
+            {"share", perturbed ? static_cast<double>(decorrelated) / static_cast<double>(perturbed) : 0.0}}},
+          {"elastic_max_difference_of_peak", elastic}};
+}
 
-  // --- chaos against heterogeneity -------------------------------------------------------------
+// Per scheme and metric: the spread over the golden fields against the pooled spread within a field.
+ojson chaos_spread(const CalibrationPool& pool, const std::vector<std::size_t>& eligible) {
+  const GoldenEnsemble& g = *pool.golden;
+  const auto& metrics = ensemble_metrics();
   ojson spread = ojson::object();
   for (std::size_t s = 0; s < g.schemes.size(); ++s) {
     ojson per = ojson::object();
@@ -230,7 +230,7 @@ ojson calibrate_gate(const CalibrationPool& pool, const GateSettings& settings, 
       std::vector<double> field;
       double within = 0;
       std::size_t dof = 0;
-      for (std::size_t k = 0; k < nseeds; ++k) field.push_back(pool.realisations[s][k][0].metrics[m]);
+      for (std::size_t k = 0; k < g.seeds.size(); ++k) field.push_back(pool.realisations[s][k][0].metrics[m]);
       for (std::size_t k : eligible) {
         const auto& r = pool.realisations[s][k];
         std::vector<double> x;
@@ -250,13 +250,11 @@ ojson calibrate_gate(const CalibrationPool& pool, const GateSettings& settings, 
     }
     spread["scheme" + std::to_string(g.schemes[s])] = per;
   }
-  j["chaos_vs_heterogeneity"] = {
-      {"what", "field_sd: sample SD over the golden seeds (one run per cohesion field); chaos_sd: pooled SD within a "
-               "seed over its harmless realisations (golden + perturbed runs of one field), i.e. the spread a "
-               "single-field number carries from the chaotic failure history alone"},
-      {"per_scheme", spread}};
+  return spread;
+}
 
-  // --- minimal detectable effects ----------------------------------------------------------------
+ojson minimal_detectable_effects(const GoldenEnsemble& g, const GateSettings& settings, const CalibrationSettings& cs,
+                                 const ojson& spread) {
   const std::size_t family = g.schemes.size() * settings.margins.size();
   ojson mde = ojson::object();
   for (std::size_t n : cs.sizes) {
@@ -277,17 +275,16 @@ ojson calibrate_gate(const CalibrationPool& pool, const GateSettings& settings, 
     }
     mde[std::to_string(n)] = per;
   }
-  j["minimal_detectable_effect"] = {
-      {"what", "the paired mean shift detected with 80% power by the difference test at the Bonferroni level alpha / "
-               "(schemes x metrics), the worst case of Holm: (t(1 - alpha/(2 m), n-1) + t(0.8, n-1)) sqrt(2) chaos_sd / "
-               "sqrt(n)"},
-      {"per_size", mde}};
+  return mde;
+}
 
-  // --- null trials ---------------------------------------------------------------------------------
-  Rng rng(cs.trial_seed);
-  // cs.trials gate trials of n seeds, each on the pairs `draw` picks (fixed: one look; sequential:
-  // looks of cs.sequential_batch seeds): the tally's document.
-  auto trials = [&](std::size_t n, bool sequential, const std::function<Pick()>& draw) {
+// cs.trials gate trials of n seeds, each on the pairs `draw` picks (fixed: one look; sequential: looks
+// of cs.sequential_batch seeds): the tally's document.
+struct Trials {
+  const CalibrationPool& pool;
+  const GateSettings& settings;
+  const CalibrationSettings& cs;
+  ojson operator()(std::size_t n, bool sequential, const std::function<Pick()>& draw) const {
     Tally t;
     for (std::size_t i = 0; i < cs.trials; ++i) {
       std::size_t used = 0;
@@ -295,14 +292,86 @@ ojson calibrate_gate(const CalibrationPool& pool, const GateSettings& settings, 
       t.add(look, used);
     }
     return t.json(pool, settings);
+  }
+};
+
+// One real change: its paired effect against the golden runs, how far it moved the elastic part, and
+// the detection rate per ensemble size.
+ojson change_power(const Trials& trials, std::size_t c, std::size_t largest, Rng& rng) {
+  const CalibrationPool& pool = trials.pool;
+  const GoldenEnsemble& g = *pool.golden;
+  const auto& ch = pool.change_list[c];
+  const std::size_t have = pool.changes[c].front().size();
+  ojson pj;
+  pj["name"] = ch.name;
+  pj["parameter"] = ch.group + "." + ch.key;
+  pj["value"] = ch.value;
+  pj["reference"] = ch.reference;
+  pj["relative_change"] = ch.relative_change();
+  pj["seeds"] = have;
+  ojson effect = ojson::object();
+  for (std::size_t s = 0; s < g.schemes.size(); ++s) {
+    ojson cells = ojson::object();
+    for (const auto& mg : trials.settings.margins) {
+      std::vector<double> d;
+      for (std::size_t k = 0; k < have; ++k)
+        d.push_back(pool.changes[c][s][k].metrics[mg.index] - pool.realisations[s][k][0].metrics[mg.index]);
+      const double scale = golden_mean(g, s, mg.index);
+      cells[mg.metric] = {{"mean_difference", mean_of(d)},
+                          {"percent", scale != 0 ? 100 * mean_of(d) / std::abs(scale) : NAN}};
+    }
+    effect["scheme" + std::to_string(g.schemes[s])] = cells;
+  }
+  pj["effect"] = effect;
+  double moved = 0;
+  for (std::size_t s = 0; s < g.schemes.size(); ++s)
+    for (std::size_t k = 0; k < have; ++k)
+      moved = std::max(moved, elastic_difference(pool.realisations[s][k][0], pool.changes[c][s][k]).max_of_peak);
+  pj["elastic_max_difference_of_peak"] = moved;
+  ojson rates = ojson::object();
+  for (std::size_t n : trials.cs.sizes)
+    if (n <= have) rates[std::to_string(n)] = trials(n, false, [&] { return change_pick(pool, c, rng.draw(have, n), rng); });
+  if (largest <= have)
+    rates["sequential"] = trials(largest, true, [&] { return change_pick(pool, c, rng.draw(have, largest), rng); });
+  pj["per_size"] = rates;
+  return pj;
+}
+
+}  // namespace
+
+ojson calibrate_gate(const CalibrationPool& pool, const GateSettings& settings, const CalibrationSettings& cs) {
+  const std::vector<std::size_t> eligible = perturbed_seeds(pool);
+  if (eligible.size() < 2) throw std::invalid_argument("calibrate_gate: fewer than two seeds with harmless realisations");
+  ojson j;
+  j["schema"] = gate_calibration_schema;
+  j["pool"] = pool_json(pool, eligible.size());
+  const ojson spread = chaos_spread(pool, eligible);
+  j["chaos_vs_heterogeneity"] = {
+      {"what", "field_sd: sample SD over the golden seeds (one run per cohesion field); chaos_sd: pooled SD within a "
+               "seed over its harmless realisations (golden + perturbed runs of one field), i.e. the spread a "
+               "single-field number carries from the chaotic failure history alone"},
+      {"per_scheme", spread}};
+  j["minimal_detectable_effect"] = {
+      {"what", "the paired mean shift detected with 80% power by the difference test at the Bonferroni level alpha / "
+               "(schemes x metrics), the worst case of Holm: (t(1 - alpha/(2 m), n-1) + t(0.8, n-1)) sqrt(2) chaos_sd / "
+               "sqrt(n)"},
+      {"per_size", minimal_detectable_effects(*pool.golden, settings, cs, spread)}};
+
+  // One generator for every trial, null trials first, then each change in order: the document is a
+  // function of cs.trial_seed.
+  Rng rng(cs.trial_seed);
+  const Trials trials{pool, settings, cs};
+  auto draw_eligible = [&](std::size_t n) {
+    std::vector<std::size_t> out;
+    for (std::size_t i : rng.draw(eligible.size(), n)) out.push_back(eligible[i]);
+    return out;
   };
   ojson null = ojson::object();
   const std::size_t largest = *std::max_element(cs.sizes.begin(), cs.sizes.end());
   for (std::size_t n : cs.sizes)
-    if (n <= eligible.size())
-      null[std::to_string(n)] = trials(n, false, [&] { return null_pick(pool, draw_eligible(rng, n), rng); });
+    if (n <= eligible.size()) null[std::to_string(n)] = trials(n, false, [&] { return null_pick(pool, draw_eligible(n), rng); });
   if (largest <= eligible.size())
-    null["sequential"] = trials(largest, true, [&] { return null_pick(pool, draw_eligible(rng, largest), rng); });
+    null["sequential"] = trials(largest, true, [&] { return null_pick(pool, draw_eligible(largest), rng); });
   j["null"] = {{"what", "gate trials on harmless realisations: per trial n seeds drawn without replacement from the "
                         "perturbed seeds, and per scheme and seed an ordered pair of distinct realisations (reference, "
                         "candidate); 'changed' is a false alarm"},
@@ -310,46 +379,8 @@ ojson calibrate_gate(const CalibrationPool& pool, const GateSettings& settings, 
                                   std::to_string(largest) + " at alpha / looks, stopping when nothing is inconclusive"},
                {"per_size", null}};
 
-  // --- power ------------------------------------------------------------------------------------
   ojson power = ojson::array();
-  for (std::size_t c = 0; c < pool.change_list.size(); ++c) {
-    const auto& ch = pool.change_list[c];
-    const std::size_t have = pool.changes[c].front().size();
-    ojson pj;
-    pj["name"] = ch.name;
-    pj["parameter"] = ch.group + "." + ch.key;
-    pj["value"] = ch.value;
-    pj["reference"] = ch.reference;
-    pj["relative_change"] = ch.relative_change();
-    pj["seeds"] = have;
-    // The effect: paired mean difference against the golden over all the change's seeds.
-    ojson effect = ojson::object();
-    for (std::size_t s = 0; s < g.schemes.size(); ++s) {
-      ojson cells = ojson::object();
-      for (const auto& mg : settings.margins) {
-        std::vector<double> d;
-        for (std::size_t k = 0; k < have; ++k)
-          d.push_back(pool.changes[c][s][k].metrics[mg.index] - pool.realisations[s][k][0].metrics[mg.index]);
-        const double scale = golden_mean(g, s, mg.index);
-        cells[mg.metric] = {{"mean_difference", mean_of(d)},
-                            {"percent", scale != 0 ? 100 * mean_of(d) / std::abs(scale) : NAN}};
-      }
-      effect["scheme" + std::to_string(g.schemes[s])] = cells;
-    }
-    pj["effect"] = effect;
-    double moved = 0;
-    for (std::size_t s = 0; s < g.schemes.size(); ++s)
-      for (std::size_t k = 0; k < have; ++k)
-        moved = std::max(moved, elastic_difference(pool.realisations[s][k][0], pool.changes[c][s][k]).max_of_peak);
-    pj["elastic_max_difference_of_peak"] = moved;
-    ojson rates = ojson::object();
-    for (std::size_t n : cs.sizes)
-      if (n <= have) rates[std::to_string(n)] = trials(n, false, [&] { return change_pick(pool, c, rng.draw(have, n), rng); });
-    if (largest <= have)
-      rates["sequential"] = trials(largest, true, [&] { return change_pick(pool, c, rng.draw(have, largest), rng); });
-    pj["per_size"] = rates;
-    power.push_back(pj);
-  }
+  for (std::size_t c = 0; c < pool.change_list.size(); ++c) power.push_back(change_power(trials, c, largest, rng));
   j["power"] = {{"what", "gate trials of a real change: per trial n of the change's seeds drawn without replacement, "
                          "per scheme and seed a harmless realisation as the reference and the change's run as the "
                          "candidate; 'changed' is a detection"},
