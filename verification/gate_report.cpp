@@ -33,11 +33,8 @@ std::string rate(const json& r) {
          std::to_string(r.at("trials").get<long>()) + ")";
 }
 
-}  // namespace
-
-ReportSection gate_calibration_section(const json& c, const json& margins, const std::filesystem::path& out_dir) {
-  ReportSection sec;
-  sec.title = "The statistical gate: chaos against heterogeneity, and measured error rates";
+// The pool of runs and the chaos against heterogeneity table.
+std::string pool_and_spread(const json& c, const json& margins) {
   std::ostringstream md;
   const json& pool = at(c, "pool", "");
   const json& spread = at(at(c, "chaos_vs_heterogeneity", ""), "per_scheme", "chaos_vs_heterogeneity.");
@@ -67,6 +64,12 @@ ReportSection gate_calibration_section(const json& c, const json& margins, const
     }
     md << " |\n";
   }
+  return md.str();
+}
+
+// The null trials' error rates.
+std::string false_alarm_table(const json& c) {
+  std::ostringstream md;
   md << "\n**False alarms** (harmless realisation against harmless realisation, the rate of a `changed` verdict, "
         "Clopper-Pearson 95% intervals; nominal alpha "
      << f(number(c.at("settings").at("alpha")), "%.2g") << "):\n\n";
@@ -75,9 +78,15 @@ ReportSection gate_calibration_section(const json& c, const json& margins, const
     md << "| " << (n == "sequential" ? "sequential (" + f(number(t.at("mean_seeds_used")), "%.1f") + " on average)" : n)
        << " | " << rate(t.at("changed")) << " | " << rate(t.at("equivalent")) << " | " << rate(t.at("inconclusive"))
        << " |\n";
+  return md.str();
+}
+
+// The detection rate of each real change; `dat` gets the operating characteristic's data.
+std::string power_table(const json& c, std::string& dat) {
+  std::ostringstream md;
   md << "\n**Power** (a real change against harmless realisations, the rate of `changed`):\n\n";
   md << "| change | peak σ_c effect, scheme 1 / 4 | seeds | detected |\n|---|---|---|---|\n";
-  std::string dat = "# relative parameter change (%), rejection rate, CI lo, CI hi; one block per change and size\n";
+  dat = "# relative parameter change (%), rejection rate, CI lo, CI hi; one block per change and size\n";
   for (const auto& ch : at(at(c, "power", ""), "changes", "power.")) {
     const json& eff = ch.at("effect");
     for (const auto& [n, t] : ch.at("per_size").items()) {
@@ -92,6 +101,11 @@ ReportSection gate_calibration_section(const json& c, const json& margins, const
                f(number(t.at("changed").at("ci95")[1]), "%.6g") + "\n\n\n";
     }
   }
+  return md.str();
+}
+
+std::string detectable_effect_table(const json& c, const json& margins) {
+  std::ostringstream md;
   md << "\n**Minimal detectable effect** (80% power, Bonferroni level over the family), largest over the schemes, "
         "in % of the golden mean, beside the margin:\n\n| metric | margin |";
   const json& mde = at(at(c, "minimal_detectable_effect", ""), "per_size", "minimal_detectable_effect.");
@@ -110,14 +124,22 @@ ReportSection gate_calibration_section(const json& c, const json& margins, const
     }
     md << "\n";
   }
+  return md.str();
+}
+
+std::string cost_line(const json& c) {
+  std::ostringstream md;
   if (c.contains("cost") && c["cost"].contains("measured_gate_16_seeds")) {
     const json& m = c["cost"]["measured_gate_16_seeds"];
     md << "\n**Cost**: a default gate (16 seeds x 4 schemes, 64 fresh runs) took "
        << f(number(m.at("wall_seconds")) / 60, "%.1f") << " min on " << m.value("jobs", 0)
        << " jobs on this machine (measured by scripts/calibrate_gate.sh).\n";
   }
-  sec.markdown = md.str();
+  return md.str();
+}
 
+// The operating characteristic: the rate of "changed" against the size of each change.
+std::filesystem::path operating_characteristic(const json& c, const std::string& dat, const std::filesystem::path& out_dir) {
   write_file_atomic(out_dir / "gate_oc.dat", dat);
   const Gnuplot gp(out_dir, "the gate's operating characteristic");
   std::string plot = "plot ";
@@ -137,10 +159,21 @@ ReportSection gate_calibration_section(const json& c, const json& margins, const
       "set termoption noenhanced\nset yrange [-0.05:1.05]\nset logscale x\nset grid lc rgb '#dddddd'\n"
       "set key bottom right box opaque\n" +
       plot + "\n";
-  sec.figures.push_back(gp.render("gate_operating_characteristic", 1000, 600,
-                                  "# gate_operating_characteristic: the gate section of rocksph's report "
-                                  "(verification/gate_report.cpp).\n# Re-run: gnuplot gate_operating_characteristic.gp\n",
-                                  body));
+  return gp.render("gate_operating_characteristic", 1000, 600,
+                   "# gate_operating_characteristic: the gate section of rocksph's report "
+                   "(verification/gate_report.cpp).\n# Re-run: gnuplot gate_operating_characteristic.gp\n",
+                   body);
+}
+
+}  // namespace
+
+ReportSection gate_calibration_section(const json& c, const json& margins, const std::filesystem::path& out_dir) {
+  ReportSection sec;
+  sec.title = "The statistical gate: chaos against heterogeneity, and measured error rates";
+  std::string dat;
+  sec.markdown = pool_and_spread(c, margins) + false_alarm_table(c) + power_table(c, dat) +
+                 detectable_effect_table(c, margins) + cost_line(c);
+  sec.figures.push_back(operating_characteristic(c, dat, out_dir));
   return sec;
 }
 
