@@ -138,56 +138,66 @@ std::vector<std::string> summary_lines(const ojson& elastic, const ojson& failur
   return out;
 }
 
-int converge_command(const ConvergeOpts& o) {
-  const auto start = clock_type::now();
-  // --- 1. The plan. ----------------------------------------------------------------------------------
-  const RunParams base = o.config.empty() ? RunParams{} : params_from_json(read_json_file(o.config, "--config"));
+// --- 1. The plan: the elastic series (h/dx x corrected, over dx) and the failure ensembles per dx.
+struct ElasticPlan {
+  ElasticSeries s;
+  std::vector<RunParams> params;
+};
+struct StudyPlan {
+  RunParams base;
+  fs::path out;
+  std::vector<ElasticPlan> series;
+  std::size_t schemes = 0;                                // of the failure study
+  std::vector<std::pair<double, EnsemblePlan>> failure;  // dx, its runs
+};
+
+StudyPlan plan_study(const ConvergeOpts& o) {
+  StudyPlan plan;
+  plan.base = o.config.empty() ? RunParams{} : params_from_json(read_json_file(o.config, "--config"));
   const std::vector<double> dxs = parse_dx_list(o.dx, "--dx"), h_dxs = parse_dx_list(o.h_dx, "--h-dx");
   const std::vector<double> hs = parse_numbers(o.h_over_dx, "--h-over-dx");
   if (o.elastic_only && o.failure_only) throw InputError("--elastic-only", "excludes --failure-only");
   if (o.seeds < 2 || o.seeds > 64) throw InputError("--seeds", "must lie in 2..64 (a spread needs two)");
   if (!(std::isfinite(o.cell_mm) && o.cell_mm > 0)) throw InputError("--cell", "must be a positive number of mm");
   if (o.jobs < 1 || o.jobs > 256) throw InputError("--jobs", "must lie in 1..256");
-  const fs::path out(o.out);
+  plan.out = o.out;
   try {  // the folder must take a file before hours of runs, not after them
-    fs::create_directories(out);
-    write_file_atomic(out / ".rocksph-write-probe", "");
-    fs::remove(out / ".rocksph-write-probe");
+    fs::create_directories(plan.out);
+    write_file_atomic(plan.out / ".rocksph-write-probe", "");
+    fs::remove(plan.out / ".rocksph-write-probe");
   } catch (const std::exception& e) {
-    throw InputError("--out", "cannot write into " + out.string() + " (" + e.what() + ")");
+    throw InputError("--out", "cannot write into " + plan.out.string() + " (" + e.what() + ")");
   }
-  struct Series {
-    ElasticSeries s;
-    std::vector<RunParams> params;
-  };
-  std::vector<Series> series;
   if (!o.failure_only)
     for (std::size_t k = 0; k < hs.size(); ++k)
       for (bool corrected : {false, true}) {
-        Series s;
+        ElasticPlan s;
         s.s.h_over_dx = hs[k];
         s.s.corrected = corrected;
         for (double dx : k == 0 ? dxs : h_dxs) {
-          RunParams p = base;
+          RunParams p = plan.base;
           p.geometry.h_over_dx = hs[k];
           p.numerics.gradient_correction = corrected;
           s.params.push_back(at_resolution(p, dx));
         }
-        series.push_back(std::move(s));
+        plan.series.push_back(std::move(s));
       }
-  std::vector<std::pair<double, EnsemblePlan>> plans;
   const auto schemes = parse_scheme_list(o.schemes);
+  plan.schemes = schemes.size();
   if (!o.elastic_only) {
-    RunParams cells = base;
+    RunParams cells = plan.base;
     cells.heterogeneity.cell = o.cell_mm * 1e-3;
-    for (double dx : dxs) plans.emplace_back(dx, plan_ensemble(at_resolution(cells, dx), schemes, seeds_up_to(o.seeds)));
+    for (double dx : dxs) plan.failure.emplace_back(dx, plan_ensemble(at_resolution(cells, dx), schemes, seeds_up_to(o.seeds)));
   }
+  return plan;
+}
 
-  // --- 2. Elastic. -------------------------------------------------------------------------------------
-  for (auto& s : series) {
+// --- 2. Elastic: each level measured (or read back from its file).
+void measure_elastic(StudyPlan& plan, const ConvergeOpts& o) {
+  for (auto& s : plan.series) {
     const std::string name = "h" + mm(s.s.h_over_dx * 1e-3) + (s.s.corrected ? "-corrected" : "-plain");
     for (const auto& p : s.params) {
-      const ElasticLevel l = elastic_level(p, out / "elastic" / name / ("dx" + mm(p.geometry.dx) + ".json"), !o.no_run, o.threads);
+      const ElasticLevel l = elastic_level(p, plan.out / "elastic" / name / ("dx" + mm(p.geometry.dx) + ".json"), !o.no_run, o.threads);
       char line[256];
       std::snprintf(line, sizeof line, "elastic %s dx %s mm: c_p %.1f m/s, c_bar %.1f m/s, E' %.3f GPa (%.0f s)", name.c_str(),
                     mm(p.geometry.dx).c_str(), l.p_wave, l.bar_wave, l.modulus / 1e9, l.seconds);
@@ -195,22 +205,23 @@ int converge_command(const ConvergeOpts& o) {
       s.s.levels.push_back(l);
     }
   }
+}
 
-  // --- 3. Failure. -------------------------------------------------------------------------------------
-  const nlohmann::json prov = provenance(1, process_command_line());
-  std::vector<FailureScheme> failure(schemes.size());
-  for (const auto& [dx, plan] : plans) {
-    const fs::path dir = out / "failure" / ("dx" + mm(dx));
+// --- 3. Failure: the ensembles run (or resumed), each run's values per scheme and dx.
+std::vector<FailureScheme> run_failure(const StudyPlan& plan, const ConvergeOpts& o, const nlohmann::json& prov) {
+  std::vector<FailureScheme> failure(plan.schemes);
+  for (const auto& [dx, ensemble] : plan.failure) {
+    const fs::path dir = plan.out / "failure" / ("dx" + mm(dx));
     if (!o.no_run) {
       say("failure runs at dx = " + mm(dx) + " mm into " + dir.string());
-      run_local_ensemble(plan, dir, o.jobs, prov, say);
+      run_local_ensemble(ensemble, dir, o.jobs, prov, say);
     }
-    for (std::size_t s = 0; s < plan.schemes.size(); ++s) {
-      failure[s].scheme = plan.schemes[s].scheme;
-      failure[s].m = plan.schemes[s].m;
+    for (std::size_t s = 0; s < ensemble.schemes.size(); ++s) {
+      failure[s].scheme = ensemble.schemes[s].scheme;
+      failure[s].m = ensemble.schemes[s].m;
       FailureLevel level;
       level.dx = dx;
-      for (const auto& r : plan.runs) {
+      for (const auto& r : ensemble.runs) {
         if (r.scheme_index != s) continue;
         const ExistingRun e = check_existing_run(dir / r.dir / "result.json", r.params);
         if (!e.keep) throw InputError("--out", (dir / r.dir).string() + ": " + e.reason);
@@ -220,38 +231,44 @@ int converge_command(const ConvergeOpts& o) {
       failure[s].levels.push_back(std::move(level));
     }
   }
+  return failure;
+}
 
-  // The fixed grid at the paper's dx is the ordinary field (heterogeneity.cell = dx): those runs
-  // must be the golden ensemble's, bit for bit, when the golden holds their parameters.
+// The fixed grid at the paper's dx is the ordinary field (heterogeneity.cell = dx): those runs must be
+// the golden ensemble's, bit for bit, when the golden holds their parameters.
+ojson golden_fingerprint_check(const StudyPlan& plan) {
   ojson golden_check = {{"compared", 0}, {"identical", 0}};
   const fs::path golden_file = reference_dir().path / "golden" / "ensemble.json";
-  if (fs::exists(golden_file)) {
-    const GoldenEnsemble golden = golden_ensemble_from_json(read_json_file(golden_file, "golden"));
-    for (const auto& [dx, plan] : plans) {
-      RunParams plain = plan.base;
-      plain.heterogeneity.cell = 0;
-      if (dx != golden.base.geometry.dx || !parameter_differences(golden.base, plain).empty()) continue;
-      for (const auto& r : plan.runs) {
-        const int scheme = plan.schemes[r.scheme_index].scheme;
-        for (std::size_t s = 0; s < golden.schemes.size(); ++s)
-          for (std::size_t i = 0; i < golden.seeds.size(); ++i)
-            if (golden.schemes[s] == scheme && golden.seeds[i] == r.seed) {
-              const ExistingRun e = check_existing_run(out / "failure" / ("dx" + mm(dx)) / r.dir / "result.json", r.params);
-              golden_check["compared"] = golden_check["compared"].get<int>() + 1;
-              if (e.keep && e.result.at("summary").at("fingerprint").get<std::string>() == golden.members[s][i].fingerprint)
-                golden_check["identical"] = golden_check["identical"].get<int>() + 1;
-            }
-      }
+  if (!fs::exists(golden_file)) return golden_check;
+  const GoldenEnsemble golden = golden_ensemble_from_json(read_json_file(golden_file, "golden"));
+  for (const auto& [dx, ensemble] : plan.failure) {
+    RunParams plain = ensemble.base;
+    plain.heterogeneity.cell = 0;
+    if (dx != golden.base.geometry.dx || !parameter_differences(golden.base, plain).empty()) continue;
+    for (const auto& r : ensemble.runs) {
+      const int scheme = ensemble.schemes[r.scheme_index].scheme;
+      for (std::size_t s = 0; s < golden.schemes.size(); ++s)
+        for (std::size_t i = 0; i < golden.seeds.size(); ++i)
+          if (golden.schemes[s] == scheme && golden.seeds[i] == r.seed) {
+            const ExistingRun e = check_existing_run(plan.out / "failure" / ("dx" + mm(dx)) / r.dir / "result.json", r.params);
+            golden_check["compared"] = golden_check["compared"].get<int>() + 1;
+            if (e.keep && e.result.at("summary").at("fingerprint").get<std::string>() == golden.members[s][i].fingerprint)
+              golden_check["identical"] = golden_check["identical"].get<int>() + 1;
+          }
     }
-    say("the fixed-grid runs at the golden's dx against " + golden_file.string() + ": " +
-        std::to_string(golden_check["identical"].get<int>()) + " of " + std::to_string(golden_check["compared"].get<int>()) +
-        " bitwise identical");
   }
+  say("the fixed-grid runs at the golden's dx against " + golden_file.string() + ": " +
+      std::to_string(golden_check["identical"].get<int>()) + " of " + std::to_string(golden_check["compared"].get<int>()) +
+      " bitwise identical");
+  return golden_check;
+}
 
-  // --- 4. The document, the Markdown and the figures. ------------------------------------------------
+// --- 4. The document.
+ojson study_document(const StudyPlan& plan, const std::vector<FailureScheme>& failure, const ojson& golden_check,
+                     const ConvergeOpts& o, const nlohmann::json& prov, double invocation_seconds) {
   std::vector<ElasticSeries> elastic;
   double elastic_seconds = 0, failure_seconds = 0;
-  for (const auto& s : series) {
+  for (const auto& s : plan.series) {
     elastic.push_back(s.s);
     for (const auto& l : s.s.levels) elastic_seconds += l.seconds;
   }
@@ -261,8 +278,8 @@ int converge_command(const ConvergeOpts& o) {
   ojson doc;
   doc["schema"] = convergence_schema;
   doc["settings"] = {{"dx_mm", o.dx}, {"h_over_dx", o.h_over_dx}, {"h_dx_mm", o.h_dx}, {"schemes", o.schemes},
-                     {"seeds", o.seeds}, {"cell_mm", o.cell_mm}, {"base_parameters", params_to_json(base)}};
-  doc["elastic"] = elastic_study_json(base, elastic);
+                     {"seeds", o.seeds}, {"cell_mm", o.cell_mm}, {"base_parameters", params_to_json(plan.base)}};
+  doc["elastic"] = elastic_study_json(plan.base, elastic);
   doc["failure"] = failure_study_json(failure);
   doc["failure_golden_check"] = golden_check;
   doc["summary"] = summary_lines(doc["elastic"], doc["failure"]);
@@ -274,9 +291,13 @@ int converge_command(const ConvergeOpts& o) {
                  {"note", "elastic measurements on " + std::string(o.threads > 0 ? std::to_string(o.threads) : "all") +
                               " threads plus the failure runs' single-threaded wall time divided by " +
                               std::to_string(o.jobs) + " jobs; this invocation took " +
-                              std::to_string(static_cast<long>(std::chrono::duration<double>(clock_type::now() - start).count())) +
-                              " s (resumed levels are not re-run)"}};
+                              std::to_string(static_cast<long>(invocation_seconds)) + " s (resumed levels are not re-run)"}};
   doc["provenance"] = prov;
+  return doc;
+}
+
+// --- 5. convergence.json, convergence.md and the figures.
+void write_study(const fs::path& out, const ojson& doc) {
   write_file_atomic(out / "convergence.json", doc.dump(1) + "\n");
   const ReportSection sec = convergence_section(nlohmann::json::parse(doc.dump()), out / "figures");
   std::string md = "# " + sec.title + "\n\n" + sec.markdown;
@@ -284,6 +305,17 @@ int converge_command(const ConvergeOpts& o) {
   write_file_atomic(out / "convergence.md", md);
   say("wrote " + (out / "convergence.json").string() + " and " + (out / "convergence.md").string());
   for (const auto& line : doc["summary"]) std::cout << line.get<std::string>() << "\n";
+}
+
+int converge_command(const ConvergeOpts& o) {
+  const auto start = clock_type::now();
+  StudyPlan plan = plan_study(o);
+  measure_elastic(plan, o);
+  const nlohmann::json prov = provenance(1, process_command_line());
+  const std::vector<FailureScheme> failure = run_failure(plan, o, prov);
+  const ojson golden_check = golden_fingerprint_check(plan);
+  const double seconds = std::chrono::duration<double>(clock_type::now() - start).count();
+  write_study(plan.out, study_document(plan, failure, golden_check, o, prov, seconds));
   return 0;
 }
 
