@@ -65,15 +65,25 @@ Found read_complete(const EnsemblePlan& plan, const fs::path& dir, bool require_
   return out;
 }
 
-int calibrate_command(const CalibrateOpts& o) {
-  const auto start = clock_type::now();
-  // --- 1. The golden, the margins, the reference parameters. -------------------------------------
-  const fs::path golden_file = o.golden.empty() ? reference_dir().path / "golden" / "ensemble.json" : fs::path(o.golden);
-  const fs::path margins_file = o.margins.empty() ? reference_dir().path / "gate.json" : fs::path(o.margins);
-  const GateSettings settings = gate_settings_from_json(read_json_file(margins_file, "--margins"));
-  const GoldenEnsemble golden = golden_ensemble_from_json(read_json_file(golden_file, "--golden"));
-  const RunParams reference = o.base.empty() ? RunParams{} : params_from_json(read_json_file(o.base, "--base"));
-  if (const auto d = parameter_differences(reference, golden.base); !d.empty())
+// --- 1. The golden, the margins, the reference parameters, the trial settings.
+struct Inputs {
+  fs::path golden_file, margins_file;
+  GateSettings settings;
+  GoldenEnsemble golden;
+  RunParams reference;
+  CalibrationSettings cs;
+  std::string scheme_list;  // the golden's schemes, "1,2,3,4"
+};
+
+Inputs read_inputs(const CalibrateOpts& o) {
+  Inputs in;
+  in.golden_file = o.golden.empty() ? reference_dir().path / "golden" / "ensemble.json" : fs::path(o.golden);
+  in.margins_file = o.margins.empty() ? reference_dir().path / "gate.json" : fs::path(o.margins);
+  in.settings = gate_settings_from_json(read_json_file(in.margins_file, "--margins"));
+  in.golden = golden_ensemble_from_json(read_json_file(in.golden_file, "--golden"));
+  const GoldenEnsemble& golden = in.golden;
+  in.reference = o.base.empty() ? RunParams{} : params_from_json(read_json_file(o.base, "--base"));
+  if (const auto d = parameter_differences(in.reference, golden.base); !d.empty())
     throw InputError("golden.base_parameters", "blessed with other parameters (" + d.front() + ")");
   if (o.perturbations < 1 || o.perturbations > 64) throw InputError("--perturbations", "must lie in 1..64");
   const long have = static_cast<long>(golden.seeds.size());
@@ -81,63 +91,66 @@ int calibrate_command(const CalibrateOpts& o) {
     throw InputError("--change-seeds", "must lie in 2.." + std::to_string(have));
   if (o.null_seeds < 2 || o.null_seeds > have) throw InputError("--null-seeds", "must lie in 2.." + std::to_string(have));
   if (o.trials < 40) throw InputError("--trials", "must be >= 40");
-  CalibrationSettings cs;
-  cs.trials = static_cast<std::size_t>(o.trials);
-  cs.trial_seed = o.trial_seed;
-  cs.sizes.clear();
+  in.cs.trials = static_cast<std::size_t>(o.trials);
+  in.cs.trial_seed = o.trial_seed;
+  in.cs.sizes.clear();
   for (auto s : parse_seed_list(o.sizes)) {
     if (s < 2 || s > golden.seeds.size()) throw InputError("--sizes", "each size must lie in 2.." + std::to_string(golden.seeds.size()));
-    cs.sizes.push_back(static_cast<std::size_t>(s));
+    in.cs.sizes.push_back(static_cast<std::size_t>(s));
   }
-  std::string scheme_list;
-  for (int s : golden.schemes) scheme_list += (scheme_list.empty() ? "" : ",") + std::to_string(s);
+  for (int s : golden.schemes) in.scheme_list += (in.scheme_list.empty() ? "" : ",") + std::to_string(s);
+  return in;
+}
 
-  // --- 2. The pool's plans: harmless realisations of every seed, the changes on the first seeds. --
-  const std::vector<double> eps = harmless_perturbations(static_cast<std::size_t>(o.perturbations), o.perturbation_seed);
-  std::vector<PoolPart> parts;
-  nlohmann::json perturbations = nlohmann::json::array();
+// --- 2. The pool's plans: harmless realisations of every seed, then the changes on the first seeds.
+struct PoolPlan {
+  std::vector<double> eps;               // the harmless perturbations of E
+  nlohmann::json perturbations;          // their record in the document
+  std::vector<CalibrationChange> changes;
+  std::vector<PoolPart> parts;           // eps.size() null parts, then one per change
+};
+
+PoolPlan plan_pool(const CalibrateOpts& o, const Inputs& in) {
+  PoolPlan p;
+  const GoldenEnsemble& golden = in.golden;
+  p.eps = harmless_perturbations(static_cast<std::size_t>(o.perturbations), o.perturbation_seed);
+  p.perturbations = nlohmann::json::array();
   const std::vector<std::uint64_t> null_seeds(golden.seeds.begin(), golden.seeds.begin() + o.null_seeds);
-  for (std::size_t k = 0; k < eps.size(); ++k) {
-    RunParams p = reference;
-    p.material.youngs = reference.material.youngs * (1.0 + eps[k]);
-    parts.push_back({"null" + std::to_string(k + 1), plan_ensemble(p, parse_scheme_list(scheme_list), null_seeds)});
-    perturbations.push_back({{"dir", parts.back().name}, {"eps", eps[k]}, {"youngs", p.material.youngs}});
+  for (std::size_t k = 0; k < p.eps.size(); ++k) {
+    RunParams r = in.reference;
+    r.material.youngs = in.reference.material.youngs * (1.0 + p.eps[k]);
+    p.parts.push_back({"null" + std::to_string(k + 1), plan_ensemble(r, parse_scheme_list(in.scheme_list), null_seeds)});
+    p.perturbations.push_back({{"dir", p.parts.back().name}, {"eps", p.eps[k]}, {"youngs", r.material.youngs}});
   }
-  auto changes = default_changes();
-  for (auto& c : changes) {
+  p.changes = default_changes();
+  for (auto& c : p.changes) {
     if (o.change_seeds) c.seeds = static_cast<std::size_t>(*o.change_seeds);
     c.seeds = std::min(c.seeds, golden.seeds.size());
     const std::vector<std::uint64_t> seeds(golden.seeds.begin(), golden.seeds.begin() + static_cast<long>(c.seeds));
-    parts.push_back({c.name, plan_ensemble(params_from_json(change_config(c), reference), parse_scheme_list(scheme_list), seeds)});
+    p.parts.push_back({c.name, plan_ensemble(params_from_json(change_config(c), in.reference), parse_scheme_list(in.scheme_list), seeds)});
   }
+  return p;
+}
 
-  // --- 3. The runs (resumable). ---------------------------------------------------------------------
-  const nlohmann::json prov = provenance(1, process_command_line());
-  if (!o.no_run)
-    for (const auto& part : parts) {
-      say(part.name + ":");
-      run_local_ensemble(part.plan, fs::path(o.pool) / part.name, o.jobs, prov, say);
-    }
-
-  // --- 4. The pool in memory, then the trials. --------------------------------------------------------
+// --- 4. The pool in memory: the golden runs, every complete harmless realisation, and each change
+// on the seeds complete in every scheme (a change with fewer than two is left out).
+CalibrationPool read_pool(const CalibrateOpts& o, const Inputs& in, PoolPlan& p, double& wall, std::size_t& walls) {
+  const GoldenEnsemble& golden = in.golden;
   CalibrationPool pool;
   pool.golden = &golden;
   pool.realisations.resize(golden.schemes.size());
-  double wall = 0;
-  std::size_t walls = 0;
   for (std::size_t s = 0; s < golden.schemes.size(); ++s)
     for (const auto& m : golden.members[s]) pool.realisations[s].push_back({m});
-  for (std::size_t k = 0; k < eps.size(); ++k) {
-    const Found found = read_complete(parts[k].plan, fs::path(o.pool) / parts[k].name, !o.no_run, wall, walls);
+  for (std::size_t k = 0; k < p.eps.size(); ++k) {
+    const Found found = read_complete(p.parts[k].plan, fs::path(o.pool) / p.parts[k].name, !o.no_run, wall, walls);
     std::size_t n = 0;
     for (std::size_t s = 0; s < found.size(); ++s)
       for (std::size_t i = 0; i < found[s].size(); ++i)
         if (found[s][i]) pool.realisations[s][i].push_back(*found[s][i]), ++n;
-    perturbations[k]["complete_runs"] = n;
+    p.perturbations[k]["complete_runs"] = n;
   }
-  std::vector<CalibrationChange> used;
-  for (std::size_t c = 0; c < changes.size(); ++c) {
-    const auto& part = parts[eps.size() + c];
+  for (std::size_t c = 0; c < p.changes.size(); ++c) {
+    const auto& part = p.parts[p.eps.size() + c];
     const Found found = read_complete(part.plan, fs::path(o.pool) / part.name, !o.no_run, wall, walls);
     std::size_t prefix = found.front().size();  // seeds 1..prefix complete in every scheme
     for (const auto& per_scheme : found)
@@ -151,15 +164,34 @@ int calibrate_command(const CalibrateOpts& o) {
     for (std::size_t s = 0; s < found.size(); ++s)
       for (std::size_t i = 0; i < prefix; ++i) per_scheme[s].push_back(*found[s][i]);
     pool.changes.push_back(std::move(per_scheme));
-    used.push_back(changes[c]);
-    used.back().seeds = prefix;
+    pool.change_list.push_back(p.changes[c]);
+    pool.change_list.back().seeds = prefix;
   }
-  pool.change_list = used;
-  say("pool read: " + std::to_string(eps.size()) + " perturbations x " + std::to_string(golden.seeds.size()) +
-      " seeds, " + std::to_string(changes.size()) + " changes; " +
-      std::to_string(cs.trials) + " trials per case");
-  nlohmann::ordered_json doc = calibrate_gate(pool, settings, cs);
-  doc["perturbations"] = nlohmann::ordered_json::parse(perturbations.dump());
+  say("pool read: " + std::to_string(p.eps.size()) + " perturbations x " + std::to_string(golden.seeds.size()) +
+      " seeds, " + std::to_string(p.changes.size()) + " changes; " + std::to_string(in.cs.trials) + " trials per case");
+  return pool;
+}
+
+int calibrate_command(const CalibrateOpts& o) {
+  const auto start = clock_type::now();
+  const Inputs in = read_inputs(o);
+  PoolPlan p = plan_pool(o, in);
+
+  // --- 3. The runs (resumable).
+  const nlohmann::json prov = provenance(1, process_command_line());
+  if (!o.no_run)
+    for (const auto& part : p.parts) {
+      say(part.name + ":");
+      run_local_ensemble(part.plan, fs::path(o.pool) / part.name, o.jobs, prov, say);
+    }
+
+  double wall = 0;
+  std::size_t walls = 0;
+  const CalibrationPool pool = read_pool(o, in, p, wall, walls);
+
+  // --- 5. The trials and the document.
+  nlohmann::ordered_json doc = calibrate_gate(pool, in.settings, in.cs);
+  doc["perturbations"] = nlohmann::ordered_json::parse(p.perturbations.dump());
   // The pool's run times are what the runs took beside whatever else ran: a record, not a speed
   // measurement (scripts/calibrate_gate.sh times a default gate on its own and adds it).
   nlohmann::ordered_json cost = {{"pool_mean_run_wall_seconds", walls ? wall / static_cast<double>(walls) : 0.0},
@@ -167,8 +199,8 @@ int calibrate_command(const CalibrateOpts& o) {
                                  {"jobs", o.jobs}};
   doc["cost"] = cost;
   doc["commands"] = {"scripts/calibrate_gate.sh", process_command_line()};
-  doc["golden"] = {{"file", golden_file.string()}, {"sha256", sha256_file(golden_file)}, {"blessed_utc", golden.blessed_utc}};
-  doc["margins"] = {{"file", margins_file.string()}, {"sha256", sha256_file(margins_file)}};
+  doc["golden"] = {{"file", in.golden_file.string()}, {"sha256", sha256_file(in.golden_file)}, {"blessed_utc", in.golden.blessed_utc}};
+  doc["margins"] = {{"file", in.margins_file.string()}, {"sha256", sha256_file(in.margins_file)}};
   doc["wall_seconds"] = std::chrono::duration<double>(clock_type::now() - start).count();
   const fs::path out = o.out.empty() ? fs::path(o.pool) / "gate_calibration.json" : fs::path(o.out);
   write_file_atomic(out, ensemble_json_text(doc));
