@@ -40,11 +40,16 @@ std::vector<double> dx_columns(const json& levels_of_all) {
   return {dxs.begin(), dxs.end()};
 }
 
+// The level lists of every quantity of every series of a part ("elastic" or "failure").
+json levels_of(const json& part, const std::string& name) {
+  json all = json::array();
+  for (const auto& s : part)
+    for (const auto& q : at(s, "quantities", name + "[].")) all.push_back(at(q, "levels", name + "[].quantities[]."));
+  return all;
+}
+
 void elastic_part(const json& elastic, std::ostringstream& md, std::string& dat, std::string& plot) {
-  json all_levels = json::array();
-  for (const auto& s : elastic)
-    for (const auto& q : at(s, "quantities", "elastic[].")) all_levels.push_back(at(q, "levels", "elastic[].quantities[]."));
-  const auto dxs = dx_columns(all_levels);
+  const auto dxs = dx_columns(levels_of(elastic, "elastic"));
   md << "### Elastic: against the continuum and against the discretisation's limit\n\n"
         "Each cell: the error against the continuum (SPEC.md §8), and in brackets against the limit the "
         "discretisation tends to at fixed h/dx (SPEC.md §4: the lattice factor f(h/dx), computed here from the "
@@ -88,10 +93,7 @@ void elastic_part(const json& elastic, std::ostringstream& md, std::string& dat,
 }
 
 void failure_part(const json& failure, std::ostringstream& md, std::string& dat, std::string& plot) {
-  json all_levels = json::array();
-  for (const auto& s : failure)
-    for (const auto& q : at(s, "quantities", "failure[].")) all_levels.push_back(at(q, "levels", "failure[].quantities[]."));
-  const auto dxs = dx_columns(all_levels);
+  const auto dxs = dx_columns(levels_of(failure, "failure"));
   md << "### Failure: per scheme over seeds, the material held fixed\n\n"
         "The cohesion field is drawn on 1 mm cells (`heterogeneity.cell`), so every dx sees the same material; "
         "each cell: the mean over the seeds ± their sd. Richardson over the three finest levels of the means "
