@@ -1,5 +1,7 @@
 #include "solver/params.hpp"
 
+#include "solver/parameter_table.hpp"
+
 #include <atomic>
 #include <cfloat>
 #include <cmath>
@@ -20,7 +22,6 @@ namespace {
 void require(bool ok, const char* field, const std::string& what) {
   if (!ok) throw InputError(field, what);
 }
-bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
 
 std::atomic<std::uint64_t> g_memory_limit{0};
 
@@ -71,11 +72,11 @@ double min_weibull_shape(const Heterogeneity& h) {
   return good;
 }
 
-void validate(const RunParams& p) {
-  const auto& g = p.geometry;
-  require(finite_positive(g.dx), "geometry.dx", "must be a finite positive spacing (m)");
-  require(finite_positive(g.width), "geometry.width", "must be finite and positive (m)");
-  require(finite_positive(g.height), "geometry.height", "must be finite and positive (m)");
+namespace {
+
+// The lattice: each side a whole number (>= 3) of spacings, the counts within the ints, the specimen
+// within memory_limit().
+void check_lattice(const Geometry& g) {
   auto fits = [&](double len) {
     double n = len / g.dx;
     return std::abs(n - std::round(n)) < 1e-9 * n && std::round(n) >= 3;
@@ -91,46 +92,25 @@ void validate(const RunParams& p) {
   }
   require(fits(g.width), "geometry.width", "must be a whole number (>= 3) of spacings dx");
   require(fits(g.height), "geometry.height", "must be a whole number (>= 3) of spacings dx");
-  {
-    const LatticeSize lat = lattice_size(g);
-    const double particles = static_cast<double>(lat.nx) * static_cast<double>(lat.ny);
-    std::ostringstream os;
-    os << "the specimen " << g.width << " x " << g.height << " m at dx = " << g.dx << " m is " << lat.nx << " x "
-       << lat.ny << " = " << static_cast<std::uint64_t>(lat.nx) * static_cast<std::uint64_t>(lat.ny) << " particles";
-    if (particles > static_cast<double>(kMaxParticles)) {
-      os << ", more than the limit of " << kMaxParticles;
-      throw InputError("geometry", os.str());
-    }
-    const double bytes = particles * static_cast<double>(kBytesPerParticle);
-    const std::uint64_t limit = memory_limit();
-    if (bytes > static_cast<double>(limit)) {
-      os << ", about " << bytes_text(bytes) << " (" << kBytesPerParticle << " bytes each), more than "
-         << (memory_limit_is_set() ? "the --max-memory limit of " : "this machine's memory, ") << bytes_text(static_cast<double>(limit));
-      throw InputError("geometry", os.str());
-    }
+  const LatticeSize lat = lattice_size(g);
+  const double particles = static_cast<double>(lat.nx) * static_cast<double>(lat.ny);
+  std::ostringstream os;
+  os << "the specimen " << g.width << " x " << g.height << " m at dx = " << g.dx << " m is " << lat.nx << " x "
+     << lat.ny << " = " << static_cast<std::uint64_t>(lat.nx) * static_cast<std::uint64_t>(lat.ny) << " particles";
+  if (particles > static_cast<double>(kMaxParticles)) {
+    os << ", more than the limit of " << kMaxParticles;
+    throw InputError("geometry", os.str());
   }
-  require(std::isfinite(g.h_over_dx) && g.h_over_dx >= 0.8 && g.h_over_dx <= 2.0, "geometry.h_over_dx",
-          "must lie in [0.8, 2]");
-  require(std::isfinite(g.skin_over_dx) && g.skin_over_dx >= 0.0 && g.skin_over_dx <= 2.0,
-          "geometry.skin_over_dx", "must lie in [0, 2]");
+  const double bytes = particles * static_cast<double>(kBytesPerParticle);
+  const std::uint64_t limit = memory_limit();
+  if (bytes > static_cast<double>(limit)) {
+    os << ", about " << bytes_text(bytes) << " (" << kBytesPerParticle << " bytes each), more than "
+       << (memory_limit_is_set() ? "the --max-memory limit of " : "this machine's memory, ") << bytes_text(static_cast<double>(limit));
+    throw InputError("geometry", os.str());
+  }
+}
 
-  const auto& m = p.material;
-  require(finite_positive(m.density), "material.density", "must be finite and positive (kg/m^3)");
-  require(finite_positive(m.youngs), "material.youngs", "must be finite and positive (Pa)");
-  require(std::isfinite(m.poisson) && m.poisson > -1.0 && m.poisson < 0.5, "material.poisson",
-          "must lie in (-1, 0.5)");
-  require(std::isfinite(m.phi0_deg) && m.phi0_deg > 0 && m.phi0_deg < 90, "material.phi0_deg",
-          "must lie in (0, 90) degrees");
-  require(std::isfinite(m.phi1_deg) && m.phi1_deg > 0 && m.phi1_deg < 90, "material.phi1_deg",
-          "must lie in (0, 90) degrees");
-  require(m.phi1_deg <= m.phi0_deg, "material.phi1_deg", "must not exceed phi0_deg");
-  require(std::isfinite(m.k1) && m.k1 > 0 && m.k1 <= 1, "material.k1", "must lie in (0, 1]");
-  require(std::isfinite(m.k2) && m.k2 > 0 && m.k2 <= 1, "material.k2", "must lie in (0, 1]");
-
-  const auto& h = p.heterogeneity;
-  require(std::isfinite(h.weibull_m) && h.weibull_m > 0 && h.weibull_m <= 100, "heterogeneity.weibull_m",
-          "must lie in (0, 100]");
-  require(finite_positive(h.weibull_x0), "heterogeneity.weibull_x0", "must be finite and positive (Pa)");
+void check_weibull_shape(const Heterogeneity& h) {
   if (h.uniform_cohesion == 0 && !weibull_shape_ok(h, h.weibull_m)) {
     std::ostringstream os;
     os << "must be at least " << min_weibull_shape(h) << " for weibull_x0 = " << h.weibull_x0 << " Pa"
@@ -139,37 +119,44 @@ void validate(const RunParams& p) {
           "range [2^-32, 1 - 2^-32]";
     throw InputError("heterogeneity.weibull_m", os.str());
   }
-  require(std::isfinite(h.uniform_cohesion) && h.uniform_cohesion >= 0, "heterogeneity.uniform_cohesion",
-          "must be finite and >= 0 (Pa; 0 = Weibull)");
-  require(std::isfinite(h.cell) && h.cell >= 0, "heterogeneity.cell", "must be finite and >= 0 (m; 0 = one draw per particle)");
+}
+
+void check_cell_count(const Geometry& g, const Heterogeneity& h) {
   if (h.cell > 0) {
     const double cells = std::ceil(g.width / h.cell) * std::ceil(g.height / h.cell);
     require(cells <= static_cast<double>(kMaxParticles) && cells * sizeof(double) * 2 <= static_cast<double>(memory_limit()),
             "heterogeneity.cell", "gives " + std::to_string(cells) + " cells: too many for the field (at most " +
                                       std::to_string(kMaxParticles) + " and within memory)");
   }
+}
 
-  const auto& l = p.loading;
-  require(std::isfinite(l.platen_velocity) && l.platen_velocity >= 0 && l.platen_velocity < 100,
-          "loading.platen_velocity", "must lie in [0, 100) m/s");
-
-  const auto& n = p.numerics;
-  require(finite_positive(n.dt), "numerics.dt", "must be finite and positive (s)");
-  require(n.steps >= 0 && n.steps <= 100000000, "numerics.steps", "must lie in [0, 1e8]");
-  require(std::isfinite(n.av_alpha) && n.av_alpha >= 0, "numerics.av_alpha", "must be finite and >= 0");
-  require(std::isfinite(n.av_beta) && n.av_beta >= 0, "numerics.av_beta", "must be finite and >= 0");
-  require(finite_positive(n.av_eta), "numerics.av_eta", "must be finite and positive");
-  require(n.curve_every >= 1, "numerics.curve_every", "must be >= 1");
-  require(n.ae_bin >= 1, "numerics.ae_bin", "must be >= 1");
-
-  // Courant limit: dt * c_p / h <= 1 (the paper runs at 0.44); beyond it the leap-frog blows up.
-  const double h_len = g.h_over_dx * g.dx;
-  const double limit = h_len / Elastic(m).p_wave;
-  if (n.dt > limit) {
+// Courant limit: dt * c_p / h <= 1 (the paper runs at 0.44); beyond it the leap-frog blows up.
+void check_courant(const RunParams& p) {
+  const double h_len = p.geometry.h_over_dx * p.geometry.dx;
+  const double limit = h_len / Elastic(p.material).p_wave;
+  if (p.numerics.dt > limit) {
     std::ostringstream os;
-    os << "time step " << n.dt << " s exceeds the stability limit h/c_p = " << limit << " s";
+    os << "time step " << p.numerics.dt << " s exceeds the stability limit h/c_p = " << limit << " s";
     throw InputError("numerics.dt", os.str());
   }
+}
+
+}  // namespace
+
+// The table's ranges in table order, each cross-field check after the fields it reads, so the first
+// bad field of a run is the one reported.
+void validate(const RunParams& p) {
+  check_range(*find_parameter("geometry.dx"), p);  // first: the other lengths are counted in dx
+  std::size_t next = check_ranges(p, 0, "geometry.dx");
+  check_lattice(p.geometry);
+  next = check_ranges(p, next, "material.phi1_deg");
+  require(p.material.phi1_deg <= p.material.phi0_deg, "material.phi1_deg", "must not exceed phi0_deg");
+  next = check_ranges(p, next, "heterogeneity.weibull_x0");
+  check_weibull_shape(p.heterogeneity);
+  next = check_ranges(p, next, "heterogeneity.cell");
+  check_cell_count(p.geometry, p.heterogeneity);
+  check_ranges(p, next);
+  check_courant(p);
 }
 
 }  // namespace rocksph

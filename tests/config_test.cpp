@@ -10,19 +10,10 @@
 #include <string>
 #include <unistd.h>
 
+#include "solver/parameter_table.hpp"
+
 namespace rocksph {
 namespace {
-
-// Counts the fields of an aggregate, so that a field added to params.hpp without a JSON key fails here.
-struct AnyField {
-  template <class T>
-  operator T() const;
-};
-template <class T, class... A>
-constexpr std::size_t field_count() {
-  if constexpr (requires { T{A{}..., AnyField{}}; }) return field_count<T, A..., AnyField>();
-  else return sizeof...(A);
-}
 
 // The field that a config throws on, or "" if it is accepted.
 std::string field_of(const std::string& json_text) {
@@ -73,24 +64,18 @@ RunParams unusual() {
 }
 
 TEST(Config, EveryParamsFieldHasAKey) {
-  // If one of these fails, a field was added to solver/params.hpp: give it a key in config.cpp
-  // (params_to_json, params_from_json, params_equal) and set it in unusual() above.
-  EXPECT_EQ(field_count<Geometry>(), 6u);
-  EXPECT_EQ(field_count<Material>(), 8u);
-  EXPECT_EQ(field_count<Heterogeneity>(), 6u);
-  EXPECT_EQ(field_count<Loading>(), 4u);
-  EXPECT_EQ(field_count<Numerics>(), 9u);
-  EXPECT_EQ(field_count<RunParams>(), 5u);
+  // The table covers every member (tests/parameter_table_test.cpp); the file holds every entry, less
+  // those written only when not the default, which unusual() sets.
+  std::size_t always = 0;
+  for (const Parameter& e : parameter_table()) always += e.written == Written::always;
   const auto j = params_to_json(RunParams{});
   std::size_t keys = 0;
   for (const auto& [group, obj] : j.items()) keys += obj.size();
-  // loading.contact and loading.bottom_contact are written only when unilateral, heterogeneity.cell
-  // only when set (see below).
-  EXPECT_EQ(keys, 6u + 8u + 5u + 2u + 9u);
+  EXPECT_EQ(keys, always);
   std::size_t unusual_keys = 0;
   const auto ju = params_to_json(unusual());
   for (const auto& [group, obj] : ju.items()) unusual_keys += obj.size();
-  EXPECT_EQ(unusual_keys, 6u + 8u + 6u + 4u + 9u);
+  EXPECT_EQ(unusual_keys, parameter_table().size());
 }
 
 TEST(Config, RoundTripIsExact) {

@@ -3,18 +3,18 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <span>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "solver/parameter_table.hpp"
 #include "verification/atomic_file.hpp"
 
 namespace rocksph {
 
 namespace {
-
-const char* platen_name(Platen p) { return p == Platen::bonded ? "bonded" : "frictionless"; }
-const char* contact_name(Contact c) { return c == Contact::unilateral ? "unilateral" : "bilateral"; }
 
 // Levenshtein distance, for "did you mean" on unknown keys.
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -51,186 +51,98 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   throw InputError(field, msg);
 }
 
-// One group of keys: each key knows how to read itself into the params.
-class Group {
- public:
-  Group(std::string name, const nlohmann::json& obj) : name_(std::move(name)), obj_(obj) {
-    if (!obj_.is_object()) throw InputError(name_, "must be a JSON object");
+// A JSON value of an entry's kind, as the config file holds it.
+nlohmann::json to_json(const Parameter& e, const ParamValue& v) {
+  switch (e.kind()) {
+    case ParamKind::number: return std::get<double>(v);
+    case ParamKind::integer: return std::get<int>(v);
+    case ParamKind::boolean: return std::get<bool>(v);
+    case ParamKind::seed: return std::get<std::uint64_t>(v);
+    case ParamKind::choice: return std::string(e.names[static_cast<std::size_t>(std::get<Choice>(v).index)]);
   }
+  return nullptr;
+}
 
-  void number(const char* key, double& out) {
-    if (auto* v = find(key)) {
-      if (!v->is_number()) throw InputError(field(key), "must be a number");
-      out = v->get<double>();
-    }
+int integer_of(const nlohmann::json& v, const std::string& field) {
+  if (!v.is_number_integer()) throw InputError(field, "must be an integer");
+  if (v.is_number_unsigned()) {
+    const auto u = v.get<std::uint64_t>();
+    if (u > static_cast<std::uint64_t>(std::numeric_limits<int>::max())) throw InputError(field, "integer out of range");
+    return static_cast<int>(u);
   }
-  void integer(const char* key, int& out) {
-    if (auto* v = find(key)) {
-      if (!v->is_number_integer()) throw InputError(field(key), "must be an integer");
-      if (v->is_number_unsigned()) {
-        auto u = v->get<std::uint64_t>();
-        if (u > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
-          throw InputError(field(key), "integer out of range");
-        out = static_cast<int>(u);
-      } else {
-        auto s = v->get<std::int64_t>();
-        if (s < std::numeric_limits<int>::min() || s > std::numeric_limits<int>::max())
-          throw InputError(field(key), "integer out of range");
-        out = static_cast<int>(s);
-      }
-    }
-  }
-  void unsigned64(const char* key, std::uint64_t& out) {
-    if (auto* v = find(key)) {
-      if (!v->is_number_unsigned()) throw InputError(field(key), "must be a non-negative integer");
-      out = v->get<std::uint64_t>();
-    }
-  }
-  void boolean(const char* key, bool& out) {
-    if (auto* v = find(key)) {
-      if (!v->is_boolean()) throw InputError(field(key), "must be true or false");
-      out = v->get<bool>();
-    }
-  }
-  void platen(const char* key, Platen& out) {
-    if (auto* v = find(key)) {
-      const char* msg = "must be \"frictionless\" or \"bonded\"";
-      if (!v->is_string()) throw InputError(field(key), msg);
-      const auto& s = v->get_ref<const std::string&>();
-      if (s == "frictionless") out = Platen::frictionless;
-      else if (s == "bonded") out = Platen::bonded;
-      else throw InputError(field(key), std::string(msg) + ", not \"" + s + "\"");
-    }
-  }
-  void contact(const char* key, Contact& out) {
-    if (auto* v = find(key)) {
-      const char* msg = "must be \"bilateral\" or \"unilateral\"";
-      if (!v->is_string()) throw InputError(field(key), msg);
-      const auto& s = v->get_ref<const std::string&>();
-      if (s == "bilateral") out = Contact::bilateral;
-      else if (s == "unilateral") out = Contact::unilateral;
-      else throw InputError(field(key), std::string(msg) + ", not \"" + s + "\"");
-    }
-  }
-  // After every key has been declared: anything left over is unknown.
-  void finish() const {
-    for (const auto& [k, v] : obj_.items())
-      if (std::find(known_.begin(), known_.end(), k) == known_.end()) unknown_key(field(k), k, known_);
-  }
+  const auto s = v.get<std::int64_t>();
+  if (s < std::numeric_limits<int>::min() || s > std::numeric_limits<int>::max())
+    throw InputError(field, "integer out of range");
+  return static_cast<int>(s);
+}
 
- private:
-  std::string field(const std::string& key) const { return name_ + "." + key; }
-  const nlohmann::json* find(const char* key) {
-    known_.emplace_back(key);
-    auto it = obj_.find(key);
-    return it == obj_.end() ? nullptr : &*it;
+// "must be \"frictionless\" or \"bonded\"", then the name given when it is none of them.
+Choice choice_of(const Parameter& e, const nlohmann::json& v, const std::string& field) {
+  std::string msg = "must be ";
+  for (std::size_t i = 0; i < e.names.size(); ++i)
+    msg += (i == 0 ? "" : i + 1 == e.names.size() ? " or " : ", ") + ("\"" + std::string(e.names[i]) + "\"");
+  if (!v.is_string()) throw InputError(field, msg);
+  const auto& s = v.get_ref<const std::string&>();
+  for (std::size_t i = 0; i < e.names.size(); ++i)
+    if (s == e.names[i]) return Choice{static_cast<int>(i)};
+  throw InputError(field, msg + ", not \"" + s + "\"");
+}
+
+// An entry's value from its JSON, or InputError naming the field and the kind it must be.
+ParamValue from_json(const Parameter& e, const nlohmann::json& v) {
+  const std::string field = e.field();
+  switch (e.kind()) {
+    case ParamKind::number:
+      if (!v.is_number()) throw InputError(field, "must be a number");
+      return v.get<double>();
+    case ParamKind::integer: return integer_of(v, field);
+    case ParamKind::boolean:
+      if (!v.is_boolean()) throw InputError(field, "must be true or false");
+      return v.get<bool>();
+    case ParamKind::seed:
+      if (!v.is_number_unsigned()) throw InputError(field, "must be a non-negative integer");
+      return v.get<std::uint64_t>();
+    case ParamKind::choice: return choice_of(e, v, field);
   }
-  std::string name_;
-  const nlohmann::json& obj_;
-  std::vector<std::string> known_;
-};
+  throw std::logic_error("from_json: unknown kind");
+}
+
+std::vector<std::string> names(std::span<const std::string_view> v) { return {v.begin(), v.end()}; }
+
+// One group's object on top of p: every key of the table in order (type errors), then anything left
+// over is unknown.
+void read_group(std::string_view group, const nlohmann::json& obj, RunParams& p) {
+  if (!obj.is_object()) throw InputError(std::string(group), "must be a JSON object");
+  std::vector<std::string> known;
+  for (const Parameter& e : parameter_table()) {
+    if (e.group != group) continue;
+    known.emplace_back(e.key);
+    if (const auto it = obj.find(known.back()); it != obj.end()) e.access.set(p, from_json(e, *it));
+  }
+  for (const auto& [k, v] : obj.items())
+    if (std::find(known.begin(), known.end(), k) == known.end()) unknown_key(std::string(group) + "." + k, k, known);
+}
 
 }  // namespace
 
 nlohmann::json params_to_json(const RunParams& p) {
-  const auto& g = p.geometry;
-  const auto& m = p.material;
-  const auto& h = p.heterogeneity;
-  const auto& l = p.loading;
-  const auto& n = p.numerics;
   nlohmann::json j;
-  j["geometry"] = {{"width", g.width},
-                   {"height", g.height},
-                   {"dx", g.dx},
-                   {"h_over_dx", g.h_over_dx},
-                   {"skin_over_dx", g.skin_over_dx},
-                   {"lateral_roller", g.lateral_roller}};
-  j["material"] = {{"density", m.density}, {"youngs", m.youngs}, {"poisson", m.poisson},
-                   {"phi0_deg", m.phi0_deg}, {"phi1_deg", m.phi1_deg}, {"k1", m.k1},
-                   {"k2", m.k2},           {"failure", m.failure}};
-  j["heterogeneity"] = {{"weibull_m", h.weibull_m},
-                        {"weibull_x0", h.weibull_x0},
-                        {"mean_matched", h.mean_matched},
-                        {"seed", h.seed},
-                        {"uniform_cohesion", h.uniform_cohesion}};
-  // Written only when set, for the reason given for loading.contact below.
-  if (h.cell > 0) j["heterogeneity"]["cell"] = h.cell;
-  j["loading"] = {{"platen_velocity", l.platen_velocity}, {"platen", platen_name(l.platen)}};
-  // Written only when not the default: the goldens and every result from before the option have no
-  // such key, and a missing key reads as bilateral, so they stay the same parameters key for key.
-  if (l.contact != Contact::bilateral) j["loading"]["contact"] = contact_name(l.contact);
-  if (l.bottom_contact != Contact::bilateral) j["loading"]["bottom_contact"] = contact_name(l.bottom_contact);
-  j["numerics"] = {{"dt", n.dt},
-                   {"steps", n.steps},
-                   {"av_alpha", n.av_alpha},
-                   {"av_beta", n.av_beta},
-                   {"av_eta", n.av_eta},
-                   {"gradient_correction", n.gradient_correction},
-                   {"jaumann", n.jaumann},
-                   {"curve_every", n.curve_every},
-                   {"ae_bin", n.ae_bin}};
+  for (std::string_view group : parameter_groups()) j[std::string(group)] = nlohmann::json::object();
+  for (const Parameter& e : parameter_table()) {
+    const ParamValue v = e.value(p);
+    if (e.written == Written::unless_default && v == e.default_value()) continue;
+    j[std::string(e.group)][std::string(e.key)] = to_json(e, v);
+  }
   return j;
 }
 
 RunParams params_from_json(const nlohmann::json& j, RunParams p) {
   if (!j.is_object()) throw InputError("config", "must be a JSON object");
-  static const std::vector<std::string> groups{"geometry", "material", "heterogeneity", "loading", "numerics"};
+  const std::vector<std::string> groups = names(parameter_groups());
   for (const auto& [k, v] : j.items())
     if (std::find(groups.begin(), groups.end(), k) == groups.end()) unknown_key(k, k, groups);
-
-  if (auto it = j.find("geometry"); it != j.end()) {
-    Group g("geometry", *it);
-    g.number("width", p.geometry.width);
-    g.number("height", p.geometry.height);
-    g.number("dx", p.geometry.dx);
-    g.number("h_over_dx", p.geometry.h_over_dx);
-    g.number("skin_over_dx", p.geometry.skin_over_dx);
-    g.boolean("lateral_roller", p.geometry.lateral_roller);
-    g.finish();
-  }
-  if (auto it = j.find("material"); it != j.end()) {
-    Group g("material", *it);
-    g.number("density", p.material.density);
-    g.number("youngs", p.material.youngs);
-    g.number("poisson", p.material.poisson);
-    g.number("phi0_deg", p.material.phi0_deg);
-    g.number("phi1_deg", p.material.phi1_deg);
-    g.number("k1", p.material.k1);
-    g.number("k2", p.material.k2);
-    g.boolean("failure", p.material.failure);
-    g.finish();
-  }
-  if (auto it = j.find("heterogeneity"); it != j.end()) {
-    Group g("heterogeneity", *it);
-    g.number("weibull_m", p.heterogeneity.weibull_m);
-    g.number("weibull_x0", p.heterogeneity.weibull_x0);
-    g.boolean("mean_matched", p.heterogeneity.mean_matched);
-    g.unsigned64("seed", p.heterogeneity.seed);
-    g.number("uniform_cohesion", p.heterogeneity.uniform_cohesion);
-    g.number("cell", p.heterogeneity.cell);
-    g.finish();
-  }
-  if (auto it = j.find("loading"); it != j.end()) {
-    Group g("loading", *it);
-    g.number("platen_velocity", p.loading.platen_velocity);
-    g.platen("platen", p.loading.platen);
-    g.contact("contact", p.loading.contact);
-    g.contact("bottom_contact", p.loading.bottom_contact);
-    g.finish();
-  }
-  if (auto it = j.find("numerics"); it != j.end()) {
-    Group g("numerics", *it);
-    g.number("dt", p.numerics.dt);
-    g.integer("steps", p.numerics.steps);
-    g.number("av_alpha", p.numerics.av_alpha);
-    g.number("av_beta", p.numerics.av_beta);
-    g.number("av_eta", p.numerics.av_eta);
-    g.boolean("gradient_correction", p.numerics.gradient_correction);
-    g.boolean("jaumann", p.numerics.jaumann);
-    g.integer("curve_every", p.numerics.curve_every);
-    g.integer("ae_bin", p.numerics.ae_bin);
-    g.finish();
-  }
+  for (const std::string& group : groups)
+    if (auto it = j.find(group); it != j.end()) read_group(group, *it, p);
   validate(p);
   return p;
 }
@@ -346,20 +258,9 @@ RunParams load_config(const std::filesystem::path& path, RunParams base) {
 }
 
 bool params_equal(const RunParams& a, const RunParams& b) {
-  const auto &ga = a.geometry, &gb = b.geometry;
-  const auto &ma = a.material, &mb = b.material;
-  const auto &ha = a.heterogeneity, &hb = b.heterogeneity;
-  const auto &la = a.loading, &lb = b.loading;
-  const auto &na = a.numerics, &nb = b.numerics;
-  return ga.width == gb.width && ga.height == gb.height && ga.dx == gb.dx && ga.h_over_dx == gb.h_over_dx &&
-         ga.skin_over_dx == gb.skin_over_dx && ga.lateral_roller == gb.lateral_roller && ma.density == mb.density && ma.youngs == mb.youngs &&
-         ma.poisson == mb.poisson && ma.phi0_deg == mb.phi0_deg && ma.phi1_deg == mb.phi1_deg &&
-         ma.k1 == mb.k1 && ma.k2 == mb.k2 && ma.failure == mb.failure && ha.weibull_m == hb.weibull_m &&
-         ha.weibull_x0 == hb.weibull_x0 && ha.mean_matched == hb.mean_matched && ha.seed == hb.seed &&
-         ha.uniform_cohesion == hb.uniform_cohesion && ha.cell == hb.cell && la.platen_velocity == lb.platen_velocity &&
-         la.platen == lb.platen && la.contact == lb.contact && la.bottom_contact == lb.bottom_contact && na.dt == nb.dt && na.steps == nb.steps && na.av_alpha == nb.av_alpha &&
-         na.av_beta == nb.av_beta && na.av_eta == nb.av_eta && na.gradient_correction == nb.gradient_correction &&
-         na.jaumann == nb.jaumann && na.curve_every == nb.curve_every && na.ae_bin == nb.ae_bin;
+  for (const Parameter& e : parameter_table())
+    if (!(e.value(a) == e.value(b))) return false;
+  return true;
 }
 
 }  // namespace rocksph

@@ -1,0 +1,150 @@
+#include "solver/parameter_table.hpp"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+
+namespace rocksph {
+
+namespace {
+
+constexpr std::string_view kPlatenNames[] = {"frictionless", "bonded"};
+constexpr std::string_view kContactNames[] = {"bilateral", "unilateral"};
+
+using R = RunParams;
+using G = Geometry;
+using M = Material;
+using H = Heterogeneity;
+using L = Loading;
+using N = Numerics;
+
+// One line per parameter. Defaults are the members' initialisers (solver/params.hpp).
+const Parameter kTable[] = {
+    {"geometry", "width", field<&R::geometry, &G::width>, "m", {gt(0)}, "specimen width"},
+    {"geometry", "height", field<&R::geometry, &G::height>, "m", {gt(0)}, "specimen height"},
+    {"geometry", "dx", field<&R::geometry, &G::dx>, "m", {gt(0)}, "lattice spacing; width and height are whole numbers (>= 3) of it"},
+    {"geometry", "h_over_dx", field<&R::geometry, &G::h_over_dx>, "", {ge(0.8), le(2)}, "smoothing length h over dx"},
+    {"geometry", "skin_over_dx", field<&R::geometry, &G::skin_over_dx>, "", {ge(0), le(2)}, "neighbour-list skin over dx (results are the same bits for any skin)"},
+    {"geometry", "lateral_roller", field<&R::geometry, &G::lateral_roller>, "", {}, "mirror walls on the lateral faces (a confined column)"},
+    {"material", "density", field<&R::material, &M::density>, "kg/m^3", {gt(0)}, "density"},
+    {"material", "youngs", field<&R::material, &M::youngs>, "Pa", {gt(0)}, "Young's modulus"},
+    {"material", "poisson", field<&R::material, &M::poisson>, "", {gt(-1), lt(0.5)}, "Poisson's ratio"},
+    {"material", "phi0_deg", field<&R::material, &M::phi0_deg>, "degrees", {gt(0), lt(90)}, "initial friction angle"},
+    {"material", "phi1_deg", field<&R::material, &M::phi1_deg>, "degrees", {gt(0), lt(90)}, "residual friction angle, at most phi0_deg"},
+    {"material", "k1", field<&R::material, &M::k1>, "", {gt(0), le(1)}, "actual over theoretical tensile strength Rt0/Rt"},
+    {"material", "k2", field<&R::material, &M::k2>, "", {gt(0), le(1)}, "residual over actual tensile strength Rt1/Rt0"},
+    {"material", "failure", field<&R::material, &M::failure>, "", {}, "the stress-drop map on; off: purely elastic"},
+    {"heterogeneity", "weibull_m", field<&R::heterogeneity, &H::weibull_m>, "", {gt(0), le(100)}, "Weibull shape (homogeneity degree) of the cohesion"},
+    {"heterogeneity", "weibull_x0", field<&R::heterogeneity, &H::weibull_x0>, "Pa", {gt(0)}, "Weibull scale of the cohesion (Eq. 12)"},
+    {"heterogeneity", "mean_matched", field<&R::heterogeneity, &H::mean_matched>, "", {}, "scale x0 / Gamma(1 + 1/m), so that the mean is x0"},
+    {"heterogeneity", "seed", field<&R::heterogeneity, &H::seed>, "", {}, "seed of the one uniform field every scheme shares"},
+    {"heterogeneity", "uniform_cohesion", field<&R::heterogeneity, &H::uniform_cohesion>, "Pa", {ge(0)}, "> 0: every particle gets this cohesion instead of a Weibull draw", {}, Written::always, "0 = Weibull"},
+    {"heterogeneity", "cell", field<&R::heterogeneity, &H::cell>, "m", {ge(0)}, "> 0: the field is drawn on square cells of this side (fixed under refinement)", {}, Written::unless_default, "0 = one draw per particle"},
+    {"loading", "platen_velocity", field<&R::loading, &L::platen_velocity>, "m/s", {ge(0), lt(100)}, "downward speed of the top platen"},
+    {"loading", "platen", field<&R::loading, &L::platen>, "", {}, "how the platens hold the end faces", kPlatenNames},
+    {"loading", "contact", field<&R::loading, &L::contact>, "", {}, "the top platen: pulls too (bilateral) or only pushes", kContactNames, Written::unless_default},
+    {"loading", "bottom_contact", field<&R::loading, &L::bottom_contact>, "", {}, "the bottom roller: pulls too (bilateral) or only pushes", kContactNames, Written::unless_default},
+    {"numerics", "dt", field<&R::numerics, &N::dt>, "s", {gt(0)}, "time step, within the Courant limit h/c_p"},
+    {"numerics", "steps", field<&R::numerics, &N::steps>, "", {ge(0), le(1e8)}, "number of time steps"},
+    {"numerics", "av_alpha", field<&R::numerics, &N::av_alpha>, "", {ge(0)}, "Monaghan artificial viscosity, linear term"},
+    {"numerics", "av_beta", field<&R::numerics, &N::av_beta>, "", {ge(0)}, "Monaghan artificial viscosity, quadratic term"},
+    {"numerics", "av_eta", field<&R::numerics, &N::av_eta>, "", {gt(0)}, "artificial viscosity's guard: eta^2 h^2 in its denominator"},
+    {"numerics", "gradient_correction", field<&R::numerics, &N::gradient_correction>, "", {}, "kernel gradient correction"},
+    {"numerics", "jaumann", field<&R::numerics, &N::jaumann>, "", {}, "Jaumann stress rate"},
+    {"numerics", "curve_every", field<&R::numerics, &N::curve_every>, "", {ge(1)}, "stress-strain curve sample interval, steps"},
+    {"numerics", "ae_bin", field<&R::numerics, &N::ae_bin>, "", {ge(1)}, "AE rate bin, steps"},
+};
+
+constexpr std::string_view kGroups[] = {"geometry", "material", "heterogeneity", "loading", "numerics"};
+
+bool inside(const Range& r, double v) {
+  if (r.lower && !(r.lower->closed ? v >= r.lower->value : v > r.lower->value)) return false;
+  if (r.upper && !(r.upper->closed ? v <= r.upper->value : v < r.upper->value)) return false;
+  return true;
+}
+
+// "must lie in (0, 90) degrees", "must be finite and positive (Pa)", "must be >= 1".
+std::string range_message(const Parameter& e) {
+  const Range& r = e.range;
+  const bool number = e.kind() == ParamKind::number;
+  std::string aside(e.unit);
+  if (!e.range_note.empty()) aside += (aside.empty() ? "" : "; ") + std::string(e.range_note);
+  if (r.lower && r.upper) return "must lie in " + range_text(r) + (e.unit.empty() ? "" : " " + std::string(e.unit));
+  std::string msg = number ? "must be finite and " : "must be ";
+  if (number && r.lower && !r.lower->closed && r.lower->value == 0) msg += "positive";
+  else msg += range_text(r);
+  return aside.empty() ? msg : msg + " (" + aside + ")";
+}
+
+}  // namespace
+
+std::string Parameter::field() const { return std::string(group) + "." + std::string(key); }
+
+std::span<const Parameter> parameter_table() { return kTable; }
+std::span<const std::string_view> parameter_groups() { return kGroups; }
+
+const Parameter* find_parameter(std::string_view field) {
+  for (const Parameter& e : kTable)
+    if (field.size() == e.group.size() + 1 + e.key.size() && field.starts_with(e.group) &&
+        field[e.group.size()] == '.' && field.ends_with(e.key))
+      return &e;
+  return nullptr;
+}
+
+void check_range(const Parameter& e, const RunParams& p) {
+  if (e.range.any()) return;
+  const ParamValue v = e.value(p);
+  bool ok = true;
+  if (e.kind() == ParamKind::number) ok = std::isfinite(std::get<double>(v)) && inside(e.range, std::get<double>(v));
+  else if (e.kind() == ParamKind::integer) ok = inside(e.range, std::get<int>(v));
+  if (!ok) throw InputError(e.field(), range_message(e));
+}
+
+std::size_t check_ranges(const RunParams& p, std::size_t from, std::string_view through) {
+  const auto table = parameter_table();
+  for (std::size_t i = from; i < table.size(); ++i) {
+    check_range(table[i], p);
+    if (!through.empty() && table[i].field() == through) return i + 1;
+  }
+  if (!through.empty()) throw std::logic_error("check_ranges: no field " + std::string(through) + " after the start");
+  return table.size();
+}
+
+std::string number_text(double v) {
+  std::array<char, 64> buf{};
+  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  std::string s(buf.data(), res.ptr);
+  // "1e+08" -> "1e8", "1.5e-07" -> "1.5e-7"
+  if (const auto e = s.find('e'); e != std::string::npos) {
+    std::string exp = s.substr(e + 1);
+    const bool negative = exp[0] == '-';
+    if (exp[0] == '+' || exp[0] == '-') exp.erase(0, 1);
+    exp.erase(0, std::min(exp.find_first_not_of('0'), exp.size() - 1));
+    s = s.substr(0, e + 1) + (negative ? "-" : "") + exp;
+  }
+  return s;
+}
+
+std::string range_text(const Range& r) {
+  if (r.lower && r.upper)
+    return std::string(r.lower->closed ? "[" : "(") + number_text(r.lower->value) + ", " + number_text(r.upper->value) +
+           (r.upper->closed ? "]" : ")");
+  if (r.lower) return (r.lower->closed ? ">= " : "> ") + number_text(r.lower->value);
+  if (r.upper) return (r.upper->closed ? "<= " : "< ") + number_text(r.upper->value);
+  return "";
+}
+
+std::string value_text(const Parameter& e, const ParamValue& v) {
+  switch (e.kind()) {
+    case ParamKind::number: return number_text(std::get<double>(v));
+    case ParamKind::integer: return std::to_string(std::get<int>(v));
+    case ParamKind::boolean: return std::get<bool>(v) ? "true" : "false";
+    case ParamKind::seed: return std::to_string(std::get<std::uint64_t>(v));
+    case ParamKind::choice: return std::string(e.names[static_cast<std::size_t>(std::get<Choice>(v).index)]);
+  }
+  return "";
+}
+
+}  // namespace rocksph
