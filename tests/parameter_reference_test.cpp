@@ -1,0 +1,50 @@
+#include "verification/parameter_reference.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "solver/parameter_table.hpp"
+
+namespace rocksph {
+namespace {
+
+constexpr const char* kBegin = "<!-- parameter reference: begin";
+constexpr const char* kEnd = "<!-- parameter reference: end";
+
+// The lines of the README between the markers' lines.
+std::string readme_section() {
+  std::ifstream in(std::string(ROCKSPH_SOURCE_DIR) + "/README.md");
+  std::string line, section;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    if (line.rfind(kEnd, 0) == 0) return section;
+    if (inside) section += line + "\n";
+    if (line.rfind(kBegin, 0) == 0) inside = true;
+  }
+  return "(no section between \"" + std::string(kBegin) + "\" and \"" + kEnd + "\")";
+}
+
+// The README cannot drift from the table: regenerate it with `rocksph params`.
+TEST(ParameterReference, ReadmeSectionIsTheGeneratedTable) {
+  EXPECT_EQ(readme_section(), parameter_reference_markdown())
+      << "README.md's parameter reference differs from the table: paste the output of `rocksph params` "
+         "between its markers";
+}
+
+TEST(ParameterReference, OneRowPerParameter) {
+  const std::string md = parameter_reference_markdown();
+  std::istringstream in(md);
+  std::string line;
+  std::size_t rows = 0;
+  while (std::getline(in, line)) rows += line.rfind("| `", 0) == 0;
+  EXPECT_EQ(rows, parameter_table().size());
+  EXPECT_NE(md.find("| `numerics.steps` | integer | 9000 |  | [0, 1e8] | number of time steps |\n"), std::string::npos);
+  EXPECT_NE(md.find("| `loading.contact` | bilateral \\| unilateral | bilateral |"), std::string::npos);
+  EXPECT_NE(md.find("| `heterogeneity.cell` | number | 0 | m | >= 0 (0 = one draw per particle) |"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rocksph
