@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "solver/angles.hpp"
 #include "solver/stress_drop.hpp"
 
 namespace rocksph {
@@ -15,7 +16,6 @@ namespace {
 // Per-particle outcome of one step's failure check; the AE mode comes from the event, not the
 // state (a particle failing in tension and shear in one call is shear-failed with a tensile event).
 constexpr unsigned char flag_ae_tensile = 1, flag_ae_shear = 2, flag_mode_change = 4, flag_capped = 8;
-double radians(double deg) { return deg * std::numbers::pi / 180.0; }
 }  // namespace
 
 // The per-pair lambdas run inside OpenMP-outlined loops; inlined, their captures stay in registers.

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 
+#include "solver/angles.hpp"
 #include "verification/paper.hpp"
 
 namespace rocksph {
@@ -35,12 +35,10 @@ Stress2 stress_at_shear_failure(double centre, const Strength& m) {
 
 namespace {
 
-constexpr double deg = std::numbers::pi / 180.0;
-
 // The paper's strength (SPEC.md §2) with c = 30 MPa; the map is homogeneous in (σ, c).
 Strength paper_strength(double c = 30.0) {
   const Material m = paper_material();
-  return Strength{c, m.phi0_deg * deg, m.phi1_deg * deg, m.k1, m.k2};
+  return Strength{c, radians(m.phi0_deg), radians(m.phi1_deg), m.k1, m.k2};
 }
 
 double as_bool(bool b) { return b ? 1.0 : 0.0; }

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "solver/params.hpp"
+#include "verification/paper.hpp"
 
 namespace rocksph {
 
@@ -16,8 +16,8 @@ struct DropRecord {
   double sx = 0, sy = 0, txy = 0, c = 0;
   std::string state = "intact";
   // The paper's strength (SPEC.md §2), degrees for the angles.
-  double phi0 = Material{}.phi0_deg, phi1 = Material{}.phi1_deg;
-  double k1 = Material{}.k1, k2 = Material{}.k2;
+  double phi0 = paper_material().phi0_deg, phi1 = paper_material().phi1_deg;
+  double k1 = paper_material().k1, k2 = paper_material().k2;
 };
 
 // Validates (InputError names the field) and applies the map: {"state", "event", "sx", "sy", "txy",
