@@ -1,10 +1,10 @@
 #include "verification/drop_batch.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <utility>
 
+#include "solver/angles.hpp"
 #include "solver/params.hpp"
 #include "solver/stress_drop.hpp"
 #include "verification/config.hpp"
@@ -14,7 +14,6 @@ namespace {
 
 using ordered_json = nlohmann::ordered_json;
 
-constexpr double deg = std::numbers::pi / 180.0;
 
 double number_field(const nlohmann::json& obj, const char* key, std::optional<double> fallback) {
   const auto it = obj.find(key);
@@ -32,7 +31,7 @@ ordered_json drop_answer(const DropRecord& r) {
   const FailureState state = parse_failure_state(r.state);
   for (auto [value, field] : {std::pair{r.phi0, "phi0"}, {r.phi1, "phi1"}})
     if (!std::isfinite(value)) throw InputError(field, "must be a finite angle in degrees");
-  const Strength m{r.c, r.phi0 * deg, r.phi1 * deg, r.k1, r.k2};
+  const Strength m{r.c, radians(r.phi0), radians(r.phi1), r.k1, r.k2};
   const DropResult d = stress_drop({r.sx, r.sy, r.txy}, m, state);
   ordered_json out;
   out["state"] = std::string(to_string(d.state));

@@ -387,7 +387,11 @@ ReportSection ensemble_report_section(const json& e, const fs::path& out_dir) {
   const View v = view_of(e);
   ReportSection sec;
   sec.title = "Weibull-seed ensemble";
-  sec.markdown = intro(v) + per_scheme_table(v) + paper_beside_ensemble(v) + trend_tables(v);
+  // One after the other: a missing part is reported in the order of the document.
+  sec.markdown = intro(v);
+  sec.markdown += per_scheme_table(v);
+  sec.markdown += paper_beside_ensemble(v);
+  sec.markdown += trend_tables(v);
   const Plotter p{out_dir, Gnuplot(out_dir, "the ensemble figures")};
   sec.figures.push_back(mean_curves_figure(v, p));
   sec.figures.push_back(distributions_figure(v, p));

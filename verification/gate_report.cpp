@@ -171,8 +171,12 @@ ReportSection gate_calibration_section(const json& c, const json& margins, const
   ReportSection sec;
   sec.title = "The statistical gate: chaos against heterogeneity, and measured error rates";
   std::string dat;
-  sec.markdown = pool_and_spread(c, margins) + false_alarm_table(c) + power_table(c, dat) +
-                 detectable_effect_table(c, margins) + cost_line(c);
+  // One after the other: a missing part is reported in the order of the document.
+  sec.markdown = pool_and_spread(c, margins);
+  sec.markdown += false_alarm_table(c);
+  sec.markdown += power_table(c, dat);
+  sec.markdown += detectable_effect_table(c, margins);
+  sec.markdown += cost_line(c);
   sec.figures.push_back(operating_characteristic(c, dat, out_dir));
   return sec;
 }

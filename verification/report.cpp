@@ -88,11 +88,13 @@ void write_report(const ReportInputs& in, const fs::path& out_dir) {
     outputs = draw_report_figures(out_dir, runs, *sequence, stages);
   }
 
-  std::string md = report_header(in, verdict.pass) + table1_section(runs);
+  std::string md = report_header(in, verdict.pass);
+  md += table1_section(runs);
   if (sequence) md += figures_section(*sequence, stages);
   md += check_sections(in);
   md += extra_sections(in, out_dir, outputs);
-  md += provenance_section(in.provenance) + summary_section(in, verdict);
+  md += provenance_section(in.provenance);
+  md += summary_section(in, verdict);
 
   write_file_atomic(out_dir / "report.md", md);
   outputs.push_back({"report.md", sha256_hex(md)});
