@@ -109,6 +109,40 @@ TEST(Sph, UniformCompressionOfTheLatticeGivesTheLatticeFactor) {
   }
 }
 
+// Continuity (SPEC.md §3): d rho/dt = -rho div v. Under the compression above an interior particle's
+// SPH divergence is -0.9452 e, so its density rises by rho0 0.9452 e dt in the one step.
+TEST(Sph, CompressionRaisesTheDensityByTheContinuityEquation) {
+  RunParams p = small_failure_run();
+  p.material.failure = false;
+  Particles part = make_specimen(p);
+  const double e = 1.0;  // 1/s
+  p.loading.platen_velocity = e * p.geometry.height;
+  for (std::size_t i = 0; i < part.size(); ++i) part.vy[i] = -e * part.y[i];
+  SphSolver s(p, part, BoundaryConfig{}, 1);
+  StepEvents ev;
+  s.step(ev);
+  const Particles& q = s.particles();
+  const std::size_t i = static_cast<std::size_t>(q.ny / 2) * q.nx + q.nx / 2;
+  const double rho0 = p.material.density;
+  EXPECT_NEAR((q.rho[i] - rho0) / (rho0 * e * p.numerics.dt), 0.9452, 2e-3);
+}
+
+// Each AE event carries the mode the particle failed in: a particle whose final state is tensile
+// failed once, in tension (a later shear failure would have made it shear-failed), and a particle
+// whose first event was in shear ends shear-failed (shear is the last state).
+TEST(Sph, AeEventsCarryTheModeOfTheFailure) {
+  const RunResult r = run_specimen(small_failure_run(), 1);
+  ASSERT_GT(r.summary.failed_tensile, 0) << "the test needs tensile failures";
+  ASSERT_GT(r.summary.failed_shear, 0) << "and shear failures";
+  std::vector<int> first(r.final_state.size(), -1);
+  for (const AeRecord& a : r.events)
+    if (first[static_cast<std::size_t>(a.particle)] < 0) first[static_cast<std::size_t>(a.particle)] = static_cast<int>(a.mode);
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    if (r.final_state.state[i] == FailureState::tensile) EXPECT_EQ(first[i], static_cast<int>(FailureState::tensile)) << i;
+    if (first[i] == static_cast<int>(FailureState::shear)) EXPECT_EQ(r.final_state.state[i], FailureState::shear) << i;
+  }
+}
+
 // Simple shear v = e (y, x): the strain rate e_xy = 0.9452 e at an interior particle (the lattice
 // factor), so one step gives sxy = 2 G e_xy dt, and sxx, syy stay 0 (no normal strain rate).
 TEST(Sph, PureShearGivesTheShearModulus) {
