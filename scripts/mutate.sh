@@ -12,8 +12,8 @@
 # STILLBORN when it does not compile (not counted). Mutants marked `equivalent` change no result
 # the suite could see, with the reason in the list; they are reported, not counted. Exit 1 when a
 # non-equivalent mutant survives. Cost: one full build of the copy, then per mutant one translation
-# unit, two links and the tests (7-10 min per mutant on a 2-core machine loaded 5-6 times over;
-# not yet timed idle).
+# unit, two links and the tests (measured on a 2-core machine beside other builds: 25 min for the
+# copy's build, 9-103 s per mutant, about 30 min for the list; README, Mutation testing).
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 work=${1:-$root/build-mutate}
