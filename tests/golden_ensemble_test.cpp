@@ -107,7 +107,15 @@ TEST(GoldenEnsemble, BadDocumentsNameTheirField) {
   expect_field(d, "golden.seeds[1]");
   d = good;
   d["base_parameters"]["geometry"]["dx"] = -1;
-  EXPECT_THROW(golden_ensemble_from_json(d), InputError);
+  try {
+    golden_ensemble_from_json(d);
+    ADD_FAILURE() << "accepted a negative dx";
+  } catch (const InputError& e) {
+    // The field once, then the inner reason.
+    EXPECT_EQ(e.field, "golden.base_parameters.geometry.dx");
+    EXPECT_EQ(std::string(e.what()), "golden.base_parameters.geometry.dx: " + e.reason);
+    EXPECT_EQ(e.reason.find("geometry.dx"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -27,9 +27,7 @@ namespace {
 
 using nlohmann::json;
 
-constexpr const char* kResultSchema = "rocksph.result/1";
 constexpr const char* kGoldenSchema = "rocksph.golden/1";
-constexpr const char* kTolerancesSchema = "rocksph.tolerances/1";
 
 std::string fmt_json(const json& v) {
   if (v.is_null()) return "(missing)";
@@ -37,91 +35,6 @@ std::string fmt_json(const json& v) {
   if (v.is_number_integer() || v.is_number_unsigned()) return v.dump();
   if (v.is_number_float()) return format_number(v.get<double>(), "%.10g");
   return json_echo(v);
-}
-
-}  // namespace
-
-const json* lookup(const json& j, const std::string& path) {
-  const json* cur = &j;
-  std::size_t pos = 0;
-  while (pos <= path.size()) {
-    std::size_t dot = path.find('.', pos);
-    std::string key = path.substr(pos, dot == std::string::npos ? std::string::npos : dot - pos);
-    if (!cur->is_object()) return nullptr;
-    auto it = cur->find(key);
-    if (it == cur->end()) return nullptr;
-    cur = &*it;
-    if (dot == std::string::npos) break;
-    pos = dot + 1;
-  }
-  return cur;
-}
-
-namespace {
-
-void require_object(const json& j, const std::string& field) {
-  const json* v = lookup(j, field);
-  if (!v) throw InputError(field, "missing");
-  if (!v->is_object()) throw InputError(field, "not an object");
-}
-
-void require_number_array(const json& j, const std::string& field) {
-  const json* v = lookup(j, field);
-  if (!v) throw InputError(field, "missing");
-  if (!v->is_array()) throw InputError(field, "not an array");
-  for (std::size_t i = 0; i < v->size(); ++i)
-    if (!(*v)[i].is_number()) throw InputError(field + "[" + std::to_string(i) + "]", "not a number");
-}
-
-void require_same_length(const json& j, const std::string& a, const std::string& b) {
-  if (lookup(j, a)->size() != lookup(j, b)->size())
-    throw InputError(b, "length " + std::to_string(lookup(j, b)->size()) + " differs from " + a + " (" +
-                            std::to_string(lookup(j, a)->size()) + ")");
-}
-
-void require_ascending(const json& j, const std::string& field) {
-  const json& v = *lookup(j, field);
-  for (std::size_t i = 1; i < v.size(); ++i)
-    if (v[i].get<double>() < v[i - 1].get<double>())
-      throw InputError(field + "[" + std::to_string(i) + "]", "steps not ascending");
-}
-
-// Step numbers are ints in the solver and in the comparison's report (CurvePointDiff::step): one
-// outside that range would make the conversion undefined.
-void require_steps(const json& j, const std::string& field) {
-  const json& v = *lookup(j, field);
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const double s = v[i].get<double>();
-    if (!(s >= 0 && s <= std::numeric_limits<int>::max()))
-      throw InputError(field + "[" + std::to_string(i) + "]",
-                       "must be a step number in [0, " + std::to_string(std::numeric_limits<int>::max()) + "], not " +
-                           json_echo(v[i]));
-  }
-}
-
-void require_schema(const json& j, const char* schema) {
-  if (!j.is_object()) throw InputError("schema", "not a JSON object");
-  auto it = j.find("schema");
-  if (it == j.end()) throw InputError("schema", std::string("missing (expected \"") + schema + "\")");
-  if (!it->is_string() || it->get<std::string>() != schema)
-    throw InputError("schema", std::string("expected \"") + schema + "\", got " + json_echo(*it));
-}
-
-void validate_series(const json& j) {
-  require_object(j, "curve");
-  require_number_array(j, "curve.step");
-  require_number_array(j, "curve.strain");
-  require_number_array(j, "curve.stress_MPa");
-  require_same_length(j, "curve.step", "curve.strain");
-  require_same_length(j, "curve.step", "curve.stress_MPa");
-  require_steps(j, "curve.step");
-  require_ascending(j, "curve.step");
-  require_object(j, "ae");
-  require_number_array(j, "ae.step_end");
-  require_number_array(j, "ae.cumulative");
-  require_same_length(j, "ae.step_end", "ae.cumulative");
-  require_steps(j, "ae.step_end");
-  require_ascending(j, "ae.step_end");
 }
 
 struct Rule {
@@ -371,61 +284,10 @@ std::string join(const std::vector<std::string>& v, const std::string& sep) {
 
 }  // namespace
 
-void validate_result_json(const json& r) {
-  require_schema(r, kResultSchema);
-  require_object(r, "summary");
-  require_object(r, "parameters");
-  validate_series(r);
-}
 
-void validate_golden_json(const json& g) {
-  require_schema(g, kGoldenSchema);
-  if (!g.contains("scheme") || !g["scheme"].is_number_integer()) throw InputError("scheme", "missing or not an integer");
-  require_object(g, "summary");
-  require_object(g, "parameters");
-  validate_series(g);
-}
+namespace {
 
-void validate_tolerances_json(const json& t) {
-  require_schema(t, kTolerancesSchema);
-  if (!t.contains("rules") || !t["rules"].is_array()) throw InputError("rules", "missing or not an array");
-  if (t["rules"].empty()) throw InputError("rules", "empty: a gate without rules would pass anything");
-  std::set<std::string> seen;
-  for (std::size_t i = 0; i < t["rules"].size(); ++i) {
-    const json& r = t["rules"][i];
-    std::string at = "rules[" + std::to_string(i) + "]";
-    if (!r.is_object()) throw InputError(at, "not an object");
-    if (!r.contains("metric") || !r["metric"].is_string() || r["metric"].get<std::string>().empty())
-      throw InputError(at + ".metric", "missing or not a string");
-    std::string metric = r["metric"].get<std::string>();
-    if (!seen.insert(metric).second) throw InputError(at + ".metric", "duplicate rule for " + metric);
-    if (!r.contains("kind") || !r["kind"].is_string()) throw InputError(at + ".kind", "missing or not a string");
-    std::string kind = r["kind"].get<std::string>();
-    if (kind != "exact" && kind != "absolute" && kind != "relative" && kind != "curve")
-      throw InputError(at + ".kind", "\"" + kind + "\" is not exact, absolute, relative or curve");
-    for (const char* key : {"value", "floor"}) {
-      if (!r.contains(key)) {
-        if (kind == "exact") continue;
-        throw InputError(at + "." + key, "missing");
-      }
-      if (!r[key].is_number() || !std::isfinite(r[key].get<double>()) || r[key].get<double>() < 0)
-        throw InputError(at + "." + key, "not a finite number >= 0");
-    }
-    if (kind == "curve" && metric.rfind("curve.", 0) != 0 && metric.rfind("ae.", 0) != 0)
-      throw InputError(at + ".metric", "a curve rule needs a curve.* or ae.* series, got " + metric);
-    if (r.contains("informational") && !r["informational"].is_boolean())
-      throw InputError(at + ".informational", "not a boolean");
-    if (!r.contains("why") || !r["why"].is_string() || r["why"].get<std::string>().empty())
-      throw InputError(at + ".why", "every rule needs its justification");
-  }
-}
-
-json load_json_file(const std::filesystem::path& path) {
-  // The one JSON file loader (verification/config.cpp): size cap, depth limit, duplicated keys.
-  return read_json_file(path, path.string().c_str(), path.string() + ": ");
-}
-
-GoldenComparison compare_to_golden(const json& result, const json& golden, const json& tolerances) {
+void validate_inputs(const json& result, const json& golden, const json& tolerances) {
   try {
     validate_result_json(result);
   } catch (const InputError& e) {
@@ -441,24 +303,25 @@ GoldenComparison compare_to_golden(const json& result, const json& golden, const
   } catch (const InputError& e) {
     throw e.refiled("tolerances." + e.field);
   }
-  GoldenComparison c;
-  c.scheme = golden["scheme"].get<int>();
-  c.weibull_m = golden.contains("weibull_m") && golden["weibull_m"].is_number() ? golden["weibull_m"].get<double>() : 0.0;
+}
 
-  // Parameters first: a configuration change shows as its keys, then as the metrics it moved.
-  {
-    KeyDiff d = diff_keys(golden["parameters"], result["parameters"]);
-    GoldenRow row;
-    row.metric = "parameters";
-    row.tolerance = "every key equal";
-    row.difference = static_cast<double>(d.keys.size());
-    row.pass = d.keys.empty();
-    row.golden = d.keys.empty() ? "same" : d.golden;
-    row.actual = d.keys.empty() ? "same" : d.actual;
-    row.note = d.keys.empty() ? "" : "differing: " + join(d.keys, ", ");
-    c.rows.push_back(row);
-  }
+// A configuration change shows as its keys, then as the metrics it moved.
+GoldenRow parameters_row(const json& result, const json& golden) {
+  KeyDiff d = diff_keys(golden["parameters"], result["parameters"]);
+  GoldenRow row;
+  row.metric = "parameters";
+  row.tolerance = "every key equal";
+  row.difference = static_cast<double>(d.keys.size());
+  row.pass = d.keys.empty();
+  row.golden = d.keys.empty() ? "same" : d.golden;
+  row.actual = d.keys.empty() ? "same" : d.actual;
+  row.note = d.keys.empty() ? "" : "differing: " + join(d.keys, ", ");
+  return row;
+}
 
+// One row per rule, then one per golden summary metric without a rule (compared exactly, and the
+// row says so).
+void metric_rows(GoldenComparison& c, const json& result, const json& golden, const json& tolerances) {
   std::vector<Rule> rules;
   try {
     rules = parse_rules(tolerances);
@@ -477,7 +340,6 @@ GoldenComparison compare_to_golden(const json& result, const json& golden, const
     const json* a = lookup(result, rule.metric);
     c.rows.push_back(compare_scalar(rule, g, a));
   }
-  // Golden summary metrics without a rule: compared exactly, and the row says so.
   for (auto it = golden["summary"].begin(); it != golden["summary"].end(); ++it) {
     std::string metric = "summary." + it.key();
     if (covered.count(metric)) continue;
@@ -486,8 +348,36 @@ GoldenComparison compare_to_golden(const json& result, const json& golden, const
     row.note = (row.note.empty() ? "" : row.note + "; ") + "no rule in the tolerance file: compared exactly";
     c.rows.push_back(row);
   }
+}
 
-  // Fingerprints.
+// Informational: explains a moved result (another compiler, other flags).
+void provenance_row(GoldenComparison& c, const json& result, const json& golden) {
+  const json* gp = lookup(golden, "provenance");
+  const json* ap = lookup(result, "provenance");
+  if (!gp || !ap || !gp->is_object() || !ap->is_object()) return;
+  KeyDiff d = diff_keys(*gp, *ap, {"version", "compiler", "cxx_flags", "fp_flags", "build_type", "libraries"});
+  GoldenRow row;
+  row.metric = "provenance";
+  row.tolerance = "informational";
+  row.informational = true;
+  row.difference = static_cast<double>(d.keys.size());
+  row.pass = d.keys.empty();
+  row.golden = d.keys.empty() ? "same build" : d.golden;
+  row.actual = d.keys.empty() ? "same build" : d.actual;
+  row.note = d.keys.empty() ? "" : "build differs: " + join(d.keys, ", ");
+  c.rows.push_back(row);
+}
+
+}  // namespace
+
+GoldenComparison compare_to_golden(const json& result, const json& golden, const json& tolerances) {
+  validate_inputs(result, golden, tolerances);
+  GoldenComparison c;
+  c.scheme = golden["scheme"].get<int>();
+  c.weibull_m = golden.contains("weibull_m") && golden["weibull_m"].is_number() ? golden["weibull_m"].get<double>() : 0.0;
+  c.rows.push_back(parameters_row(result, golden));
+  metric_rows(c, result, golden, tolerances);
+
   const json* gf = lookup(golden, "summary.fingerprint");
   if (!gf) gf = lookup(golden, "fingerprint");
   const json* af = lookup(result, "summary.fingerprint");
@@ -495,23 +385,7 @@ GoldenComparison compare_to_golden(const json& result, const json& golden, const
   c.actual_fingerprint = af ? fmt_json(*af) : "";
   c.fingerprints_match = gf && af && *gf == *af;
 
-  // Provenance: informational, explains a moved result (another compiler, other flags).
-  const json* gp = lookup(golden, "provenance");
-  const json* ap = lookup(result, "provenance");
-  if (gp && ap && gp->is_object() && ap->is_object()) {
-    KeyDiff d = diff_keys(*gp, *ap, {"version", "compiler", "cxx_flags", "fp_flags", "build_type", "libraries"});
-    GoldenRow row;
-    row.metric = "provenance";
-    row.tolerance = "informational";
-    row.informational = true;
-    row.difference = static_cast<double>(d.keys.size());
-    row.pass = d.keys.empty();
-    row.golden = d.keys.empty() ? "same build" : d.golden;
-    row.actual = d.keys.empty() ? "same build" : d.actual;
-    row.note = d.keys.empty() ? "" : "build differs: " + join(d.keys, ", ");
-    c.rows.push_back(row);
-  }
-
+  provenance_row(c, result, golden);
   for (const auto& row : c.rows)
     if (!row.pass && !row.informational) c.moved.push_back(row.metric);
   c.pass = c.moved.empty();
@@ -638,3 +512,4 @@ json make_golden(const json& result, int scheme, const std::string& reason) {
 std::filesystem::path default_tolerances_path() { return reference_dir().path / "tolerances.json"; }
 
 }  // namespace rocksph
+

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "verification/golden_validation.hpp"
 #include "verification/reference_dir.hpp"
 
 namespace rocksph {
@@ -47,17 +48,6 @@ struct GoldenComparison {
   bool pass = false;               // moved.empty()
 };
 
-// Structural checks; each throws InputError naming the offending field (e.g. "schema",
-// "summary.peak_stress_MPa", "rules[3].kind").
-void validate_result_json(const nlohmann::json& result);
-void validate_golden_json(const nlohmann::json& golden);
-void validate_tolerances_json(const nlohmann::json& tolerances);
-
-// The value at the dotted path `a.b.c` in `j`, or nullptr.
-const nlohmann::json* lookup(const nlohmann::json& j, const std::string& path);
-
-// Reads and parses a JSON file; throws InputError(path, "cannot read" / "malformed JSON: ...").
-nlohmann::json load_json_file(const std::filesystem::path& path);
 
 // Compares `result` with `golden` under `tolerances`. Throws InputError (field prefixed with
 // "result.", "golden." or "tolerances.") on malformed input; a moved result is not an error but a
@@ -83,3 +73,4 @@ nlohmann::json make_golden(const nlohmann::json& result, int scheme, const std::
 std::filesystem::path default_tolerances_path();
 
 }  // namespace rocksph
+

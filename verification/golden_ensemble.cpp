@@ -100,7 +100,7 @@ GoldenEnsemble golden_ensemble_from_json(const json& j) {
   try {
     g.base = params_from_json(need(j, "base_parameters", at));
   } catch (const InputError& e) {
-    throw InputError(at + ".base_parameters." + e.field, e.what());
+    throw e.refiled(at + ".base_parameters." + e.field);
   }
   g.reason = need(j, "reason", at).is_string() ? j["reason"].get<std::string>() : "";
   g.blessed_utc = j.value("blessed_utc", "");

@@ -4,22 +4,11 @@
 #include <iostream>
 #include <string>
 
-#include "solver/params.hpp"
 #include "verification/cli/command.hpp"
 #include "verification/golden.hpp"
 
 namespace rocksph::cli {
 namespace {
-
-nlohmann::json load(const std::string& path, void (*validate)(const nlohmann::json&)) {
-  nlohmann::json j = load_json_file(path);
-  try {
-    validate(j);
-  } catch (const InputError& e) {
-    throw InputError(path, e.what());
-  }
-  return j;
-}
 
 const bool registered = register_command(
     "compare", "Compare a result.json with a golden under the reviewed tolerances (exit 0 pass, 1 moved, 2 bad input)",
@@ -35,9 +24,9 @@ const bool registered = register_command(
                      "tolerance rules (default: tolerances.json of the reference folder, see --reference)");
       return [=]() {
         std::string tol_path = tolerances->empty() ? default_tolerances_path().string() : *tolerances;
-        nlohmann::json r = load(*result, validate_result_json);
-        nlohmann::json g = load(*golden, validate_golden_json);
-        nlohmann::json t = load(tol_path, validate_tolerances_json);
+        nlohmann::json r = load_checked_json(*result, validate_result_json);
+        nlohmann::json g = load_checked_json(*golden, validate_golden_json);
+        nlohmann::json t = load_checked_json(tol_path, validate_tolerances_json);
         GoldenComparison c = compare_to_golden(r, g, t);
         c.label = *result + " vs " + *golden;
         std::cout << format_comparison(c) << std::flush;

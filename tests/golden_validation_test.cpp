@@ -1,0 +1,62 @@
+// The structural checks of the golden comparison's inputs, and the loader that files a structural
+// error under the file and the field, once, with the inner reason.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "solver/params.hpp"
+#include "verification/atomic_file.hpp"
+#include "verification/golden_validation.hpp"
+
+namespace rocksph {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string field_of(void (*validate)(const json&), const json& doc) {
+  try {
+    validate(doc);
+  } catch (const InputError& e) {
+    return e.field;
+  }
+  return "no error";
+}
+
+TEST(GoldenValidation, EachCheckNamesTheField) {
+  EXPECT_EQ(field_of(validate_result_json, json::array()), "schema");
+  EXPECT_EQ(field_of(validate_result_json, {{"schema", "rocksph.golden/1"}}), "schema");
+  EXPECT_EQ(field_of(validate_result_json, {{"schema", "rocksph.result/1"}}), "summary");
+  EXPECT_EQ(field_of(validate_golden_json, {{"schema", "rocksph.golden/1"}}), "scheme");
+  EXPECT_EQ(field_of(validate_tolerances_json, {{"schema", "rocksph.tolerances/1"}}), "rules");
+  EXPECT_EQ(field_of(validate_tolerances_json, {{"schema", "rocksph.tolerances/1"}, {"rules", {{{"metric", 3}}}}}),
+            "rules[0].metric");
+}
+
+TEST(GoldenValidation, LookupFollowsADottedPath) {
+  const json j = {{"a", {{"b", {{"c", 7}}}}}};
+  ASSERT_NE(lookup(j, "a.b.c"), nullptr);
+  EXPECT_EQ(*lookup(j, "a.b.c"), 7);
+  EXPECT_EQ(lookup(j, "a.x.c"), nullptr);
+}
+
+TEST(GoldenValidation, ALoadedFileFilesTheErrorUnderItsPathAndFieldOnce) {
+  const fs::path file = fs::temp_directory_path() / ("rocksph_golden_validation." + std::to_string(::getpid()) + ".json");
+  write_file_atomic(file, R"({"schema": "rocksph.result/0"})");
+  try {
+    load_checked_json(file, validate_result_json);
+    ADD_FAILURE() << "a wrong schema was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field, file.string() + ": schema");
+    EXPECT_EQ(e.reason, "expected \"rocksph.result/1\", got \"rocksph.result/0\"");
+    EXPECT_EQ(std::string(e.what()), file.string() + ": schema: " + e.reason);
+  }
+  fs::remove(file);
+}
+
+}  // namespace
+}  // namespace rocksph
