@@ -1,0 +1,93 @@
+// The ensemble document: from real results (same inputs, same bytes) and from synthetic schemes
+// whose trends have known verdicts.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <unistd.h>
+
+#include "solver/run.hpp"
+#include "verification/ensemble_document.hpp"
+#include "verification/result_io.hpp"
+
+namespace rocksph {
+namespace {
+
+namespace fs = std::filesystem;
+
+class EnsembleDocument : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("rocksph_ensemble_document_test." + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    base_.geometry.width = 0.006;
+    base_.geometry.height = 0.012;
+    base_.numerics.steps = 10;
+    plan_ = plan_ensemble(base_, parse_scheme_list("1,4"), {1, 2});
+    for (const auto& r : plan_.runs) write_result(dir_ / r.dir, run_specimen(r.params, 1), nlohmann::json::object());
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path file(std::size_t run) const { return dir_ / plan_.runs[run].dir / "result.json"; }
+
+  fs::path dir_;
+  RunParams base_;
+  EnsemblePlan plan_;
+};
+
+TEST_F(EnsembleDocument, EnsembleDocumentFromTheResults) {
+  std::vector<RunMetrics> per_run;
+  for (std::size_t i = 0; i < plan_.runs.size(); ++i) per_run.push_back(run_metrics(read_result(file(i))));
+  const auto doc = ensemble_json(plan_, per_run);
+  EXPECT_EQ(doc["schema"], ensemble_schema);
+  EXPECT_EQ(doc["per_scheme"]["scheme1"]["metrics"]["peak_stress_MPa"]["values"].size(), 2u);
+  EXPECT_EQ(doc["per_scheme"]["scheme4"]["curve"]["strain"].size(), per_run[0].strain.size());
+  ASSERT_EQ(doc["trends"].size(), ensemble_trends().size());
+  EXPECT_EQ(doc["trends"][0]["comparisons"].size(), 1u);  // scheme1 -> scheme4
+  EXPECT_EQ(doc["trends"][5]["name"], "ae_rate_max_after_peak");
+  EXPECT_EQ(doc["trends"][5]["comparisons"].size(), 2u);  // per scheme
+  // Same inputs, same bytes.
+  EXPECT_EQ(ensemble_json_text(doc), ensemble_json_text(ensemble_json(plan_, per_run)));
+  // Curves on different grids cannot be averaged pointwise.
+  per_run[1].strain.pop_back();
+  EXPECT_THROW(ensemble_json(plan_, per_run), std::runtime_error);
+}
+
+TEST(Ensemble, TrendsAcrossSyntheticSchemes) {
+  RunParams base;
+  EnsemblePlan p = plan_ensemble(base, parse_scheme_list("1,2,3"), {1, 2, 3});
+  const auto& ms = ensemble_metrics();
+  auto index = [&](const std::string& n) {
+    for (std::size_t k = 0; k < ms.size(); ++k)
+      if (n == ms[k].name) return k;
+    ADD_FAILURE() << n;
+    return std::size_t{0};
+  };
+  std::vector<RunMetrics> per_run(p.runs.size());
+  for (std::size_t i = 0; i < p.runs.size(); ++i) {
+    const double s = static_cast<double>(p.runs[i].scheme_index), seed = static_cast<double>(p.runs[i].seed);
+    per_run[i].values.assign(ms.size(), 0.0);
+    per_run[i].values[index("peak_stress_MPa")] = 40 + 5 * s + seed;        // rises in every seed: robust
+    per_run[i].values[index("ae_before_peak")] = 300 - 10 * s + 40 * (seed == 2 ? s : -s);  // noisy
+    per_run[i].values[index("ae_total")] = 1000 + 10 * s;                    // rises: not reproduced
+    per_run[i].strain = {0, 1, 2};
+    per_run[i].stress_MPa = {0, s, seed};
+    per_run[i].fingerprint = "0000000000000000";
+  }
+  const auto doc = ensemble_json(p, per_run);
+  const auto& t = doc["trends"];
+  EXPECT_EQ(t[0]["verdict"], "robust");
+  EXPECT_EQ(t[0]["comparisons"][0]["holds"], 3);
+  EXPECT_EQ(t[0]["first_to_last"]["from"], "scheme1");
+  EXPECT_EQ(t[0]["first_to_last"]["to"], "scheme3");
+  EXPECT_EQ(t[2]["name"], "ae_before_peak_falls");
+  EXPECT_EQ(t[2]["verdict"], "on average only");
+  EXPECT_EQ(t[3]["verdict"], "not reproduced");
+  const auto& curve = doc["per_scheme"]["scheme2"]["curve"];
+  EXPECT_EQ(curve["stress_MPa_mean"][2], 2.0);  // seeds 1, 2, 3
+  EXPECT_EQ(curve["stress_MPa_min"][2], 1.0);
+  EXPECT_EQ(curve["stress_MPa_max"][2], 3.0);
+  EXPECT_EQ(curve["stress_MPa_sd"][2], 1.0);
+}
+}  // namespace
+}  // namespace rocksph
