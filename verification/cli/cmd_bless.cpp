@@ -24,6 +24,7 @@
 #include "verification/paper.hpp"
 #include "verification/provenance.hpp"
 #include "verification/result_io.hpp"
+#include "verification/runner.hpp"
 
 namespace rocksph::cli {
 namespace {
@@ -89,15 +90,19 @@ int bless(const BlessOpts& o) {
             << (o.out_dir.empty() ? "" : "; goldens into --out-dir " + dir.string()) << "\n";
   if (o.ensemble) return bless_ensemble(o, dir);
 
-  // All runs first.
-  std::vector<nlohmann::json> goldens;
-  for (int n : o.schemes) {
-    const RunParams p = scheme_params(n);
-    std::cerr << "bless: running scheme " << n << " (m = " << p.heterogeneity.weibull_m << ")\n";
-    RunResult r = run_specimen(p, o.threads);
-    nlohmann::json result = result_to_json(r, provenance(r.threads, process_command_line()));
-    goldens.push_back(make_golden(result, n, o.reason));
-  }
+  // All runs first: the schemes on the reference seed, one at a time.
+  const std::vector<PlannedRun> plan = reference_runs(o.schemes);
+  std::vector<nlohmann::json> goldens(plan.size());
+  RunnerOptions runs;
+  runs.threads = o.threads;
+  runs.started = [&](std::size_t k) {
+    std::cerr << "bless: running scheme " << o.schemes[k] << " (m = " << plan[k].params.heterogeneity.weibull_m << ")\n";
+  };
+  runs.finished = [&](std::size_t k, RunResult& r) {
+    const nlohmann::json result = result_to_json(r, provenance(r.threads, process_command_line()));
+    goldens[k] = make_golden(result, o.schemes[k], o.reason);
+  };
+  run_plan(plan, std::move(runs));
 
   // What changed against the goldens being replaced (for the person blessing; never a refusal).
   nlohmann::json tolerances;

@@ -1,8 +1,8 @@
 // rocksph reproduce [--out DIR]: the README's main job. Re-runs the paper, checks it, writes the report.
 //   1. parse options
 //   2. verify: the analytic and elastic checks
-//   3. run the four schemes, two at a time (one thread each: both cores, and results that cannot
-//      depend on the thread count)
+//   3. run the four schemes on the reference seed through the runner, --jobs at a time (one thread
+//      each: results that cannot depend on the thread count)
 //   4. the trend and sanity checks on the four results
 //   5. the golden comparison of each scheme (reference/golden/scheme<N>.json)
 //   6. write the report (Markdown, HTML, figures, provenance.json)
@@ -30,6 +30,7 @@
 #include "verification/report.hpp"
 #include "verification/reproduce_extras.hpp"
 #include "verification/result_io.hpp"
+#include "verification/runner.hpp"
 #include "verification/trends.hpp"
 
 namespace rocksph::cli {
@@ -62,39 +63,50 @@ class Stage {
   std::mutex mutex_;
 };
 
+// The four schemes on the reference seed: an ensemble of one seed, one thread per run.
 std::vector<RunResult> run_schemes(int jobs, Stage& stage) {
-  std::vector<RunResult> results(4);
-  std::vector<std::exception_ptr> errors(4);
-  std::mutex next_mutex;
-  int next = 0;
-  auto worker = [&] {
-    for (;;) {
-      int k;
-      {
-        std::lock_guard<std::mutex> lock(next_mutex);
-        if (next >= 4) return;
-        k = next++;
-      }
-      try {
-        const RunParams p = scheme_params(k + 1);
-        stage.say("scheme " + std::to_string(k + 1) + " (m = " + std::to_string(p.heterogeneity.weibull_m).substr(0, 3) +
-                  ") started");
-        results[k] = run_specimen(p, 1);
-        const auto& s = results[k].summary;
-        stage.say("scheme " + std::to_string(k + 1) + " done in " + std::to_string(static_cast<int>(results[k].wall_seconds)) +
-                  " s: peak " + std::to_string(s.peak_stress / 1e6).substr(0, 5) + " MPa, AE " + std::to_string(s.ae_total) +
-                  ", fingerprint " + fingerprint_hex(s.fingerprint));
-      } catch (...) {
-        errors[k] = std::current_exception();
-      }
-    }
+  const std::vector<PlannedRun> plan = reference_runs({1, 2, 3, 4});
+  RunnerOptions options;
+  options.jobs = jobs;
+  options.threads = 1;
+  options.started = [&](std::size_t k) {
+    stage.say("scheme " + std::to_string(k + 1) + " (m = " +
+              std::to_string(plan[k].params.heterogeneity.weibull_m).substr(0, 3) + ") started");
   };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < std::min(jobs, 4); ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
-  return results;
+  options.finished = [&](std::size_t k, RunResult& r) {
+    const auto& s = r.summary;
+    stage.say("scheme " + std::to_string(k + 1) + " done in " + std::to_string(static_cast<int>(r.wall_seconds)) +
+              " s: peak " + std::to_string(s.peak_stress / 1e6).substr(0, 5) + " MPa, AE " + std::to_string(s.ae_total) +
+              ", fingerprint " + fingerprint_hex(s.fingerprint));
+  };
+  return run_plan(plan, std::move(options));
+}
+
+// A paper trend this field does not reproduce is a finding, reported in the report and here; the
+// exit status counts what must hold for the software to be right: the checks, each run's sanity
+// and the golden comparison.
+int verdict(const ReportInputs& in, const fs::path& out) {
+  std::vector<std::string> failures, not_reproduced;
+  for (const auto& c : in.verify)
+    if (!c.pass) failures.push_back("verify " + c.name);
+  for (const auto& c : in.trends) {
+    if (c.pass) continue;
+    if (c.name.rfind("trend.", 0) == 0)
+      not_reproduced.push_back(c.name + ": " + c.note);
+    else
+      failures.push_back("sanity " + c.name);
+  }
+  for (const auto& g : in.golden)
+    for (const auto& m : g.moved) failures.push_back("golden scheme " + std::to_string(g.scheme) + ": " + m);
+  std::cout << "report: " << (out / "report.md").string() << " and " << (out / "report.html").string() << "\n";
+  for (const auto& t : not_reproduced) std::cout << "not reproduced with this cohesion field: " << t << "\n";
+  if (failures.empty()) {
+    std::cout << "reproduce: every check and comparison passed\n";
+    return 0;
+  }
+  std::cout << "reproduce: " << failures.size() << " failed:\n";
+  for (const auto& f : failures) std::cout << "  " << f << "\n";
+  return 1;
 }
 
 int reproduce(const Opts& o) {
@@ -164,30 +176,7 @@ int reproduce(const Opts& o) {
   stage.say("step 6/6: writing the report to " + out.string());
   write_report(in, out);
 
-  // A paper trend this field does not reproduce is a finding, reported in the report and here; the
-  // exit status counts what must hold for the software to be right: the checks, each run's sanity
-  // and the golden comparison.
-  std::vector<std::string> failures, not_reproduced;
-  for (const auto& c : in.verify)
-    if (!c.pass) failures.push_back("verify " + c.name);
-  for (const auto& c : in.trends) {
-    if (c.pass) continue;
-    if (c.name.rfind("trend.", 0) == 0)
-      not_reproduced.push_back(c.name + ": " + c.note);
-    else
-      failures.push_back("sanity " + c.name);
-  }
-  for (const auto& g : in.golden)
-    for (const auto& m : g.moved) failures.push_back("golden scheme " + std::to_string(g.scheme) + ": " + m);
-  std::cout << "report: " << (out / "report.md").string() << " and " << (out / "report.html").string() << "\n";
-  for (const auto& t : not_reproduced) std::cout << "not reproduced with this cohesion field: " << t << "\n";
-  if (failures.empty()) {
-    std::cout << "reproduce: every check and comparison passed\n";
-    return 0;
-  }
-  std::cout << "reproduce: " << failures.size() << " failed:\n";
-  for (const auto& f : failures) std::cout << "  " << f << "\n";
-  return 1;
+  return verdict(in, out);
 }
 
 const bool registered = register_command(
