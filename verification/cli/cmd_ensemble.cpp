@@ -13,8 +13,9 @@
 // list), each rank sends its result files' text to rank 0 with MPI, and rank 0 writes every file:
 // the ranks need no shared filesystem. All MPI calls are made by each rank's main thread. An error on
 // any rank ends every rank (MPI_Abort) after one line on stderr; the tests inject one with
-// ROCKSPH_ENSEMBLE_FAIL_RANK=R (rank R fails its first run). The work itself (worker threads, file
-// writing, statistics) lives in verification/ensemble.cpp; this file adds the options and MPI.
+// ROCKSPH_ENSEMBLE_FAIL_RANK=R (rank R fails its first run). Rank 0 holds DIR's output lock from
+// before the first run. The work itself (the runner, file writing, statistics) lives in
+// verification/ensemble*.cpp and verification/runner.cpp; this file adds the options and MPI.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -35,6 +36,7 @@
 #include "verification/cli/mpi_comm.hpp"
 #include "verification/ensemble.hpp"
 #include "verification/ensemble_report.hpp"
+#include "verification/output_set.hpp"
 #include "verification/report.hpp"
 #include "verification/result_io.hpp"
 #include "verification/provenance.hpp"
@@ -58,6 +60,7 @@ struct EnsembleOpts {
 
 // ------------------------------------------------------------------------------------ the command
 struct Plan {
+  std::unique_ptr<OutputLock> lock;  // held from before the first run to the last file
   EnsemblePlan plan;
   std::vector<EnsembleTodo> todo;
   std::vector<std::string> redo_reasons;
@@ -83,6 +86,7 @@ Plan make_plan(const EnsembleOpts& o) {
     throw InputError("--out", "cannot write into " + o.out + " (" + e.what() + ")");
   }
   Plan p;
+  p.lock = std::make_unique<OutputLock>(o.out, "--out");
   p.plan = plan_ensemble(base, std::move(schemes), std::move(seeds));
   p.todo = ensemble_todo(p.plan, o.out, &p.redo_reasons);
   return p;
@@ -111,6 +115,57 @@ void write_ensemble_report(const EnsemblePlan& p, const fs::path& out, const nlo
 
 void say(const std::string& line) { std::cerr << "ensemble: " << line << "\n" << std::flush; }
 
+void say_plan(const Plan& plan, std::size_t todo, const Comm& comm, int jobs) {
+  const auto& p = plan.plan;
+  char line[512];
+  std::snprintf(line, sizeof line, "%zu schemes x %zu seeds = %zu runs of %ld particles x %d steps; %zu complete, "
+                "%zu to do on %s",
+                p.schemes.size(), p.seeds.size(), p.runs.size(),
+                std::lround(p.base.geometry.width / p.base.geometry.dx) *
+                    std::lround(p.base.geometry.height / p.base.geometry.dx),
+                p.base.numerics.steps, p.runs.size() - todo, todo,
+                comm.active() ? (std::to_string(comm.size()) + " MPI ranks x " + std::to_string(jobs) + " job(s)").c_str()
+                              : (std::to_string(jobs) + " job(s)").c_str());
+  say(line);
+  for (const auto& r : plan.redo_reasons) say("redo " + r);
+}
+
+// The trends' verdicts, one line each, with every comparison's.
+void say_trends(const nlohmann::json& doc) {
+  for (const auto& t : doc.at("trends")) {
+    std::string pairs;
+    for (const auto& c : t.at("comparisons"))
+      pairs += (pairs.empty() ? "" : ", ") +
+               (c.contains("scheme") ? c.at("scheme").get<std::string>()
+                                     : c.at("from").get<std::string>() + "->" + c.at("to").get<std::string>()) +
+               " " + c.at("verdict").get<std::string>();
+    std::cerr << "  " << t.at("name").get<std::string>() << ": "
+              << (t.at("verdict").is_null() ? "-" : t.at("verdict").get<std::string>()) << " (" << pairs << ")\n";
+  }
+  std::cerr << std::flush;
+}
+
+// Rank 0, after the runs: the statistics from the result.json files on disk, the provenance, the
+// report when asked for.
+void write_documents(const EnsembleOpts& o, const EnsemblePlan& p, const std::vector<EnsembleTodo>& todo,
+                     const nlohmann::json& prov, clock_type::time_point start, EnsembleRecord& rec) {
+  nlohmann::json hashes = nlohmann::json::object();
+  const std::string text = write_ensemble_json(p, o.out, &hashes);
+  rec.wall_seconds = std::chrono::duration<double>(clock_type::now() - start).count();
+  rec.runs = p.runs.size();
+  rec.done_now = todo.size();
+  for (const auto& t : todo) rec.work_done += t.work;
+  write_ensemble_provenance(o.out, prov, rec, text, hashes);
+  if (o.report) write_ensemble_report(p, o.out, nlohmann::json::parse(text), prov);
+  if (o.quiet) return;
+  char line[512];
+  std::snprintf(line, sizeof line, "%zu runs done in %.1f s (%.3g M particle-steps/s), %zu kept; wrote %s",
+                todo.size(), rec.wall_seconds, rec.wall_seconds > 0 ? rec.work_done / rec.wall_seconds * 1e-6 : 0.0,
+                p.runs.size() - todo.size(), (fs::path(o.out) / "ensemble.json").c_str());
+  say(line);
+  say_trends(nlohmann::json::parse(text));
+}
+
 int ensemble_command(const EnsembleOpts& o) {
   const auto start = clock_type::now();
   // Provenance before MPI starts (it runs git through popen).
@@ -129,20 +184,7 @@ int ensemble_command(const EnsembleOpts& o) {
   const std::vector<EnsembleTodo>& todo = *shared;
   const int jobs = o.jobs ? *o.jobs
                           : (comm.active() ? 1 : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
-  if (root && !o.quiet) {
-    const auto& p = plan.plan;
-    char line[512];
-    std::snprintf(line, sizeof line, "%zu schemes x %zu seeds = %zu runs of %ld particles x %d steps; %zu complete, "
-                  "%zu to do on %s",
-                  p.schemes.size(), p.seeds.size(), p.runs.size(),
-                  std::lround(p.base.geometry.width / p.base.geometry.dx) *
-                      std::lround(p.base.geometry.height / p.base.geometry.dx),
-                  p.base.numerics.steps, p.runs.size() - todo.size(), todo.size(),
-                  comm.active() ? (std::to_string(comm.size()) + " MPI ranks x " + std::to_string(jobs) + " job(s)").c_str()
-                                : (std::to_string(jobs) + " job(s)").c_str());
-    say(line);
-    for (const auto& r : plan.redo_reasons) say("redo " + r);
-  }
+  if (root && !o.quiet) say_plan(plan, todo.size(), comm, jobs);
 
   // --- 2. The runs: this rank's share, round-robin over the sorted to-do list. ------------------
   EnsembleExecution exec;
@@ -151,51 +193,16 @@ int ensemble_command(const EnsembleOpts& o) {
   exec.provenance = prov;
   exec.host = host_name();
   if (root && !o.quiet) exec.say = say;
-  const EnsembleTransport transport = transport_of(comm);
   EnsembleRecord rec;
   try {
-    rec.done = execute_ensemble(todo, o.out, exec, transport);
-  } catch (const std::exception& e) {
-    if (comm.active()) comm.abort(e.what());
-    throw;
-  }
-  if (!root) return 0;
-
-  // --- 3. Rank 0: the statistics, from the result.json files on disk. --------------------------
-  try {
-    const auto& p = plan.plan;
-    nlohmann::json hashes = nlohmann::json::object();
-    const std::string text = write_ensemble_json(p, o.out, &hashes);
+    rec.done = execute_ensemble(todo, o.out, exec, transport_of(comm));
+    if (!root) return 0;
+    // --- 3. Rank 0: the statistics, from the result.json files on disk. ------------------------
     rec.mode = comm.active() ? "mpi" : "local";
     rec.ranks = comm.size();
     rec.jobs = jobs;
     rec.threads = threads;
-    rec.runs = p.runs.size();
-    rec.done_now = todo.size();
-    for (const auto& t : todo) rec.work_done += t.work;
-    rec.wall_seconds = std::chrono::duration<double>(clock_type::now() - start).count();
-    write_ensemble_provenance(o.out, prov, rec, text, hashes);
-    if (o.report) write_ensemble_report(p, o.out, nlohmann::json::parse(text), prov);
-
-    if (!o.quiet) {
-      char line[512];
-      std::snprintf(line, sizeof line, "%zu runs done in %.1f s (%.3g M particle-steps/s), %zu kept; wrote %s",
-                    todo.size(), rec.wall_seconds, rec.wall_seconds > 0 ? rec.work_done / rec.wall_seconds * 1e-6 : 0.0,
-                    p.runs.size() - todo.size(), (fs::path(o.out) / "ensemble.json").c_str());
-      say(line);
-      const auto doc = nlohmann::json::parse(text);
-      for (const auto& t : doc.at("trends")) {
-        std::string pairs;
-        for (const auto& c : t.at("comparisons"))
-          pairs += (pairs.empty() ? "" : ", ") +
-                   (c.contains("scheme") ? c.at("scheme").get<std::string>()
-                                         : c.at("from").get<std::string>() + "->" + c.at("to").get<std::string>()) +
-                   " " + c.at("verdict").get<std::string>();
-        std::cerr << "  " << t.at("name").get<std::string>() << ": "
-                  << (t.at("verdict").is_null() ? "-" : t.at("verdict").get<std::string>()) << " (" << pairs << ")\n";
-      }
-      std::cerr << std::flush;
-    }
+    write_documents(o, plan.plan, todo, prov, start, rec);
   } catch (const std::exception& e) {
     if (comm.active()) comm.abort(e.what());
     throw;

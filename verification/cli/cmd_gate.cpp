@@ -22,6 +22,7 @@
 #include "verification/cli/mpi_comm.hpp"
 #include "verification/config.hpp"
 #include "verification/ensemble.hpp"
+#include "verification/output_set.hpp"
 #include "verification/gate.hpp"
 #include "verification/gate_documents.hpp"
 #include "verification/golden.hpp"
@@ -148,6 +149,16 @@ GateLook judge_look(const Setup& s, const EnsemblePlan& plan, const fs::path& ru
   return judge_gate(samples, s.settings, alpha);
 }
 
+// Another gate (or ensemble) writing into DIR is refused before any run.
+std::unique_ptr<OutputLock> lock_out(const fs::path& out) {
+  try {
+    fs::create_directories(out);
+  } catch (const std::exception& e) {
+    throw InputError("--out", "cannot write into " + out.string() + " (" + e.what() + ")");
+  }
+  return std::make_unique<OutputLock>(out, "--out");
+}
+
 int gate_command(const GateOpts& o) {
   const auto start = clock_type::now();
   const nlohmann::json prov = provenance(1, process_command_line());
@@ -158,12 +169,16 @@ int gate_command(const GateOpts& o) {
   GateRecord rec;
   std::vector<std::vector<EnsembleMember>> members;
   std::size_t planned_runs = 0;
+  std::unique_ptr<OutputLock> lock;  // rank 0, from before the first run to gate.json
   const int jobs = o.jobs ? *o.jobs
                           : (comm.active() ? 1 : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   for (std::size_t look = 0;; ++look) {
     EnsemblePlan plan;
     const auto todo = share_todo(comm, [&] {
-      if (look == 0) setup = make_setup(o);
+      if (look == 0) {
+        setup = make_setup(o);
+        lock = lock_out(out);
+      }
       plan = look_plan(setup, setup.looks[look]);
       return ensemble_todo(plan, runs);
     });

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# ensemble and gate take the output folder's lock, as run and reproduce do: while another process
+# holds DIR/.rocksph.lock (here this script, through flock(1), with a pid written into the file) each
+# is refused at once with one line naming the folder and that pid, exit 2, and runs nothing.
+set -u
+ROCKSPH=${ROCKSPH:-${ROCKSPH_BUILD_DIR:-build}/rocksph}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+failures=0
+bad() { echo "FAIL $*"; failures=$((failures + 1)); }
+ok() { echo "ok   $*"; }
+
+cat >small.json <<'JSON'
+{"geometry": {"width": 0.012, "height": 0.024}, "numerics": {"steps": 300}, "loading": {"platen_velocity": 2.0}}
+JSON
+
+# Holds DIR's lock on fd 9 of this shell; the pid in the file is the one the refusal names.
+hold() {
+  mkdir -p "$1"
+  exec 9>>"$1/.rocksph.lock"
+  flock -n 9 || { bad "$1: could not take the lock"; return 1; }
+  echo 4242 >"$1/.rocksph.lock"
+}
+release() { exec 9>&-; }
+
+check_refused() {  # what, dir, command...
+  local what=$1 dir=$2 rc start ms
+  shift 2
+  hold "$dir" || return
+  start=$(date +%s%N)
+  "$@" >"$what.out" 2>"$what.err"
+  rc=$?
+  ms=$((($(date +%s%N) - start) / 1000000))
+  release
+  if [ "$rc" -eq 2 ] && [ "$(wc -l <"$what.err")" -eq 1 ] && [ ! -s "$what.out" ] &&
+    grep -qxF -- "rocksph: error: --out: $dir is being written by another rocksph process (pid 4242)" "$what.err"; then
+    ok "$what: refused in $ms ms: $(cat "$what.err")"
+  else
+    bad "$what: exit $rc: $(head -c 300 "$what.err")"
+  fi
+  [ -z "$(find "$dir" -name result.json)" ] || bad "$what: a run was made while the lock was held"
+  [ ! -e "$dir/ensemble.json" ] && [ ! -e "$dir/gate.json" ] || bad "$what: a document was written"
+}
+
+check_refused ensemble held_ensemble "$ROCKSPH" ensemble --config small.json --schemes 1,4 --seeds 2 --jobs 1 --out held_ensemble
+check_refused gate held_gate "$ROCKSPH" gate --seeds 8 --jobs 1 --out held_gate
+
+# Released, the same ensemble runs.
+"$ROCKSPH" ensemble --config small.json --schemes 1 --seeds 1 --jobs 1 --quiet --out held_ensemble 2>free.err ||
+  bad "released: exit $?: $(head -c 300 free.err)"
+[ -s held_ensemble/ensemble.json ] && ok "released: the ensemble ran" || bad "released: no ensemble.json"
+
+[ "$failures" -eq 0 ] || { echo "cli.output_lock: $failures failed"; exit 1; }
+echo "cli.output_lock: ok"
