@@ -61,7 +61,7 @@ json report_provenance(const ReportInputs& in, const std::vector<ReportRun>& run
       {"provenance.json", "this file: it cannot hold its own hash"},
       {"report.html", "written after this file; the same content as report.md with the hashed PNGs embedded"}};
   prov["verdict"] = {{"pass", verdict.pass},
-                     {"failures", verdict.failures},
+                     {"failures", verdict.failure_lines()},
                      {"verify_checks", in.verify.size()},
                      {"trend_checks", in.trends.size()},
                      {"golden_comparisons", in.golden.size()}};

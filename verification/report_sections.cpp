@@ -203,32 +203,44 @@ std::string provenance_section(const json& provenance) {
 }
 
 ReportVerdict report_verdict(const ReportInputs& in) {
-  std::vector<std::string> failures;
+  ReportVerdict v;
   for (const auto& c : in.verify)
-    if (!c.pass)
-      failures.push_back("verify `" + c.name + "`: measured " + format_number(c.measured, "%.6g") + " " + c.unit + ", expected " +
-                         format_number(c.expected, "%.6g") + " ± " + format_number(c.tolerance, "%.3g"));
-  std::vector<std::string> findings;
+    if (!c.pass) v.failed_verify.push_back(&c);
   for (const auto& c : in.trends)
-    if (!c.pass && is_paper_trend(c)) findings.push_back("`" + c.name + "`: " + c.note);
-  for (const auto& c : in.trends)
-    if (!c.pass && !is_paper_trend(c))
-      failures.push_back("sanity `" + c.name + "`: measured " + format_number(c.measured, "%.6g") + " " + c.unit + ", expected " +
-                         format_number(c.expected, "%.6g") + " ± " + format_number(c.tolerance, "%.3g") +
-                         (c.note.empty() ? "" : " (" + c.note + ")"));
+    if (!c.pass) (is_paper_trend(c) ? v.findings : v.failed_sanity).push_back(&c);
   for (const auto& g : in.golden)
-    if (!g.pass) {
-      std::string m;
-      for (const auto& x : g.moved) m += (m.empty() ? "`" : ", `") + x + "`";
-      failures.push_back("golden scheme " + std::to_string(g.scheme) + (g.label.empty() ? "" : " (" + g.label + ")") +
-                         ": moved beyond tolerance: " + m);
-    }
-  return {failures.empty(), failures, findings};
+    if (!g.pass) v.failed_golden.push_back(&g);
+  v.pass = v.failed_verify.empty() && v.failed_sanity.empty() && v.failed_golden.empty();
+  return v;
+}
+
+std::vector<std::string> ReportVerdict::failure_lines() const {
+  std::vector<std::string> failures;
+  for (const Check* c : failed_verify)
+    failures.push_back("verify `" + c->name + "`: measured " + format_number(c->measured, "%.6g") + " " + c->unit +
+                       ", expected " + format_number(c->expected, "%.6g") + " ± " + format_number(c->tolerance, "%.3g"));
+  for (const Check* c : failed_sanity)
+    failures.push_back("sanity `" + c->name + "`: measured " + format_number(c->measured, "%.6g") + " " + c->unit +
+                       ", expected " + format_number(c->expected, "%.6g") + " ± " + format_number(c->tolerance, "%.3g") +
+                       (c->note.empty() ? "" : " (" + c->note + ")"));
+  for (const GoldenComparison* g : failed_golden) {
+    std::string m;
+    for (const auto& x : g->moved) m += (m.empty() ? "`" : ", `") + x + "`";
+    failures.push_back("golden scheme " + std::to_string(g->scheme) + (g->label.empty() ? "" : " (" + g->label + ")") +
+                       ": moved beyond tolerance: " + m);
+  }
+  return failures;
+}
+
+std::vector<std::string> ReportVerdict::finding_lines() const {
+  std::vector<std::string> out;
+  for (const Check* c : findings) out.push_back("`" + c->name + "`: " + c->note);
+  return out;
 }
 
 std::string summary_section(const ReportInputs& in, const ReportVerdict& verdict) {
-  const std::vector<std::string>& failures = verdict.failures;
-  const std::vector<std::string>& findings = verdict.findings;
+  const std::vector<std::string> failures = verdict.failure_lines();
+  const std::vector<std::string> findings = verdict.finding_lines();
   std::ostringstream md;
   md << "## Summary of failures\n\n";
   if (failures.empty()) {

@@ -14,11 +14,15 @@ namespace rocksph {
 
 // Whether the report passes, and why not: the failed verification checks, per-run sanity checks and
 // golden comparisons (failures), and the paper trends this cohesion field does not show (findings,
-// which do not fail it).
+// which do not fail it). The one place that sorts checks into the two; the report and `reproduce`
+// word them each their own way.
 struct ReportVerdict {
   bool pass = true;
-  std::vector<std::string> failures;
-  std::vector<std::string> findings;
+  std::vector<const Check*> failed_verify, failed_sanity, findings;
+  std::vector<const GoldenComparison*> failed_golden;
+  // The report's wording, one line per failure (the summary and provenance.json).
+  std::vector<std::string> failure_lines() const;
+  std::vector<std::string> finding_lines() const;
 };
 ReportVerdict report_verdict(const ReportInputs& in);
 

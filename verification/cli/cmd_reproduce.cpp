@@ -28,6 +28,7 @@
 #include "verification/paper.hpp"
 #include "verification/provenance.hpp"
 #include "verification/report.hpp"
+#include "verification/report_sections.hpp"
 #include "verification/reproduce_extras.hpp"
 #include "verification/result_io.hpp"
 #include "verification/runner.hpp"
@@ -86,18 +87,13 @@ std::vector<RunResult> run_schemes(int jobs, Stage& stage) {
 // exit status counts what must hold for the software to be right: the checks, each run's sanity
 // and the golden comparison.
 int verdict(const ReportInputs& in, const fs::path& out) {
+  const ReportVerdict v = report_verdict(in);
   std::vector<std::string> failures, not_reproduced;
-  for (const auto& c : in.verify)
-    if (!c.pass) failures.push_back("verify " + c.name);
-  for (const auto& c : in.trends) {
-    if (c.pass) continue;
-    if (c.name.rfind("trend.", 0) == 0)
-      not_reproduced.push_back(c.name + ": " + c.note);
-    else
-      failures.push_back("sanity " + c.name);
-  }
-  for (const auto& g : in.golden)
-    for (const auto& m : g.moved) failures.push_back("golden scheme " + std::to_string(g.scheme) + ": " + m);
+  for (const Check* c : v.failed_verify) failures.push_back("verify " + c->name);
+  for (const Check* c : v.failed_sanity) failures.push_back("sanity " + c->name);
+  for (const GoldenComparison* g : v.failed_golden)
+    for (const auto& m : g->moved) failures.push_back("golden scheme " + std::to_string(g->scheme) + ": " + m);
+  for (const Check* c : v.findings) not_reproduced.push_back(c->name + ": " + c->note);
   std::cout << "report: " << (out / "report.md").string() << " and " << (out / "report.html").string() << "\n";
   for (const auto& t : not_reproduced) std::cout << "not reproduced with this cohesion field: " << t << "\n";
   if (failures.empty()) {
