@@ -47,7 +47,7 @@ include(cmake/provenance.cmake)
 add_subdirectory(solver)
 add_subdirectory(verification)
 # cmake --install BUILD --prefix P: P/bin/rocksph and the reference data in P/share/rocksph/reference,
-# where the installed binary looks for it (verification/reference_dir.hpp).
+# where the installed binary looks for it (verification/documents/reference_dir.hpp).
 install(TARGETS rocksph RUNTIME DESTINATION bin)
 install(DIRECTORY reference/ DESTINATION share/rocksph/reference)
 if(ROCKSPH_TESTS)

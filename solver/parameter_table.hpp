@@ -3,7 +3,7 @@
 // member, kind, unit, range and one line of documentation. The config file's reading and writing,
 // params_equal, validate()'s per-field ranges and the README's parameter reference all loop over
 // this table, so a new parameter is its struct member plus one line of the table.
-// Metadata only: no I/O and no JSON here (verification/config.cpp reads and writes the file).
+// Metadata only: no I/O and no JSON here (verification/documents/config.cpp reads and writes the file).
 #include <cstddef>
 #include <cstdint>
 #include <optional>

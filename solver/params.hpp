@@ -59,7 +59,7 @@ struct Material {
 };
 
 struct Heterogeneity {
-  double weibull_m = 3.0;       // shape (homogeneity degree); the paper's schemes: verification/paper.hpp
+  double weibull_m = 3.0;       // shape (homogeneity degree); the paper's schemes: verification/checks/paper.hpp
   double weibull_x0 = 33.0e6;   // Pa; the scale of Eq. 12 (SPEC.md §6)
   bool mean_matched = false;    // option: x0 / Gamma(1 + 1/m) so that the mean is 33 MPa
   std::uint64_t seed = 2020;    // the one uniform field shared by every scheme

@@ -1,4 +1,4 @@
-#include "verification/alternatives_section.hpp"
+#include "verification/report/alternatives_section.hpp"
 
 #include <gtest/gtest.h>
 

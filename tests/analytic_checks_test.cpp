@@ -1,5 +1,5 @@
-// The analytic checks of verification/analytic_checks.cpp pass, and a wrong expectation fails them.
-#include "verification/analytic_checks.hpp"
+// The analytic checks of verification/checks/analytic_checks.cpp pass, and a wrong expectation fails them.
+#include "verification/checks/analytic_checks.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Atomic writes never write through a planted file or symlink, and every read is bounded.
-#include "verification/atomic_file.hpp"
+#include "verification/documents/atomic_file.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "verification/config.hpp"
+#include "verification/documents/config.hpp"
 
 #include <gtest/gtest.h>
 

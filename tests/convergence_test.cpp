@@ -1,11 +1,11 @@
-#include "verification/convergence.hpp"
+#include "verification/convergence/convergence.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "solver/kernel.hpp"
-#include "verification/elastic_checks.hpp"
+#include "verification/checks/elastic_checks.hpp"
 
 namespace rocksph {
 namespace {

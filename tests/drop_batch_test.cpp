@@ -1,4 +1,4 @@
-#include "verification/drop_batch.hpp"
+#include "verification/checks/drop_batch.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The elastic checks pass on the solver as built and fail on a solver broken on purpose: each
 // check can fail. Shortened loading (3000 steps, eps_a to 0.9e-3) to keep the suite fast.
-#include "verification/elastic_checks.hpp"
+#include "verification/checks/elastic_checks.hpp"
 
 #include <gtest/gtest.h>
 

@@ -8,8 +8,8 @@
 #include <unistd.h>
 
 #include "solver/run.hpp"
-#include "verification/ensemble_document.hpp"
-#include "verification/result_io.hpp"
+#include "verification/ensemble/ensemble_document.hpp"
+#include "verification/documents/result_io.hpp"
 
 namespace rocksph {
 namespace {

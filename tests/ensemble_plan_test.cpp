@@ -8,10 +8,10 @@
 #include <unistd.h>
 
 #include "solver/run.hpp"
-#include "verification/atomic_file.hpp"
-#include "verification/config.hpp"
-#include "verification/ensemble_plan.hpp"
-#include "verification/result_io.hpp"
+#include "verification/documents/atomic_file.hpp"
+#include "verification/documents/config.hpp"
+#include "verification/ensemble/ensemble_plan.hpp"
+#include "verification/documents/result_io.hpp"
 
 namespace rocksph {
 namespace {

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "verification/ensemble_stats.hpp"
+#include "verification/ensemble/ensemble_stats.hpp"
 
 namespace rocksph {
 namespace {

@@ -8,7 +8,7 @@
 #include <string>
 #include <unistd.h>
 
-#include "verification/ensemble.hpp"
+#include "verification/ensemble/ensemble.hpp"
 
 namespace rocksph {
 namespace {

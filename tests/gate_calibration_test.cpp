@@ -9,8 +9,8 @@
 #include <cmath>
 #include <memory>
 
-#include "verification/ensemble.hpp"
-#include "verification/gate_calibration.hpp"
+#include "verification/ensemble/ensemble.hpp"
+#include "verification/gate/gate_calibration.hpp"
 
 namespace rocksph {
 namespace {

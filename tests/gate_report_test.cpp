@@ -10,9 +10,9 @@
 #include <memory>
 #include <unistd.h>
 
-#include "verification/ensemble.hpp"
-#include "verification/gate_calibration.hpp"
-#include "verification/gate_report.hpp"
+#include "verification/ensemble/ensemble.hpp"
+#include "verification/gate/gate_calibration.hpp"
+#include "verification/report/gate_report.hpp"
 
 namespace rocksph {
 namespace {

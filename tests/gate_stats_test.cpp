@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "verification/gate_stats.hpp"
+#include "verification/gate/gate_stats.hpp"
 
 namespace rocksph {
 namespace {

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "verification/ensemble.hpp"
-#include "verification/gate.hpp"
+#include "verification/ensemble/ensemble.hpp"
+#include "verification/gate/gate.hpp"
 
 namespace rocksph {
 namespace {

@@ -1,6 +1,6 @@
 // Rendering goes through temporaries made exclusively: a file or symlink planted at a guessable
 // name is never written through, and nothing temporary is left.
-#include "verification/gnuplot.hpp"
+#include "verification/report/gnuplot.hpp"
 
 #include <gtest/gtest.h>
 #include <stdlib.h>
@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <string>
 
-#include "verification/atomic_file.hpp"
+#include "verification/documents/atomic_file.hpp"
 
 namespace rocksph {
 namespace {

@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "solver/run.hpp"
-#include "verification/ensemble.hpp"
-#include "verification/golden_ensemble.hpp"
-#include "verification/result_io.hpp"
+#include "verification/ensemble/ensemble.hpp"
+#include "verification/ensemble/golden_ensemble.hpp"
+#include "verification/documents/result_io.hpp"
 
 namespace rocksph {
 namespace {

@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "solver/params.hpp"
-#include "verification/golden.hpp"
+#include "verification/golden/golden.hpp"
 
 namespace rocksph {
 namespace {

@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "solver/params.hpp"
-#include "verification/atomic_file.hpp"
-#include "verification/golden_validation.hpp"
+#include "verification/documents/atomic_file.hpp"
+#include "verification/golden/golden_validation.hpp"
 
 namespace rocksph {
 namespace {

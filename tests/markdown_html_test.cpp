@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "verification/markdown_html.hpp"
+#include "verification/report/markdown_html.hpp"
 
 namespace rocksph {
 namespace {

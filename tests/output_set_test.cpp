@@ -1,4 +1,4 @@
-#include "verification/output_set.hpp"
+#include "verification/documents/output_set.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -8,7 +8,7 @@
 #include <string>
 
 #include "solver/params.hpp"
-#include "verification/atomic_file.hpp"
+#include "verification/documents/atomic_file.hpp"
 
 namespace rocksph {
 namespace {

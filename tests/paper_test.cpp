@@ -1,6 +1,6 @@
-// The paper's numbers in verification/paper.hpp against what SPEC.md §2 and §9 state, and the
+// The paper's numbers in verification/checks/paper.hpp against what SPEC.md §2 and §9 state, and the
 // parameters of a scheme built from them: a typo in the one home of a paper value fails here.
-#include "verification/paper.hpp"
+#include "verification/checks/paper.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "verification/format.hpp"
+#include "verification/documents/format.hpp"
 
 namespace rocksph {
 namespace {

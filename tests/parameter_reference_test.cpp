@@ -1,4 +1,4 @@
-#include "verification/parameter_reference.hpp"
+#include "verification/documents/parameter_reference.hpp"
 
 #include <gtest/gtest.h>
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "verification/config.hpp"
+#include "verification/documents/config.hpp"
 
 namespace rocksph {
 namespace {

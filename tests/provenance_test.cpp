@@ -1,4 +1,4 @@
-#include "verification/provenance.hpp"
+#include "verification/documents/provenance.hpp"
 
 #include <gtest/gtest.h>
 

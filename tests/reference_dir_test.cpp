@@ -1,5 +1,5 @@
 // The reference folder's resolution order and digest.
-#include "verification/reference_dir.hpp"
+#include "verification/documents/reference_dir.hpp"
 
 #include <gtest/gtest.h>
 #include <stdlib.h>
@@ -9,8 +9,8 @@
 #include <string>
 
 #include "solver/params.hpp"
-#include "verification/atomic_file.hpp"
-#include "verification/provenance.hpp"
+#include "verification/documents/atomic_file.hpp"
+#include "verification/documents/provenance.hpp"
 
 namespace rocksph {
 namespace {

@@ -16,11 +16,11 @@
 #include <nlohmann/json.hpp>
 
 #include "solver/params.hpp"
-#include "verification/atomic_file.hpp"
-#include "verification/golden.hpp"
-#include "verification/paper.hpp"
-#include "verification/provenance.hpp"
-#include "verification/report.hpp"
+#include "verification/documents/atomic_file.hpp"
+#include "verification/golden/golden.hpp"
+#include "verification/checks/paper.hpp"
+#include "verification/documents/provenance.hpp"
+#include "verification/report/report.hpp"
 
 namespace rocksph {
 namespace {

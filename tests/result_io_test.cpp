@@ -1,4 +1,4 @@
-#include "verification/result_io.hpp"
+#include "verification/documents/result_io.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "verification/atomic_file.hpp"
-#include "verification/config.hpp"
+#include "verification/documents/atomic_file.hpp"
+#include "verification/documents/config.hpp"
 
 namespace rocksph {
 namespace {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "verification/paper.hpp"
-#include "verification/runner.hpp"
+#include "verification/checks/paper.hpp"
+#include "verification/ensemble/runner.hpp"
 
 namespace rocksph {
 namespace {

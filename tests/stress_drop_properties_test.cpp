@@ -17,7 +17,7 @@
 #include <ostream>
 
 #include "solver/stress_drop.hpp"
-#include "verification/analytic_checks.hpp"
+#include "verification/checks/analytic_checks.hpp"
 
 namespace rocksph {
 namespace {

@@ -1,8 +1,8 @@
-// The trend checks of verification/trends.cpp (SPEC.md §9) on synthetic scheme results: each trend
+// The trend checks of verification/checks/trends.cpp (SPEC.md §9) on synthetic scheme results: each trend
 // passes when the four schemes follow the paper and fails when they go the other way, so that a
 // reversed direction in a check cannot pass unnoticed (the full runs exercise them only in
 // `rocksph verify --trends` and `reproduce`, outside the default suite).
-#include "verification/trends.hpp"
+#include "verification/checks/trends.hpp"
 
 #include <gtest/gtest.h>
 

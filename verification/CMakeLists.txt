@@ -1,10 +1,47 @@
-# The harness: analytic checks, golden comparison, reports, run files; and the rocksph CLI.
-file(GLOB ROCKSPH_VERIFICATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(rocksph_verification STATIC ${ROCKSPH_VERIFICATION_SOURCES})
-target_link_libraries(rocksph_verification PUBLIC rocksph_solver nlohmann_json::nlohmann_json OpenSSL::Crypto)
+# The harness in layers, each folder a library (README, Layout). A layer sees the headers of the
+# layers it links and no others: its include root build/layers/NAME holds one link,
+# verification/NAME -> this folder, and include roots travel along target_link_libraries only. A
+# lower layer that includes a higher layer's header therefore does not compile ("No such file"), so
+# the links below are the layering, and tests/cli/layers.sh checks every pair.
+function(rocksph_layer name)
+  set(root ${CMAKE_BINARY_DIR}/layers/${name})
+  file(MAKE_DIRECTORY ${root}/verification)
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${name} ${root}/verification/${name} SYMBOLIC)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  add_library(rocksph_${name} STATIC ${sources})
+  target_include_directories(rocksph_${name} PUBLIC ${root})
+  target_link_libraries(rocksph_${name} PUBLIC ${ARGN})
+  # For tests/cli/layers.sh: every include root the layer compiles with.
+  file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/layers/${name}.includes
+       CONTENT "$<JOIN:$<TARGET_PROPERTY:rocksph_${name},INCLUDE_DIRECTORIES>,\n>\n")
+endfunction()
 
+# documents: the files rocksph reads and writes (JSON, configs, results, provenance, output sets).
+rocksph_layer(documents rocksph_solver nlohmann_json::nlohmann_json OpenSSL::Crypto)
+# checks: the paper's numbers and the checks against them and against analytic solutions.
+rocksph_layer(checks rocksph_documents)
+# golden: one run against its golden.
+rocksph_layer(golden rocksph_checks)
+# ensemble: schemes x seeds, the runner and the statistics; the golden ensemble.
+rocksph_layer(ensemble rocksph_checks)
+# convergence: the solution-verification study over dx and h/dx.
+rocksph_layer(convergence rocksph_ensemble)
+# gate: the statistical gate and its calibration.
+rocksph_layer(gate rocksph_ensemble)
+# report: the reproducibility report and every section of it, the figures (gnuplot).
+rocksph_layer(report rocksph_golden rocksph_ensemble)
+
+add_library(rocksph_verification INTERFACE)
+target_link_libraries(rocksph_verification INTERFACE rocksph_report rocksph_gate rocksph_convergence)
+
+# cli: the command line, each command in its own file (registered at start-up, so the objects go
+# into the executable itself, not a library the linker could leave out).
+set(cli_root ${CMAKE_BINARY_DIR}/layers/cli)
+file(MAKE_DIRECTORY ${cli_root}/verification)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/cli ${cli_root}/verification/cli SYMBOLIC)
 file(GLOB ROCKSPH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(rocksph ${ROCKSPH_CLI_SOURCES})
+target_include_directories(rocksph PRIVATE ${cli_root})
 target_link_libraries(rocksph PRIVATE rocksph_verification CLI11::CLI11)
 if(ROCKSPH_MPI)
   target_compile_definitions(rocksph PRIVATE ROCKSPH_WITH_MPI=1)

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "solver/params.hpp"
-#include "verification/golden.hpp"
+#include "verification/golden/golden.hpp"
 
 namespace rocksph::fuzz {
 

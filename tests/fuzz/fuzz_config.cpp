@@ -9,7 +9,7 @@
 #include <string_view>
 
 #include "solver/params.hpp"
-#include "verification/config.hpp"
+#include "verification/documents/config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

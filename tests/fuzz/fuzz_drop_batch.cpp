@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "verification/drop_batch.hpp"
+#include "verification/checks/drop_batch.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const char* p = reinterpret_cast<const char*>(data);

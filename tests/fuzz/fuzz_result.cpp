@@ -11,8 +11,8 @@
 #include <string_view>
 
 #include "fixtures.hpp"
-#include "verification/config.hpp"
-#include "verification/result_io.hpp"
+#include "verification/documents/config.hpp"
+#include "verification/documents/result_io.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace rocksph;

@@ -8,7 +8,7 @@
 #include <string_view>
 
 #include "fixtures.hpp"
-#include "verification/config.hpp"
+#include "verification/documents/config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace rocksph;

@@ -15,16 +15,16 @@
 
 #include "solver/params.hpp"
 #include "solver/run.hpp"
-#include "verification/atomic_file.hpp"
-#include "verification/config.hpp"
+#include "verification/documents/atomic_file.hpp"
+#include "verification/documents/config.hpp"
 #include "verification/cli/command.hpp"
-#include "verification/ensemble.hpp"
-#include "verification/golden.hpp"
-#include "verification/golden_ensemble.hpp"
-#include "verification/paper.hpp"
-#include "verification/provenance.hpp"
-#include "verification/result_io.hpp"
-#include "verification/runner.hpp"
+#include "verification/ensemble/ensemble.hpp"
+#include "verification/golden/golden.hpp"
+#include "verification/ensemble/golden_ensemble.hpp"
+#include "verification/checks/paper.hpp"
+#include "verification/documents/provenance.hpp"
+#include "verification/documents/result_io.hpp"
+#include "verification/ensemble/runner.hpp"
 
 namespace rocksph::cli {
 namespace {

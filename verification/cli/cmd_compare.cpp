@@ -5,7 +5,7 @@
 #include <string>
 
 #include "verification/cli/command.hpp"
-#include "verification/golden.hpp"
+#include "verification/golden/golden.hpp"
 
 namespace rocksph::cli {
 namespace {

@@ -1,7 +1,7 @@
 // rocksph converge [--out DIR] [--dx 2,1,0.5,0.25] [--h-over-dx 1.2,1.5,2] [--h-dx 2,1,0.5]
 //                  [--schemes 1,4] [--seeds 3] [--cell 1] [--elastic-only | --failure-only]
 //                  [--jobs J] [--threads T] [--config FILE] [--no-run]
-// The solution-verification study (verification/convergence.hpp). Steps:
+// The solution-verification study (verification/convergence/convergence.hpp). Steps:
 //  1. the plan: elastic series (each h/dx with and without the gradient correction; the first
 //     h/dx over --dx, the others over --h-dx) and failure ensembles (--schemes x seeds 1..N at
 //     every --dx, the cohesion drawn on --cell mm cells so that the material stays the same);
@@ -19,18 +19,18 @@
 #include <vector>
 
 #include "solver/params.hpp"
-#include "verification/atomic_file.hpp"
+#include "verification/documents/atomic_file.hpp"
 #include "verification/cli/command.hpp"
-#include "verification/config.hpp"
-#include "verification/convergence.hpp"
-#include "verification/convergence_report.hpp"
-#include "verification/elastic_checks.hpp"
-#include "verification/ensemble.hpp"
-#include "verification/gate.hpp"
-#include "verification/golden_ensemble.hpp"
-#include "verification/reference_dir.hpp"
-#include "verification/provenance.hpp"
-#include "verification/result_io.hpp"
+#include "verification/documents/config.hpp"
+#include "verification/convergence/convergence.hpp"
+#include "verification/report/convergence_report.hpp"
+#include "verification/checks/elastic_checks.hpp"
+#include "verification/ensemble/ensemble.hpp"
+#include "verification/gate/gate.hpp"
+#include "verification/ensemble/golden_ensemble.hpp"
+#include "verification/documents/reference_dir.hpp"
+#include "verification/documents/provenance.hpp"
+#include "verification/documents/result_io.hpp"
 
 namespace rocksph::cli {
 namespace {

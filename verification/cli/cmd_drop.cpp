@@ -31,8 +31,8 @@
 
 #include "solver/params.hpp"
 #include "verification/cli/command.hpp"
-#include "verification/config.hpp"
-#include "verification/drop_batch.hpp"
+#include "verification/documents/config.hpp"
+#include "verification/checks/drop_batch.hpp"
 
 namespace {
 

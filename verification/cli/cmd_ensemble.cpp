@@ -15,7 +15,7 @@
 // any rank ends every rank (MPI_Abort) after one line on stderr; the tests inject one with
 // ROCKSPH_ENSEMBLE_FAIL_RANK=R (rank R fails its first run). Rank 0 holds DIR's output lock from
 // before the first run. The work itself (the runner, file writing, statistics) lives in
-// verification/ensemble*.cpp and verification/runner.cpp; this file adds the options and MPI.
+// verification/ensemble*.cpp and verification/ensemble/runner.cpp; this file adds the options and MPI.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -31,16 +31,16 @@
 #include <vector>
 
 #include "solver/params.hpp"
-#include "verification/atomic_file.hpp"
+#include "verification/documents/atomic_file.hpp"
 #include "verification/cli/command.hpp"
 #include "verification/cli/mpi_comm.hpp"
-#include "verification/ensemble.hpp"
-#include "verification/ensemble_report.hpp"
-#include "verification/output_set.hpp"
-#include "verification/report.hpp"
-#include "verification/result_io.hpp"
-#include "verification/provenance.hpp"
-#include "verification/run_options.hpp"
+#include "verification/ensemble/ensemble.hpp"
+#include "verification/report/ensemble_report.hpp"
+#include "verification/documents/output_set.hpp"
+#include "verification/report/report.hpp"
+#include "verification/documents/result_io.hpp"
+#include "verification/documents/provenance.hpp"
+#include "verification/cli/run_options.hpp"
 
 namespace rocksph::cli {
 namespace {
@@ -92,7 +92,7 @@ Plan make_plan(const EnsembleOpts& o) {
   return p;
 }
 
-// DIR/report/: the report of verification/report.hpp with the ensemble section; Figs. 2-6 from the
+// DIR/report/: the report of verification/report/report.hpp with the ensemble section; Figs. 2-6 from the
 // first seed's run of each scheme when the schemes are the paper's.
 void write_ensemble_report(const EnsemblePlan& p, const fs::path& out, const nlohmann::json& doc,
                            const nlohmann::json& prov) {

@@ -1,6 +1,6 @@
 // rocksph gate [--config CHANGE.json] [--seeds N | --max-seeds N [--batch B]] [--schemes 1,4]
 //              [--expect unchanged|changed] [--golden FILE] [--margins FILE] [--jobs J] [--out DIR]
-// The statistical gate for constitutive changes (verification/gate.hpp): the build, with the change
+// The statistical gate for constitutive changes (verification/gate/gate.hpp): the build, with the change
 // if one is given, runs the golden ensemble's seeds through the ensemble runner (local jobs,
 // resumable, MPI ranks under mpirun) and is judged per scheme and metric against the golden runs of
 // the same seeds. Writes DIR/gate.json, DIR/gate.md and DIR/gate.junit.xml; the runs go to DIR/runs.
@@ -17,18 +17,18 @@
 #include <vector>
 
 #include "solver/params.hpp"
-#include "verification/atomic_file.hpp"
+#include "verification/documents/atomic_file.hpp"
 #include "verification/cli/command.hpp"
 #include "verification/cli/mpi_comm.hpp"
-#include "verification/config.hpp"
-#include "verification/ensemble.hpp"
-#include "verification/output_set.hpp"
-#include "verification/gate.hpp"
-#include "verification/gate_documents.hpp"
-#include "verification/golden.hpp"
-#include "verification/provenance.hpp"
-#include "verification/result_io.hpp"
-#include "verification/run_options.hpp"
+#include "verification/documents/config.hpp"
+#include "verification/ensemble/ensemble.hpp"
+#include "verification/documents/output_set.hpp"
+#include "verification/gate/gate.hpp"
+#include "verification/gate/gate_documents.hpp"
+#include "verification/golden/golden.hpp"
+#include "verification/documents/provenance.hpp"
+#include "verification/documents/result_io.hpp"
+#include "verification/cli/run_options.hpp"
 
 namespace rocksph::cli {
 namespace {

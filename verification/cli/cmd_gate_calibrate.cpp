@@ -1,6 +1,6 @@
 // rocksph gate-calibrate [--pool DIR] [--perturbations K] [--change-seeds N] [--sizes 8,16]
 //                        [--trials T] [--jobs J] [--no-run] [--out FILE] [--golden F] [--margins F]
-// Measures the statistical gate's error rates (verification/gate_calibration.hpp): runs the pool
+// Measures the statistical gate's error rates (verification/gate/gate_calibration.hpp): runs the pool
 // (K harmless realisations of every golden seed and the study's real changes, each an ensemble
 // folder under DIR, resumable), then resamples gate trials from it and writes the calibration
 // document (default DIR/gate_calibration.json; scripts/calibrate_gate.sh copies it to reference/).
@@ -14,15 +14,15 @@
 #include <vector>
 
 #include "solver/params.hpp"
-#include "verification/atomic_file.hpp"
+#include "verification/documents/atomic_file.hpp"
 #include "verification/cli/command.hpp"
-#include "verification/config.hpp"
-#include "verification/ensemble.hpp"
-#include "verification/gate.hpp"
-#include "verification/gate_calibration.hpp"
-#include "verification/golden.hpp"
-#include "verification/provenance.hpp"
-#include "verification/result_io.hpp"
+#include "verification/documents/config.hpp"
+#include "verification/ensemble/ensemble.hpp"
+#include "verification/gate/gate.hpp"
+#include "verification/gate/gate_calibration.hpp"
+#include "verification/golden/golden.hpp"
+#include "verification/documents/provenance.hpp"
+#include "verification/documents/result_io.hpp"
 
 namespace rocksph::cli {
 namespace {

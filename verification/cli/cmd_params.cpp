@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "verification/cli/command.hpp"
-#include "verification/parameter_reference.hpp"
+#include "verification/documents/parameter_reference.hpp"
 
 namespace rocksph::cli {
 namespace {

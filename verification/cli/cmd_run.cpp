@@ -2,7 +2,7 @@
 //   rocksph run --scheme 1..4 | --m VALUE  [--config FILE.json] [--steps N] [--threads N] [--seed S]
 //               [--out DIR] [--vtk-every N] [--quiet]
 // Writes DIR/result.json, DIR/curve.csv, DIR/ae.csv (and DIR/vtk/step_NNNNNN.vtk) only when the run
-// has finished, as one set swapped in whole (verification/output_set.hpp); a run that fails leaves
+// has finished, as one set swapped in whole (verification/documents/output_set.hpp); a run that fails leaves
 // nothing behind, and a second run into the same DIR meanwhile is refused.
 #include <omp.h>
 
@@ -23,12 +23,12 @@
 #include "solver/params.hpp"
 #include "solver/run.hpp"
 #include "verification/cli/command.hpp"
-#include "verification/config.hpp"
-#include "verification/format.hpp"
-#include "verification/output_set.hpp"
-#include "verification/provenance.hpp"
-#include "verification/result_io.hpp"
-#include "verification/run_options.hpp"
+#include "verification/documents/config.hpp"
+#include "verification/documents/format.hpp"
+#include "verification/documents/output_set.hpp"
+#include "verification/documents/provenance.hpp"
+#include "verification/documents/result_io.hpp"
+#include "verification/cli/run_options.hpp"
 
 namespace rocksph::cli {
 namespace {
@@ -43,7 +43,7 @@ struct RunOpts {
 };
 
 int run_command(const RunOpts& o) {
-  // --- 2. Build the parameters and validate them (verification/run_options.cpp). -----------------
+  // --- 2. Build the parameters and validate them (verification/cli/run_options.cpp). -----------------
   if (o.vtk_every < 0) throw InputError("--vtk-every", "must be >= 0 (0: no snapshots)");
   const RunParams params = run_params(o.run);
   const int threads = resolve_threads(o.run, omp_get_max_threads());

@@ -11,13 +11,13 @@
 #include <vector>
 
 #include "solver/params.hpp"
-#include "verification/analytic_checks.hpp"
-#include "verification/atomic_file.hpp"
-#include "verification/check_report.hpp"
+#include "verification/checks/analytic_checks.hpp"
+#include "verification/documents/atomic_file.hpp"
+#include "verification/report/check_report.hpp"
 #include "verification/cli/command.hpp"
-#include "verification/elastic_checks.hpp"
-#include "verification/result_io.hpp"
-#include "verification/trends.hpp"
+#include "verification/checks/elastic_checks.hpp"
+#include "verification/documents/result_io.hpp"
+#include "verification/checks/trends.hpp"
 
 namespace {
 

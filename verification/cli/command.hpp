@@ -4,7 +4,7 @@
 #include <functional>
 #include <string>
 
-#include "verification/reference_dir.hpp"
+#include "verification/documents/reference_dir.hpp"
 
 namespace rocksph::cli {
 
@@ -15,7 +15,7 @@ using Configure = std::function<std::function<int()>(CLI::App& sub)>;
 bool register_command(const char* name, const char* description, Configure configure);
 
 // --reference DIR, for every command that reads reference data: the folder to read it from (before
-// $ROCKSPH_REFERENCE_DIR, the installed data and the source tree; verification/reference_dir.hpp).
+// $ROCKSPH_REFERENCE_DIR, the installed data and the source tree; verification/documents/reference_dir.hpp).
 inline void add_reference_option(CLI::App& sub) {
   sub.add_option_function<std::string>(
       "--reference", [](const std::string& dir) { set_reference_option(dir); },

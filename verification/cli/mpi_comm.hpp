@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "solver/params.hpp"
-#include "verification/ensemble.hpp"
+#include "verification/ensemble/ensemble.hpp"
 
 #ifdef ROCKSPH_WITH_MPI
 #include <mpi.h>

@@ -1,0 +1,101 @@
+#include "verification/checks/drop_batch.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "solver/angles.hpp"
+#include "solver/params.hpp"
+#include "solver/stress_drop.hpp"
+#include "verification/documents/config.hpp"
+
+namespace rocksph {
+namespace {
+
+using ordered_json = nlohmann::ordered_json;
+
+
+double number_field(const nlohmann::json& obj, const char* key, std::optional<double> fallback) {
+  const auto it = obj.find(key);
+  if (it == obj.end()) {
+    if (fallback) return *fallback;
+    throw InputError(key, "missing");
+  }
+  if (!it->is_number()) throw InputError(key, "must be a number (got " + json_echo(*it) + ")");
+  return it->get<double>();
+}
+
+}  // namespace
+
+ordered_json drop_answer(const DropRecord& r) {
+  const FailureState state = parse_failure_state(r.state);
+  for (auto [value, field] : {std::pair{r.phi0, "phi0"}, {r.phi1, "phi1"}})
+    if (!std::isfinite(value)) throw InputError(field, "must be a finite angle in degrees");
+  const Strength m{r.c, radians(r.phi0), radians(r.phi1), r.k1, r.k2};
+  const DropResult d = stress_drop({r.sx, r.sy, r.txy}, m, state);
+  ordered_json out;
+  out["state"] = std::string(to_string(d.state));
+  out["event"] = d.event == FailureEvent::none ? ordered_json(nullptr) : ordered_json(std::string(to_string(d.event)));
+  out["sx"] = d.stress.sx;
+  out["sy"] = d.stress.sy;
+  out["txy"] = d.stress.txy;
+  out["k"] = d.k;
+  out["r0"] = d.r0;
+  out["r1"] = d.r1;
+  out["capped"] = d.capped;
+  return out;
+}
+
+DropRecord parse_drop_record(const std::string& line, const DropRecord& defaults) {
+  // The shared JSON layer: depth limit, duplicated keys, NUL bytes, 1e400 (field: the key, or none).
+  const nlohmann::json obj = parse_json(line, "");
+  if (!obj.is_object()) throw std::invalid_argument("expected a JSON object");
+  for (const auto& [key, value] : obj.items()) {
+    static const char* known[] = {"sx", "sy", "txy", "c", "state", "phi0", "phi1", "k1", "k2"};
+    bool ok = false;
+    for (const char* k : known) ok = ok || key == k;
+    if (!ok) throw InputError(key, "unknown key (expected sx, sy, txy, c, state, phi0, phi1, k1, k2)");
+  }
+  DropRecord r = defaults;
+  r.sx = number_field(obj, "sx", std::nullopt);
+  r.sy = number_field(obj, "sy", std::nullopt);
+  r.txy = number_field(obj, "txy", std::nullopt);
+  r.c = number_field(obj, "c", std::nullopt);
+  r.phi0 = number_field(obj, "phi0", defaults.phi0);
+  r.phi1 = number_field(obj, "phi1", defaults.phi1);
+  r.k1 = number_field(obj, "k1", defaults.k1);
+  r.k2 = number_field(obj, "k2", defaults.k2);
+  if (const auto it = obj.find("state"); it != obj.end()) {
+    if (!it->is_string()) throw InputError("state", "must be a string (intact, tensile, shear)");
+    r.state = it->get<std::string>();
+  }
+  return r;
+}
+
+ordered_json drop_error_line(const std::string& what, std::optional<std::string> field, long line) {
+  ordered_json e;
+  e["error"] = what;
+  e["field"] = field ? ordered_json(*field) : ordered_json(nullptr);
+  e["line"] = line;
+  return e;
+}
+
+bool drop_blank_line(const std::string& line) { return line.find_first_not_of(" \t\r\n") == std::string::npos; }
+
+ordered_json drop_batch_answer(const std::string& text, const DropRecord& defaults, long line, bool& bad) {
+  try {
+    return drop_answer(parse_drop_record(text, defaults));
+  } catch (const InputError& e) {
+    bad = true;
+    if (e.field.empty()) return drop_error_line(e.reason, std::nullopt, line);
+    return drop_error_line(e.what(), e.field, line);
+  } catch (const std::invalid_argument& e) {
+    bad = true;
+    return drop_error_line(e.what(), std::nullopt, line);
+  } catch (const nlohmann::json::exception& e) {
+    bad = true;
+    return drop_error_line(e.what(), std::nullopt, line);
+  }
+}
+
+}  // namespace rocksph

@@ -1,0 +1,42 @@
+#pragma once
+// The stress-drop map on one record, and one line of `rocksph drop --batch` turned into its answer:
+// the part of the command that reads untrusted text, callable on its own (the fuzz targets and the
+// tests call exactly what the command calls).
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "verification/checks/paper.hpp"
+
+namespace rocksph {
+
+// One input record, in the units of the command line (MPa, degrees).
+struct DropRecord {
+  double sx = 0, sy = 0, txy = 0, c = 0;
+  std::string state = "intact";
+  // The paper's strength (SPEC.md §2), degrees for the angles.
+  double phi0 = paper_material().phi0_deg, phi1 = paper_material().phi1_deg;
+  double k1 = paper_material().k1, k2 = paper_material().k2;
+};
+
+// Validates (InputError names the field) and applies the map: {"state", "event", "sx", "sy", "txy",
+// "k", "r0", "r1", "capped"}.
+nlohmann::ordered_json drop_answer(const DropRecord& r);
+
+// One JSON Lines record: an object with keys sx, sy, txy, c (required) and state, phi0, phi1, k1, k2
+// (optional, taken from `defaults`). Throws InputError (the key, or an empty field for text that is
+// not JSON) or std::invalid_argument (not an object).
+DropRecord parse_drop_record(const std::string& line, const DropRecord& defaults);
+
+// {"error": what, "field": field or null, "line": line}.
+nlohmann::ordered_json drop_error_line(const std::string& what, std::optional<std::string> field, long line);
+
+// A blank (whitespace-only) line is not a record: it gets no answer.
+bool drop_blank_line(const std::string& line);
+
+// The answer to one non-blank input line numbered `line`: the map's output, or an error line (then
+// `bad` is set). Bad input never throws.
+nlohmann::ordered_json drop_batch_answer(const std::string& text, const DropRecord& defaults, long line, bool& bad);
+
+}  // namespace rocksph

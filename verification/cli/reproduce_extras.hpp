@@ -1,0 +1,19 @@
+#pragma once
+// The report sections `rocksph reproduce` adds beside the figures: determinism (fingerprints
+// against the goldens, which were blessed on another thread count), the run performance, and the
+// Weibull-seed ensemble.
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "solver/run.hpp"
+#include "verification/report/report.hpp"
+
+namespace rocksph {
+
+std::vector<ReportSection> reproduce_extra_sections(const ReportInputs& in, const std::vector<RunResult>& runs,
+                                                    const std::filesystem::path& out_dir, int ensemble_seeds,
+                                                    int jobs, const std::function<void(const std::string&)>& say);
+
+}  // namespace rocksph

@@ -1,0 +1,142 @@
+#include "verification/documents/reference_dir.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <map>
+#include <mutex>
+#include <openssl/evp.h>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "rocksph/build_info.hpp"
+#include "solver/params.hpp"
+#include "verification/documents/atomic_file.hpp"
+
+namespace rocksph {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string& option_value() {
+  static std::string v;
+  return v;
+}
+
+fs::path self_exe() {
+  std::error_code ec;
+  fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path() : p;
+}
+
+fs::path absolute_dir(const fs::path& p) {
+  std::error_code ec;
+  fs::path c = fs::canonical(p, ec);
+  return ec ? fs::absolute(p, ec) : c;
+}
+
+// A folder named by the user: it must be one.
+fs::path checked(const std::string& value, const char* field) {
+  std::error_code ec;
+  if (!fs::is_directory(value, ec))
+    throw InputError(field, value + " is not a folder" + (fs::exists(value, ec) ? "" : " (it does not exist)"));
+  return absolute_dir(value);
+}
+
+}  // namespace
+
+void set_reference_option(const std::string& dir) { option_value() = dir; }
+
+fs::path source_dir() {
+  const char* env = std::getenv("ROCKSPH_SOURCE_DIR");
+  if (env && *env) return env;
+  return build::source_dir;
+}
+
+bool runs_from_build_tree() {
+  const char* env = std::getenv("ROCKSPH_SOURCE_DIR");
+  if (env && *env) return true;
+  const fs::path exe = self_exe();
+  if (exe.empty()) return false;
+  // Compared as text: an installed binary must not even look into the build tree.
+  const fs::path rel = exe.lexically_normal().lexically_relative(fs::path(build::binary_dir).lexically_normal());
+  return !rel.empty() && *rel.begin() != "..";
+}
+
+ReferenceDir reference_dir() {
+  if (!option_value().empty()) return {checked(option_value(), "--reference"), "option"};
+  if (const char* env = std::getenv("ROCKSPH_REFERENCE_DIR"); env && *env)
+    return {checked(env, "ROCKSPH_REFERENCE_DIR"), "environment"};
+  if (const fs::path exe = self_exe(); !exe.empty()) {
+    const fs::path installed = exe.parent_path().parent_path() / "share" / "rocksph" / "reference";
+    std::error_code ec;
+    if (fs::is_directory(installed, ec)) return {absolute_dir(installed), "installed"};
+  }
+  return {absolute_dir(source_dir() / "reference"), "source tree"};
+}
+
+std::string reference_digest(const fs::path& dir) {
+  std::vector<std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) files.push_back(e.path().lexically_relative(dir).generic_string());
+  std::sort(files.begin(), files.end());
+  std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), &EVP_MD_CTX_free);
+  if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1)
+    throw std::runtime_error("sha256: OpenSSL EVP_DigestInit_ex failed");
+  auto update = [&](const std::string& s) {
+    if (EVP_DigestUpdate(ctx.get(), s.data(), s.size()) != 1) throw std::runtime_error("sha256: EVP_DigestUpdate failed");
+  };
+  for (const auto& f : files) {
+    const std::string content = read_file(dir / f, "reference");
+    update(f + '\0' + std::to_string(content.size()) + '\0');
+    update(content);
+  }
+  unsigned char md[EVP_MAX_MD_SIZE];
+  unsigned int len = 0;
+  if (EVP_DigestFinal_ex(ctx.get(), md, &len) != 1) throw std::runtime_error("sha256: EVP_DigestFinal_ex failed");
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (unsigned int i = 0; i < len; ++i) {
+    out += hex[md[i] >> 4];
+    out += hex[md[i] & 15];
+  }
+  return out;
+}
+
+nlohmann::json reference_provenance() {
+  ReferenceDir r;
+  try {
+    r = reference_dir();
+  } catch (const std::exception& e) {
+    return {{"error", e.what()}};
+  }
+  static std::mutex mutex;
+  static std::map<std::string, nlohmann::json> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = cache.find(r.path.string());
+  if (it == cache.end()) {
+    nlohmann::json j = {{"path", r.path.string()}};
+    std::error_code ec;
+    if (!fs::is_directory(r.path, ec)) {
+      j["sha256"] = "none (no such folder)";
+      j["files"] = 0;
+    } else {
+      try {
+        j["sha256"] = reference_digest(r.path);
+        long n = 0;
+        for (const auto& e : fs::recursive_directory_iterator(r.path)) n += e.is_regular_file() ? 1 : 0;
+        j["files"] = n;
+      } catch (const std::exception& e) {
+        j["sha256"] = std::string("unknown (") + e.what() + ")";
+      }
+    }
+    it = cache.emplace(r.path.string(), std::move(j)).first;
+  }
+  nlohmann::json out = it->second;
+  out["chosen_by"] = r.chosen_by;
+  return out;
+}
+
+}  // namespace rocksph

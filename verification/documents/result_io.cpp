@@ -1,0 +1,343 @@
+#include "verification/documents/result_io.hpp"
+
+#include <charconv>
+#include <cstdio>
+#include <stdexcept>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+#include "solver/fingerprint.hpp"
+#include "verification/documents/atomic_file.hpp"
+#include "verification/documents/config.hpp"
+
+namespace rocksph {
+
+namespace {
+
+// Pa -> MPa by division: 3.1e6 / 1e6 gives 3.1, where 3.1e6 * 1e-6 gives 3.0999999999999996.
+constexpr double Pa_per_MPa = 1e6;
+constexpr double mm = 1e3;    // m -> mm
+
+// Shortest representation that reads back to the same double.
+void append_number(std::string& out, double v) {
+  char buf[32];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  if (ec != std::errc{}) throw std::runtime_error("cannot format a number");
+  out.append(buf, end);
+}
+void append_number(std::string& out, long v) { out += std::to_string(v); }
+
+void check_particles(const Particles& p) {
+  const std::size_t n = p.size();
+  if (n != static_cast<std::size_t>(p.nx) * static_cast<std::size_t>(p.ny))
+    throw std::runtime_error("final state: " + std::to_string(n) + " particles, but nx * ny = " +
+                             std::to_string(p.nx) + " * " + std::to_string(p.ny));
+  for (const auto* v : {&p.y, &p.x0, &p.y0, &p.sxx, &p.syy, &p.sxy, &p.cohesion})
+    if (v->size() != n) throw std::runtime_error("final state: particle arrays of different lengths");
+  if (p.state.size() != n || p.fail_step.size() != n)
+    throw std::runtime_error("final state: particle arrays of different lengths");
+}
+
+template <class F>
+nlohmann::json column(std::size_t n, F f) {
+  nlohmann::json a = nlohmann::json::array();
+  a.get_ref<nlohmann::json::array_t&>().reserve(n);
+  for (std::size_t i = 0; i < n; ++i) a.push_back(f(i));
+  return a;
+}
+
+void pretty(std::string& out, const nlohmann::json& j, int indent) {
+  const std::string pad(static_cast<std::size_t>(indent) + 2, ' ');
+  if (j.is_object() && !j.empty()) {
+    out += "{\n";
+    bool first = true;
+    for (const auto& [k, v] : j.items()) {
+      if (!first) out += ",\n";
+      first = false;
+      out += pad + nlohmann::json(k).dump() + ": ";
+      pretty(out, v, indent + 2);
+    }
+    out += "\n" + std::string(static_cast<std::size_t>(indent), ' ') + "}";
+  } else if (j.is_array() && !j.empty() && j.front().is_object()) {
+    out += "[\n";
+    bool first = true;
+    for (const auto& v : j) {
+      if (!first) out += ",\n";
+      first = false;
+      out += pad + v.dump();
+    }
+    out += "\n" + std::string(static_cast<std::size_t>(indent), ' ') + "]";
+  } else {
+    out += j.dump();
+  }
+}
+
+[[noreturn]] void bad(const std::filesystem::path& path, const std::string& what) {
+  throw InputError("result", path.string() + ": " + what);
+}
+
+const nlohmann::json& need(const std::filesystem::path& path, const nlohmann::json& obj, const std::string& prefix,
+                           const char* key) {
+  auto it = obj.find(key);
+  if (it == obj.end()) bad(path, "missing key \"" + prefix + key + "\"");
+  return *it;
+}
+
+const nlohmann::json& need_object(const std::filesystem::path& path, const nlohmann::json& obj, const char* key) {
+  const auto& v = need(path, obj, "", key);
+  if (!v.is_object()) bad(path, "\"" + std::string(key) + "\" must be an object");
+  return v;
+}
+
+// Every listed key must be an array of `n` entries (n < 0: the first one sets n).
+long need_columns(const std::filesystem::path& path, const nlohmann::json& obj, const std::string& prefix,
+                  std::initializer_list<const char*> keys, long n) {
+  for (const char* k : keys) {
+    const auto& v = need(path, obj, prefix, k);
+    if (!v.is_array()) bad(path, "\"" + prefix + k + "\" must be an array");
+    if (n < 0) n = static_cast<long>(v.size());
+    if (static_cast<long>(v.size()) != n)
+      bad(path, "\"" + prefix + k + "\" has " + std::to_string(v.size()) + " entries, expected " + std::to_string(n));
+  }
+  return n;
+}
+
+}  // namespace
+
+nlohmann::json result_to_json(const RunResult& r, const nlohmann::json& provenance) {
+  const Particles& p = r.final_state;
+  check_particles(p);
+  const std::size_t n = p.size();
+  const Summary& s = r.summary;
+  nlohmann::json j;
+  j["schema"] = result_schema;
+  j["parameters"] = params_to_json(r.params);
+  j["provenance"] = provenance;
+  j["summary"] = {{"peak_stress_MPa", s.peak_stress / Pa_per_MPa},
+                  {"peak_strain", s.peak_strain},
+                  {"peak_step", s.peak_step},
+                  {"ae_before_peak", s.ae_before_peak},
+                  {"ae_total", s.ae_total},
+                  {"ae_rate_max", s.ae_rate_max},
+                  {"ae_rate_max_strain", s.ae_rate_max_strain},
+                  {"failed_shear", s.failed_shear},
+                  {"failed_tensile", s.failed_tensile},
+                  {"mode_changes", s.mode_changes},
+                  {"capped_events", s.capped_events},
+                  {"capped_particles", s.capped_particles},
+                  {"final_strain", s.final_strain},
+                  {"fingerprint", fingerprint_hex(s.fingerprint)}};
+  j["performance"] = {{"wall_seconds", r.wall_seconds},
+                      {"particle_steps_per_second", r.particle_steps_per_second},
+                      {"threads", r.threads}};
+  const auto& c = r.curve;
+  j["curve"] = {{"step", column(c.size(), [&](std::size_t i) { return c[i].step; })},
+                {"strain", column(c.size(), [&](std::size_t i) { return c[i].strain; })},
+                {"stress_MPa", column(c.size(), [&](std::size_t i) { return c[i].stress / Pa_per_MPa; })}};
+  const auto& a = r.ae;
+  j["ae"] = {{"bin_steps", r.params.numerics.ae_bin},
+             {"step_end", column(a.size(), [&](std::size_t i) { return a[i].step_end; })},
+             {"strain", column(a.size(), [&](std::size_t i) { return a[i].strain; })},
+             {"events", column(a.size(), [&](std::size_t i) { return a[i].events; })},
+             {"cumulative", column(a.size(), [&](std::size_t i) { return a[i].cumulative; })}};
+  nlohmann::json events = nlohmann::json::array();
+  for (const auto& e : r.events)
+    events.push_back({{"particle", e.particle},
+                      {"step", e.step},
+                      {"strain", e.strain},
+                      {"mode", std::string(to_string(e.mode))},
+                      {"cohesion_MPa", e.cohesion / Pa_per_MPa}});
+  j["events"] = std::move(events);
+  j["cohesion_MPa"] = column(n, [&](std::size_t i) { return p.cohesion[i] / Pa_per_MPa; });
+  j["lattice"] = {{"nx", p.nx}, {"ny", p.ny}, {"dx_mm", r.params.geometry.dx * mm}};
+  j["final_state"] = {
+      {"x_mm", column(n, [&](std::size_t i) { return p.x[i] * mm; })},
+      {"y_mm", column(n, [&](std::size_t i) { return p.y[i] * mm; })},
+      {"ux_mm", column(n, [&](std::size_t i) { return (p.x[i] - p.x0[i]) * mm; })},
+      {"uy_mm", column(n, [&](std::size_t i) { return (p.y[i] - p.y0[i]) * mm; })},
+      {"state", column(n, [&](std::size_t i) { return static_cast<int>(p.state[i]); })},
+      {"fail_step", column(n, [&](std::size_t i) { return p.fail_step[i]; })},
+      {"sxx_MPa", column(n, [&](std::size_t i) { return p.sxx[i] / Pa_per_MPa; })},
+      {"syy_MPa", column(n, [&](std::size_t i) { return p.syy[i] / Pa_per_MPa; })},
+      {"sxy_MPa", column(n, [&](std::size_t i) { return p.sxy[i] / Pa_per_MPa; })}};
+  return j;
+}
+
+std::string result_json_text(const nlohmann::json& result) {
+  // Reading order: what a person looks at first comes first.
+  static const char* order[] = {"schema", "summary",      "performance", "parameters", "provenance", "lattice",
+                                "curve",  "ae",           "events",      "cohesion_MPa", "final_state"};
+  std::string out = "{\n";
+  bool first = true;
+  auto emit = [&](const std::string& k, const nlohmann::json& v) {
+    if (!first) out += ",\n";
+    first = false;
+    out += "  " + nlohmann::json(k).dump() + ": ";
+    pretty(out, v, 2);
+  };
+  for (const char* k : order)
+    if (auto it = result.find(k); it != result.end()) emit(k, *it);
+  for (const auto& [k, v] : result.items()) {
+    bool listed = false;
+    for (const char* o : order) listed = listed || k == o;
+    if (!listed) emit(k, v);
+  }
+  out += "\n}\n";
+  return out;
+}
+
+std::string curve_csv(const RunResult& r) {
+  std::string out = "step,strain,stress_MPa\n";
+  for (const auto& c : r.curve) {
+    append_number(out, static_cast<long>(c.step));
+    out += ',';
+    append_number(out, c.strain);
+    out += ',';
+    append_number(out, c.stress / Pa_per_MPa);
+    out += '\n';
+  }
+  return out;
+}
+
+std::string ae_csv(const RunResult& r) {
+  std::string out = "step_end,strain,events,cumulative\n";
+  for (const auto& b : r.ae) {
+    append_number(out, static_cast<long>(b.step_end));
+    out += ',';
+    append_number(out, b.strain);
+    out += ',';
+    append_number(out, static_cast<long>(b.events));
+    out += ',';
+    append_number(out, static_cast<long>(b.cumulative));
+    out += '\n';
+  }
+  return out;
+}
+
+std::vector<std::string> result_files() { return {"result.json", "curve.csv", "ae.csv"}; }
+
+void stage_result(const OutputSet& set, const RunResult& r, const nlohmann::json& provenance) {
+  // Build everything first, so that a bad result throws before any file is touched.
+  const std::string json = result_json_text(result_to_json(r, provenance));
+  const std::string curve = curve_csv(r);
+  const std::string ae = ae_csv(r);
+  set.write("curve.csv", curve);
+  set.write("ae.csv", ae);
+  set.write("result.json", json);
+}
+
+void write_result(const std::filesystem::path& dir, const RunResult& r, const nlohmann::json& provenance) {
+  OutputSet set(dir, result_files());
+  stage_result(set, r, provenance);
+  set.commit();
+}
+
+nlohmann::json read_result(const std::filesystem::path& path) {
+  return parse_result(read_file(path, "result"), path);
+}
+
+nlohmann::json parse_result(std::string_view text, const std::filesystem::path& path) {
+  // As read_json_file(path, "result") parses the file's text.
+  nlohmann::json j = parse_json(text, "result", "in " + path.string());
+  if (!j.is_object()) bad(path, "not a JSON object");
+  auto sch = j.find("schema");
+  if (sch == j.end()) bad(path, "missing key \"schema\" (expected \"" + std::string(result_schema) + "\")");
+  if (!sch->is_string() || sch->get<std::string>() != result_schema)
+    bad(path, "schema is " + json_echo(*sch) + ", expected \"" + result_schema + "\"");
+
+  const auto& params = need_object(path, j, "parameters");
+  try {
+    params_from_json(params);
+  } catch (const InputError& e) {
+    bad(path, "parameters." + std::string(e.what()));
+  }
+  need_object(path, j, "provenance");
+  const auto& summary = need_object(path, j, "summary");
+  for (const char* k : {"peak_stress_MPa", "peak_strain", "peak_step", "ae_before_peak", "ae_total", "ae_rate_max",
+                        "ae_rate_max_strain", "failed_shear", "failed_tensile", "mode_changes", "capped_events",
+                        "capped_particles", "final_strain", "fingerprint"})
+    need(path, summary, "summary.", k);
+  const auto& fp = summary["fingerprint"];
+  if (!fp.is_string() || fp.get<std::string>().size() != 16 ||
+      fp.get<std::string>().find_first_not_of("0123456789abcdef") != std::string::npos)
+    bad(path, "\"summary.fingerprint\" must be 16 lowercase hex digits");
+  const auto& perf = need_object(path, j, "performance");
+  for (const char* k : {"wall_seconds", "particle_steps_per_second", "threads"}) need(path, perf, "performance.", k);
+  need_columns(path, need_object(path, j, "curve"), "curve.", {"step", "strain", "stress_MPa"}, -1);
+  const auto& ae = need_object(path, j, "ae");
+  need(path, ae, "ae.", "bin_steps");
+  need_columns(path, ae, "ae.", {"step_end", "strain", "events", "cumulative"}, -1);
+  const auto& events = need(path, j, "", "events");
+  if (!events.is_array()) bad(path, "\"events\" must be an array");
+  for (std::size_t i = 0; i < events.size(); ++i)
+    for (const char* k : {"particle", "step", "strain", "mode", "cohesion_MPa"})
+      need(path, events[i], "events[" + std::to_string(i) + "].", k);
+  const auto& lattice = need_object(path, j, "lattice");
+  for (const char* k : {"nx", "ny", "dx_mm"}) need(path, lattice, "lattice.", k);
+  if (!lattice["nx"].is_number_integer() || !lattice["ny"].is_number_integer())
+    bad(path, "\"lattice.nx\" and \"lattice.ny\" must be integers");
+  // Range-checked before the product (an int lattice, as the solver makes it; no wrap).
+  for (const char* key : {"nx", "ny"}) {
+    const auto& v = lattice[key];
+    const bool in_range = v.is_number_unsigned() ? v.get<std::uint64_t>() >= 1 && v.get<std::uint64_t>() <= kMaxLatticeSide
+                                                 : v.get<std::int64_t>() >= 1 && v.get<std::int64_t>() <= static_cast<std::int64_t>(kMaxLatticeSide);
+    if (!in_range)
+      bad(path, "\"lattice." + std::string(key) + "\" must lie in [1, " + std::to_string(kMaxLatticeSide) + "], not " +
+                    json_echo(v));
+  }
+  const std::uint64_t count = lattice["nx"].get<std::uint64_t>() * lattice["ny"].get<std::uint64_t>();
+  if (count > kMaxParticles)
+    bad(path, "\"lattice.nx\" * \"lattice.ny\" = " + std::to_string(count) + " exceeds " + std::to_string(kMaxParticles) +
+                  " particles");
+  const long n = static_cast<long>(count);
+  need_columns(path, j, "", {"cohesion_MPa"}, n);
+  need_columns(path, need_object(path, j, "final_state"), "final_state.",
+               {"x_mm", "y_mm", "ux_mm", "uy_mm", "state", "fail_step", "sxx_MPa", "syy_MPa", "sxy_MPa"}, n);
+  return j;
+}
+
+std::string vtk_snapshot(const Particles& p, int step) {
+  const std::size_t n = p.size();
+  check_particles(p);
+  std::string out;
+  out.reserve(n * 160 + 512);
+  out += "# vtk DataFile Version 3.0\n";
+  out += "rocksph particles, step " + std::to_string(step) + ", lengths mm, stresses MPa tension-positive\n";
+  out += "ASCII\nDATASET POLYDATA\n";
+  out += "POINTS " + std::to_string(n) + " double\n";
+  for (std::size_t i = 0; i < n; ++i) {
+    append_number(out, p.x[i] * mm);
+    out += ' ';
+    append_number(out, p.y[i] * mm);
+    out += " 0\n";
+  }
+  out += "VERTICES " + std::to_string(n) + " " + std::to_string(2 * n) + "\n";
+  for (std::size_t i = 0; i < n; ++i) out += "1 " + std::to_string(i) + "\n";
+  out += "POINT_DATA " + std::to_string(n) + "\n";
+  out += "VECTORS displacement double\n";
+  for (std::size_t i = 0; i < n; ++i) {
+    append_number(out, (p.x[i] - p.x0[i]) * mm);
+    out += ' ';
+    append_number(out, (p.y[i] - p.y0[i]) * mm);
+    out += " 0\n";
+  }
+  auto scalars = [&](const char* name, const std::vector<double>& v) {
+    out += std::string("SCALARS ") + name + " double 1\nLOOKUP_TABLE default\n";
+    for (std::size_t i = 0; i < n; ++i) {
+      append_number(out, v[i] / Pa_per_MPa);
+      out += '\n';
+    }
+  };
+  scalars("sxx", p.sxx);
+  scalars("syy", p.syy);
+  scalars("sxy", p.sxy);
+  scalars("cohesion", p.cohesion);
+  out += "SCALARS state int 1\nLOOKUP_TABLE default\n";
+  for (std::size_t i = 0; i < n; ++i) out += std::to_string(static_cast<int>(p.state[i])) + "\n";
+  out += "SCALARS fail_step int 1\nLOOKUP_TABLE default\n";
+  for (std::size_t i = 0; i < n; ++i) out += std::to_string(p.fail_step[i]) + "\n";
+  return out;
+}
+
+}  // namespace rocksph

@@ -1,0 +1,175 @@
+#include "verification/ensemble/golden_ensemble.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "verification/documents/config.hpp"
+#include "verification/ensemble/ensemble.hpp"
+
+namespace rocksph {
+
+namespace {
+
+using json = nlohmann::json;
+using ojson = nlohmann::ordered_json;
+
+const json& need(const json& j, const char* key, const std::string& at) {
+  if (!j.is_object()) throw InputError(at, "not an object");
+  auto it = j.find(key);
+  if (it == j.end()) throw InputError(at + "." + key, "missing");
+  return *it;
+}
+
+double need_number(const json& j, const char* key, const std::string& at) {
+  const json& v = need(j, key, at);
+  if (!v.is_number()) throw InputError(at + "." + key, "not a number");
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) throw InputError(at + "." + key, "not finite");
+  return x;
+}
+
+bool non_negative_integer(const json& v) {
+  return v.is_number_unsigned() || (v.is_number_integer() && v.get<long long>() >= 0);
+}
+
+}  // namespace
+
+EnsembleMember member_of_result(const json& r) {
+  EnsembleMember m;
+  m.seed = r.at("parameters").at("heterogeneity").at("seed").get<std::uint64_t>();
+  const RunMetrics rm = run_metrics(r);
+  m.fingerprint = rm.fingerprint;
+  m.metrics = rm.values;
+  for (const auto& e : r.at("events")) {
+    const long s = e.at("step").get<long>();
+    if (m.first_ae_step < 0 || s < m.first_ae_step) m.first_ae_step = s;
+  }
+  const auto& steps = r.at("curve").at("step");
+  const auto& stress = r.at("curve").at("stress_MPa");
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const long s = steps[i].get<long>();
+    if (m.first_ae_step >= 0 && s >= m.first_ae_step) break;
+    m.elastic_step.push_back(s);
+    m.elastic_stress_MPa.push_back(stress[i].get<double>());
+  }
+  return m;
+}
+
+ojson golden_ensemble_json(const GoldenEnsemble& g) {
+  const auto& metrics = ensemble_metrics();
+  ojson j;
+  j["schema"] = golden_ensemble_schema;
+  j["note"] = "per scheme and seed: the summary metrics, the final-state fingerprint, the step of the first AE event "
+              "and the sigma_a curve at the samples before it (the elastic layer). base_parameters are every run's "
+              "parameters except heterogeneity.weibull_m (the scheme's) and heterogeneity.seed (the run's). Written "
+              "by rocksph bless --ensemble; read by rocksph gate.";
+  j["reason"] = g.reason;
+  j["blessed_utc"] = g.blessed_utc;
+  j["base_parameters"] = ojson::parse(params_to_json(g.base).dump());
+  j["schemes"] = g.schemes;
+  j["seeds"] = g.seeds;
+  ojson names = ojson::array();
+  for (const auto& m : metrics) names.push_back(m.name);
+  j["metrics"] = names;
+  ojson runs = ojson::object();
+  for (std::size_t s = 0; s < g.schemes.size(); ++s) {
+    ojson list = ojson::array();
+    for (const auto& m : g.members[s]) {
+      ojson values = ojson::object();
+      for (std::size_t k = 0; k < metrics.size(); ++k) values[metrics[k].name] = m.metrics.at(k);
+      list.push_back({{"seed", m.seed},
+                      {"fingerprint", m.fingerprint},
+                      {"first_ae_step", m.first_ae_step},
+                      {"metrics", values},
+                      {"elastic", {{"step", m.elastic_step}, {"stress_MPa", m.elastic_stress_MPa}}}});
+    }
+    runs["scheme" + std::to_string(g.schemes[s])] = list;
+  }
+  j["runs"] = runs;
+  j["provenance"] = ojson::parse(g.provenance.is_object() ? g.provenance.dump() : "{}");
+  return j;
+}
+
+GoldenEnsemble golden_ensemble_from_json(const json& j) {
+  const std::string at = "golden";
+  if (!j.is_object()) throw InputError(at, "not a JSON object");
+  const json& schema = need(j, "schema", at);
+  if (!schema.is_string() || schema.get<std::string>() != golden_ensemble_schema)
+    throw InputError(at + ".schema", std::string("expected \"") + golden_ensemble_schema + "\", got " + schema.dump());
+  GoldenEnsemble g;
+  try {
+    g.base = params_from_json(need(j, "base_parameters", at));
+  } catch (const InputError& e) {
+    throw e.refiled(at + ".base_parameters." + e.field);
+  }
+  g.reason = need(j, "reason", at).is_string() ? j["reason"].get<std::string>() : "";
+  g.blessed_utc = j.value("blessed_utc", "");
+  g.provenance = j.value("provenance", json::object());
+
+  const json& schemes = need(j, "schemes", at);
+  if (!schemes.is_array() || schemes.empty()) throw InputError(at + ".schemes", "must be a non-empty array");
+  for (std::size_t i = 0; i < schemes.size(); ++i) {
+    const auto& v = schemes[i];
+    if (!v.is_number_integer() || v.get<int>() < 1 || v.get<int>() > 4 ||
+        (!g.schemes.empty() && v.get<int>() <= g.schemes.back()))
+      throw InputError(at + ".schemes[" + std::to_string(i) + "]", "must be the schemes 1..4, ascending, once each");
+    g.schemes.push_back(v.get<int>());
+  }
+  const json& seeds = need(j, "seeds", at);
+  if (!seeds.is_array() || seeds.empty()) throw InputError(at + ".seeds", "must be a non-empty array");
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    if (!non_negative_integer(seeds[i]) || (!g.seeds.empty() && seeds[i].get<std::uint64_t>() <= g.seeds.back()))
+      throw InputError(at + ".seeds[" + std::to_string(i) + "]", "must be non-negative integers, ascending, once each");
+    g.seeds.push_back(seeds[i].get<std::uint64_t>());
+  }
+
+  const auto& metrics = ensemble_metrics();
+  const json& runs = need(j, "runs", at);
+  for (int scheme : g.schemes) {
+    const std::string key = "scheme" + std::to_string(scheme);
+    const std::string sat = at + ".runs." + key;
+    const json& list = need(runs, key.c_str(), at + ".runs");
+    if (!list.is_array() || list.size() != g.seeds.size())
+      throw InputError(sat, "must hold one run per seed (" + std::to_string(g.seeds.size()) + ")");
+    std::vector<EnsembleMember> members;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string rat = sat + "[" + std::to_string(i) + "]";
+      const json& r = list[i];
+      EnsembleMember m;
+      const json& seed = need(r, "seed", rat);
+      if (!non_negative_integer(seed) || seed.get<std::uint64_t>() != g.seeds[i])
+        throw InputError(rat + ".seed", "expected " + std::to_string(g.seeds[i]) + ", got " + seed.dump());
+      m.seed = g.seeds[i];
+      const json& fp = need(r, "fingerprint", rat);
+      if (!fp.is_string()) throw InputError(rat + ".fingerprint", "not a string");
+      m.fingerprint = fp.get<std::string>();
+      const json& first = need(r, "first_ae_step", rat);
+      if (!first.is_number_integer()) throw InputError(rat + ".first_ae_step", "not an integer");
+      m.first_ae_step = first.get<long>();
+      const json& values = need(r, "metrics", rat);
+      for (const auto& mi : metrics) m.metrics.push_back(need_number(values, mi.name, rat + ".metrics"));
+      const json& elastic = need(r, "elastic", rat);
+      const json& steps = need(elastic, "step", rat + ".elastic");
+      const json& stress = need(elastic, "stress_MPa", rat + ".elastic");
+      if (!steps.is_array() || !stress.is_array() || steps.size() != stress.size())
+        throw InputError(rat + ".elastic", "step and stress_MPa must be arrays of one length");
+      for (std::size_t k = 0; k < steps.size(); ++k) {
+        if (!steps[k].is_number_integer() || !stress[k].is_number() || !std::isfinite(stress[k].get<double>()))
+          throw InputError(rat + ".elastic[" + std::to_string(k) + "]", "not an integer step and a finite stress");
+        m.elastic_step.push_back(steps[k].get<long>());
+        m.elastic_stress_MPa.push_back(stress[k].get<double>());
+      }
+      members.push_back(std::move(m));
+    }
+    g.members.push_back(std::move(members));
+  }
+  return g;
+}
+
+double golden_mean(const GoldenEnsemble& g, std::size_t s, std::size_t k) {
+  double sum = 0;
+  for (const auto& m : g.members.at(s)) sum += m.metrics.at(k);
+  return sum / static_cast<double>(g.members.at(s).size());
+}
+
+}  // namespace rocksph

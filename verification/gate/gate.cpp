@@ -1,0 +1,177 @@
+#include "verification/gate/gate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "verification/documents/config.hpp"
+#include "verification/ensemble/ensemble.hpp"
+
+namespace rocksph {
+
+namespace {
+
+using json = nlohmann::json;
+
+std::size_t metric_named(const std::string& name, const std::string& field) {
+  const auto& ms = ensemble_metrics();
+  std::string known;
+  for (std::size_t k = 0; k < ms.size(); ++k) {
+    if (name == ms[k].name) return k;
+    known += (k ? ", " : "") + std::string(ms[k].name);
+  }
+  throw InputError(field, "unknown metric \"" + name + "\" (known: " + known + ")");
+}
+
+double positive(const json& j, const char* key, const std::string& field) {
+  auto it = j.find(key);
+  if (it == j.end()) throw InputError(field + "." + key, "missing");
+  if (!it->is_number()) throw InputError(field + "." + key, "must be a number");
+  const double v = it->get<double>();
+  if (!std::isfinite(v) || v <= 0) throw InputError(field + "." + key, "must be finite and > 0, not " + it->dump());
+  return v;
+}
+
+}  // namespace
+
+GateSettings gate_settings_from_json(const json& j) {
+  if (!j.is_object()) throw InputError("schema", "not a JSON object");
+  if (j.value("schema", std::string()) != gate_settings_schema)
+    throw InputError("schema", std::string("expected \"") + gate_settings_schema + "\"");
+  GateSettings s;
+  s.alpha = positive(j, "alpha", "gate");
+  if (s.alpha >= 0.5) throw InputError("gate.alpha", "must lie in (0, 0.5)");
+  if (!j.contains("elastic") || !j["elastic"].is_object()) throw InputError("elastic", "missing or not an object");
+  s.elastic_tolerance = positive(j["elastic"], "tolerance", "elastic");
+  s.elastic_why = j["elastic"].value("why", "");
+  if (!j.contains("margins") || !j["margins"].is_array() || j["margins"].empty())
+    throw InputError("margins", "must be a non-empty array of {metric, kind, value, why}");
+  for (std::size_t i = 0; i < j["margins"].size(); ++i) {
+    const std::string at = "margins[" + std::to_string(i) + "]";
+    const json& m = j["margins"][i];
+    if (!m.is_object()) throw InputError(at, "not an object");
+    GateMargin g;
+    if (!m.contains("metric") || !m["metric"].is_string()) throw InputError(at + ".metric", "missing or not a string");
+    g.metric = m["metric"].get<std::string>();
+    g.index = metric_named(g.metric, at + ".metric");
+    for (const auto& other : s.margins)
+      if (other.metric == g.metric) throw InputError(at + ".metric", "\"" + g.metric + "\" has a margin already");
+    const std::string kind = m.value("kind", "");
+    if (kind != "relative" && kind != "absolute")
+      throw InputError(at + ".kind", "must be \"relative\" (of the golden mean) or \"absolute\" (metric's unit)");
+    g.relative = kind == "relative";
+    g.value = positive(m, "value", at);
+    if (m.contains("floor")) g.floor = positive(m, "floor", at);
+    if (!m.contains("why") || !m["why"].is_string() || m["why"].get<std::string>().empty())
+      throw InputError(at + ".why", "every margin needs the measurement that justifies it");
+    g.why = m["why"].get<std::string>();
+    s.margins.push_back(g);
+  }
+  return s;
+}
+
+ElasticDifference elastic_difference(const EnsembleMember& golden, const EnsembleMember& candidate) {
+  ElasticDifference d;
+  const double peak = std::max(std::abs(golden.metrics.at(0)), 1e-12);  // peak_stress_MPa
+  d.samples = std::min(golden.elastic_step.size(), candidate.elastic_step.size());
+  for (std::size_t k = 0; k < d.samples; ++k) {
+    if (golden.elastic_step[k] != candidate.elastic_step[k])
+      throw std::invalid_argument("elastic_difference: the elastic curves are sampled at different steps");
+    d.bitwise = d.bitwise && candidate.elastic_stress_MPa[k] == golden.elastic_stress_MPa[k];
+    d.max_of_peak = std::max(d.max_of_peak, std::abs(candidate.elastic_stress_MPa[k] - golden.elastic_stress_MPa[k]) / peak);
+  }
+  return d;
+}
+
+std::size_t GateLook::count(CellVerdict v) const {
+  return static_cast<std::size_t>(std::count_if(cells.begin(), cells.end(), [&](const auto& c) { return c.verdict == v; })) +
+         static_cast<std::size_t>(std::count_if(elastic.begin(), elastic.end(), [&](const auto& c) { return c.verdict == v; }));
+}
+
+GateLook judge_gate(const std::vector<SchemeSample>& samples, const GateSettings& settings, double alpha) {
+  GateLook look;
+  look.alpha = alpha;
+  look.fingerprints_identical = true;
+  for (const auto& s : samples) {
+    if (s.reference.size() != s.candidate.size() || s.reference.empty())
+      throw std::invalid_argument("judge_gate: a scheme's two sides must be paired and non-empty");
+    look.seeds = s.reference.size();
+    ElasticCell e;
+    e.scheme = s.scheme;
+    bool bitwise = true;
+    for (std::size_t i = 0; i < s.reference.size(); ++i) {
+      const EnsembleMember& g = *s.reference[i];
+      const EnsembleMember& c = *s.candidate[i];
+      look.fingerprints_identical = look.fingerprints_identical && g.fingerprint == c.fingerprint;
+      const ElasticDifference d = elastic_difference(g, c);
+      bitwise = bitwise && d.bitwise;
+      e.max_difference = std::max(e.max_difference, d.max_of_peak);
+      e.samples += d.samples;
+      e.max_first_ae_shift = std::max(e.max_first_ae_shift, std::abs(c.first_ae_step - g.first_ae_step));
+    }
+    e.verdict = bitwise ? CellVerdict::identical
+                        : e.max_difference <= settings.elastic_tolerance ? CellVerdict::equivalent : CellVerdict::changed;
+    look.elastic.push_back(e);
+
+    for (const auto& m : settings.margins) {
+      GateCell cell;
+      cell.scheme = s.scheme;
+      cell.metric = m.metric;
+      cell.scale = s.scale.at(m.index);
+      std::vector<double> d;
+      double rsum = 0, csum = 0;
+      for (std::size_t i = 0; i < s.reference.size(); ++i) {
+        const double r = s.reference[i]->metrics.at(m.index), c = s.candidate[i]->metrics.at(m.index);
+        if (!std::isfinite(r) || !std::isfinite(c))
+          throw std::invalid_argument("judge_gate: metric " + m.metric + " is not finite");
+        d.push_back(c - r);
+        rsum += r, csum += c;
+      }
+      cell.reference_mean = rsum / static_cast<double>(d.size());
+      cell.candidate_mean = csum / static_cast<double>(d.size());
+      const double margin = m.relative ? std::max(m.value * std::abs(cell.scale), m.floor) : m.value;
+      if (!(margin > 0))
+        throw InputError("margins." + m.metric, "a relative margin of a metric whose golden mean is 0 (scheme " +
+                                                    std::to_string(s.scheme) + ") needs a floor > 0");
+      cell.test = paired_test(d, margin, alpha);
+      look.cells.push_back(cell);
+    }
+  }
+  std::vector<double> p;
+  for (const auto& c : look.cells) p.push_back(c.test.p_difference);
+  const std::vector<double> adjusted = holm_adjust(p);
+  for (std::size_t i = 0; i < look.cells.size(); ++i) {
+    look.cells[i].p_adjusted = adjusted[i];
+    look.cells[i].verdict = cell_verdict(look.cells[i].test, adjusted[i], alpha);
+  }
+  if (look.fingerprints_identical) {
+    look.overall = CellVerdict::identical;
+  } else if (look.count(CellVerdict::changed) > 0) {
+    look.overall = CellVerdict::changed;
+  } else if (look.count(CellVerdict::inconclusive) > 0) {
+    look.overall = CellVerdict::inconclusive;
+  } else {
+    look.overall = CellVerdict::equivalent;
+  }
+  return look;
+}
+
+int gate_exit_status(CellVerdict overall, bool expect_changed) {
+  if (overall == CellVerdict::inconclusive) return 3;
+  const bool changed = overall == CellVerdict::changed;
+  return changed == expect_changed ? 0 : 1;
+}
+
+
+std::vector<std::string> parameter_differences(const RunParams& from, const RunParams& to) {
+  const nlohmann::json a = params_to_json(from), b = params_to_json(to);
+  std::vector<std::string> out;
+  for (const auto& [group, values] : b.items())
+    for (const auto& [key, v] : values.items()) {
+      const auto& old = a.at(group).at(key);
+      if (old != v) out.push_back(group + "." + key + ": " + old.dump() + " -> " + v.dump());
+    }
+  return out;
+}
+
+}  // namespace rocksph

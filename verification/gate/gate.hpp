@@ -1,0 +1,97 @@
+#pragma once
+// The statistical gate for constitutive changes: a candidate build or parameter change, run on the
+// golden ensemble's seeds, judged per scheme and metric against the golden runs of the same seeds.
+//   - the fingerprints: all identical to the golden -> "identical", no statistics needed;
+//   - the elastic layer: the sigma_a curve before the first AE event of both runs is deterministic
+//     and smooth in the parameters, so it is compared tightly (max |difference| / golden peak);
+//   - the failure history is chaotic past a threshold: each metric is judged on the paired
+//     differences (verification/gate/gate_stats.hpp) against its reviewed margin (reference/gate.json).
+// Sequential use (seeds added in batches) spends alpha evenly over the planned looks (Bonferroni
+// over looks): each look tests at alpha / looks, so the chance of a false "changed" (or a false
+// "equivalent") anywhere in the sequence stays below alpha, whatever the stopping rule.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "verification/gate/gate_stats.hpp"
+#include "verification/ensemble/golden_ensemble.hpp"
+
+namespace rocksph {
+
+inline constexpr const char* gate_settings_schema = "rocksph.gate/1";
+
+struct GateMargin {
+  std::string metric;     // a name of ensemble_metrics()
+  std::size_t index = 0;  // into ensemble_metrics()
+  bool relative = true;   // value x |golden mean of the scheme|, else value in the metric's unit
+  double value = 0;
+  double floor = 0;       // relative: the smallest margin, in the metric's unit (a golden mean near 0)
+  std::string why;
+};
+
+struct GateSettings {
+  double alpha = 0.05;               // family-wise, over schemes x metrics and over looks
+  std::vector<GateMargin> margins;   // the gated metrics
+  double elastic_tolerance = 1e-4;   // max |sigma_a difference| / golden peak before the first AE event
+  std::string elastic_why;
+};
+
+// reference/gate.json; InputError naming the field ("margins[2].value: must be > 0").
+GateSettings gate_settings_from_json(const nlohmann::json& j);
+
+// The elastic layer of one pair of runs: the samples before the first AE event of both (the runs
+// sample the same steps), the largest |difference| / golden peak stress, bitwise equal or not.
+struct ElasticDifference {
+  std::size_t samples = 0;
+  double max_of_peak = 0;
+  bool bitwise = true;
+};
+ElasticDifference elastic_difference(const EnsembleMember& golden, const EnsembleMember& candidate);
+
+// One scheme's paired runs: reference[i] and candidate[i] share the seed (the cohesion field).
+struct SchemeSample {
+  int scheme = 0;
+  std::vector<const EnsembleMember*> reference, candidate;
+  std::vector<double> scale;  // per ensemble metric: the golden mean over all its seeds
+};
+
+struct GateCell {
+  int scheme = 0;
+  std::string metric;
+  double reference_mean = 0, candidate_mean = 0;
+  double scale = 0;           // the golden mean (the % base)
+  PairedTest test;            // margin in the metric's unit
+  double p_adjusted = 1;      // Holm over the family
+  CellVerdict verdict = CellVerdict::inconclusive;
+};
+
+struct ElasticCell {
+  int scheme = 0;
+  std::size_t samples = 0;         // compared curve samples, all seeds
+  double max_difference = 0;       // max |candidate - golden| / golden peak
+  long max_first_ae_shift = 0;     // max |difference of the first AE step| (reported, not judged)
+  CellVerdict verdict = CellVerdict::identical;
+};
+
+struct GateLook {
+  std::size_t seeds = 0;
+  double alpha = 0.05;              // this look's level (alpha / looks)
+  bool fingerprints_identical = false;
+  std::vector<ElasticCell> elastic;
+  std::vector<GateCell> cells;      // scheme-major, margins order
+  CellVerdict overall = CellVerdict::inconclusive;
+  std::size_t count(CellVerdict v) const;
+};
+
+// Judges one look. Throws std::invalid_argument when a sample's two sides differ in length.
+GateLook judge_gate(const std::vector<SchemeSample>& samples, const GateSettings& settings, double alpha);
+
+// The overall verdict against what the user expects: 0 matches, 1 does not, 3 inconclusive.
+// expect_changed false: identical or equivalent match; true: changed matches.
+int gate_exit_status(CellVerdict overall, bool expect_changed);
+
+// "group.key: a -> b" for every parameter that differs between two parameter sets.
+std::vector<std::string> parameter_differences(const RunParams& from, const RunParams& to);
+}  // namespace rocksph

@@ -1,0 +1,202 @@
+#include "verification/report/convergence_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "solver/params.hpp"
+#include "verification/documents/atomic_file.hpp"
+#include "verification/report/gnuplot.hpp"
+
+namespace rocksph {
+
+namespace {
+
+using json = nlohmann::json;
+
+const json& at(const json& j, const char* key, const std::string& path) {
+  if (!j.is_object() || !j.contains(key)) throw InputError("convergence." + path + key, "missing");
+  return j.at(key);
+}
+double number(const json& v) { return v.is_number() ? v.get<double>() : std::nan(""); }
+std::string f(double v, const char* pattern) {
+  if (!std::isfinite(v)) return "n/a";
+  char b[64];
+  std::snprintf(b, sizeof b, pattern, v);
+  return b;
+}
+std::string pct(double v) { return std::isfinite(v) ? f(100 * v, "%+.2f") + "%" : "n/a"; }
+std::string series_name(const json& s) {
+  return "h/dx " + f(number(s.at("h_over_dx")), "%g") + (s.at("gradient_correction").get<bool>() ? ", corrected" : ", plain");
+}
+
+// Every dx of a list of levels, coarse to fine.
+std::vector<double> dx_columns(const json& levels_of_all) {
+  std::set<double, std::greater<>> dxs;
+  for (const auto& levels : levels_of_all)
+    for (const auto& l : levels) dxs.insert(number(l.at("dx_mm")));
+  return {dxs.begin(), dxs.end()};
+}
+
+// The level lists of every quantity of every series of a part ("elastic" or "failure").
+json levels_of(const json& part, const std::string& name) {
+  json all = json::array();
+  for (const auto& s : part)
+    for (const auto& q : at(s, "quantities", name + "[].")) all.push_back(at(q, "levels", name + "[].quantities[]."));
+  return all;
+}
+
+void elastic_part(const json& elastic, std::ostringstream& md, std::string& dat, std::string& plot) {
+  const auto dxs = dx_columns(levels_of(elastic, "elastic"));
+  md << "### Elastic: against the continuum and against the discretisation's limit\n\n"
+        "Each cell: the error against the continuum (SPEC.md §8), and in brackets against the limit the "
+        "discretisation tends to at fixed h/dx (SPEC.md §4: the lattice factor f(h/dx), computed here from the "
+        "kernel's formula).\n\n| series | quantity | limit (x continuum) |";
+  for (double d : dxs) md << " dx = " << f(d, "%g") << " mm |";
+  md << "\n|---|---|---|";
+  for (std::size_t k = 0; k < dxs.size(); ++k) md << "---|";
+  md << "\n";
+  std::vector<std::string> statements;
+  std::size_t block = 0;
+  std::map<std::string, std::string> panels;  // quantity -> plot clauses
+  for (const auto& s : elastic) {
+    for (const auto& q : s.at("quantities")) {
+      const std::string name = q.at("quantity");
+      md << "| " << series_name(s) << " | " << name << " | " << f(number(q.at("limit_factor")), "%.4f") << " |";
+      for (double d : dxs) {
+        std::string cell = "—";
+        for (const auto& l : q.at("levels"))
+          if (number(l.at("dx_mm")) == d)
+            cell = pct(number(l.at("error_vs_continuum"))) + " (" + pct(number(l.at("error_vs_limit"))) + ")";
+        md << " " << cell << " |";
+      }
+      md << "\n";
+      statements.push_back(series_name(s) + ", " + name + ": " + q.at("statement").get<std::string>());
+      dat += "# " + series_name(s) + " " + name + ": dx_mm value/continuum\n";
+      for (const auto& l : q.at("levels"))
+        dat += f(number(l.at("dx_mm")), "%.6g") + " " + f(1.0 + number(l.at("error_vs_continuum")), "%.8g") + "\n";
+      dat += "\n\n";
+      std::string& p = panels[name];
+      p += std::string(p.empty() ? "" : ", \\\n     ") + "'convergence_elastic.dat' index " + std::to_string(block++) +
+           " using 1:2 with linespoints lw 2 title " + gp_str(series_name(s));
+    }
+  }
+  md << "\n";
+  for (const auto& st : statements) md << "- " << st << "\n";
+  md << "\n";
+  plot = "set multiplot layout 1,3\nset logscale x 2\nset xlabel 'dx (mm)'\nset ylabel 'measured / continuum'\n"
+         "set grid lc rgb '#dddddd'\nset termoption noenhanced\nset key bottom right font ',9'\n";
+  for (const auto& [name, clauses] : panels) plot += "set title " + gp_str(name) + "\nplot " + clauses + ", 1 with lines dt 2 lc rgb 'black' title 'continuum'\n";
+  plot += "unset multiplot\n";
+}
+
+void failure_part(const json& failure, std::ostringstream& md, std::string& dat, std::string& plot) {
+  const auto dxs = dx_columns(levels_of(failure, "failure"));
+  md << "### Failure: per scheme over seeds, the material held fixed\n\n"
+        "The cohesion field is drawn on 1 mm cells (`heterogeneity.cell`), so every dx sees the same material; "
+        "each cell: the mean over the seeds ± their sd. Richardson over the three finest levels of the means "
+        "(R = (f_medium - f_fine) / (f_coarse - f_medium); monotone when 0 < R < 1, then the observed order p, "
+        "the extrapolated value and Roache's GCI with the factor 1.25). *1 mm error*: the paper's resolution "
+        "against the extrapolated value (or, when the sequence is not monotone, against the finest level).\n\n";
+  std::map<std::string, std::string> panels;
+  std::map<std::string, std::string> units;
+  std::vector<std::string> order;
+  std::size_t block = 0;
+  for (const auto& s : failure) {
+    const int scheme = s.at("scheme").get<int>();
+    md << "**Scheme " << scheme << "** (m = " << f(number(s.at("m")), "%g") << ", seeds " << s.at("seeds").dump()
+       << ")\n\n| quantity |";
+    for (double d : dxs) md << " " << f(d, "%g") << " mm |";
+    md << " finest three | order | extrapolated | 1 mm error |\n|---|";
+    for (std::size_t k = 0; k < dxs.size(); ++k) md << "---|";
+    md << "---|---|---|---|\n";
+    std::vector<std::string> statements;
+    for (const auto& q : s.at("quantities")) {
+      const std::string name = q.at("quantity");
+      md << "| " << name << " (" << q.at("unit").get<std::string>() << ") |";
+      for (double d : dxs) {
+        std::string cell = "—";
+        for (const auto& l : q.at("levels"))
+          if (number(l.at("dx_mm")) == d) cell = f(number(l.at("mean")), "%.4g") + " ± " + f(number(l.at("sd")), "%.2g");
+        md << " " << cell << " |";
+      }
+      if (q.contains("richardson_finest")) {
+        const json& r = q.at("richardson_finest");
+        md << " " << r.at("behaviour").get<std::string>() << " | " << f(number(r.at("observed_order")), "%.2f") << " | "
+           << f(number(r.at("extrapolated")), "%.4g") << " | "
+           << (q.contains("paper_resolution_error") ? pct(number(q.at("paper_resolution_error"))) : "—") << " |\n";
+      } else {
+        md << " — | — | — | — |\n";
+      }
+      statements.push_back(name + ": " + q.at("statement").get<std::string>());
+      dat += "# scheme " + std::to_string(scheme) + " " + name + ": dx_mm mean min max\n";
+      for (const auto& l : q.at("levels"))
+        dat += f(number(l.at("dx_mm")), "%.6g") + " " + f(number(l.at("mean")), "%.8g") + " " +
+               f(number(l.at("min")), "%.8g") + " " + f(number(l.at("max")), "%.8g") + "\n";
+      dat += "\n\n";
+      if (!panels.count(name)) order.push_back(name);
+      units[name] = q.at("unit");
+      std::string& p = panels[name];
+      p += std::string(p.empty() ? "" : ", \\\n     ") + "'convergence_failure.dat' index " + std::to_string(block++) +
+           " using 1:2:3:4 with yerrorlines lw 2 title " + gp_str("scheme " + std::to_string(scheme));
+    }
+    md << "\n";
+    for (const auto& st : statements) md << "- " << st << "\n";
+    md << "\n";
+  }
+  plot = "set multiplot layout 2," + std::to_string((order.size() + 1) / 2) +
+         "\nset logscale x 2\nset xlabel 'dx (mm)'\nset grid lc rgb '#dddddd'\nset termoption noenhanced\n"
+         "set key top left font ',8'\n";
+  for (const auto& name : order)
+    plot += "set title " + gp_str(name + " (" + units[name] + "): seed mean, bars min-max") + " font ',10'\nplot " + panels[name] + "\n";
+  plot += "unset multiplot\n";
+}
+
+}  // namespace
+
+ReportSection convergence_section(const json& study, const std::filesystem::path& out_dir) {
+  if (!study.is_object() || study.value("schema", "") != "rocksph.convergence/1")
+    throw InputError("convergence.schema", "must be rocksph.convergence/1");
+  ReportSection sec;
+  sec.title = "Solution verification: refinement of the lattice";
+  std::ostringstream md;
+  md << "The committed study `convergence/convergence.json` of the reference folder (written by `rocksph converge`, re-run with "
+        "`scripts/converge.sh`; not re-run by `reproduce`). dt scales with dx (the same Courant number at the same "
+        "h/dx), the steps, the curve sampling and the AE-rate bin with 1/dx (the same final strain and the same "
+        "bin in time).\n\n";
+  if (study.contains("summary"))
+    for (const auto& line : study.at("summary")) md << "- " << line.get<std::string>() << "\n";
+  md << "\n";
+  std::string elastic_dat, elastic_plot, failure_dat, failure_plot;
+  const bool has_elastic = study.contains("elastic") && !study.at("elastic").empty();
+  const bool has_failure = study.contains("failure") && !study.at("failure").empty();
+  if (has_elastic) elastic_part(study.at("elastic"), md, elastic_dat, elastic_plot);
+  if (has_failure) failure_part(study.at("failure"), md, failure_dat, failure_plot);
+  if (study.contains("failure_golden_check") && study["failure_golden_check"].value("compared", 0) > 0) {
+    const json& g = study["failure_golden_check"];
+    md << "The fixed 1 mm grid at dx = 1 mm is the ordinary per-particle field: " << g.value("identical", 0) << " of "
+       << g.value("compared", 0) << " of the study's 1 mm runs have the golden ensemble's fingerprints "
+       << "(`golden/ensemble.json`), bit for bit.\n\n";
+  }
+  if (study.contains("cost")) {
+    const json& c = study.at("cost");
+    md << "**Cost**: " << f(number(c.value("total_seconds", json(nullptr))) / 60, "%.1f") << " min on this machine ("
+       << c.value("note", std::string()) << ").\n\n";
+  }
+  sec.markdown = md.str();
+  const Gnuplot gp(out_dir, "the convergence figures");
+  const std::string header = "# the solution-verification section of rocksph's report (verification/report/convergence_report.cpp).\n";
+  if (has_elastic) {
+    write_file_atomic(out_dir / "convergence_elastic.dat", elastic_dat);
+    sec.figures.push_back(gp.render("convergence_elastic", 1500, 500, header + "# Re-run: gnuplot convergence_elastic.gp\n", elastic_plot));
+  }
+  if (has_failure) {
+    write_file_atomic(out_dir / "convergence_failure.dat", failure_dat);
+    sec.figures.push_back(gp.render("convergence_failure", 1800, 850, header + "# Re-run: gnuplot convergence_failure.gp\n", failure_plot));
+  }
+  return sec;
+}
+
+}  // namespace rocksph
