@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Mutation testing of the default suite (issue 10): a fixed list of one-character slips in the
+# Mutation testing of the default suite: a fixed list of one-character slips in the
 # stress-drop map, the solver, the neighbour list, the trend checks and the golden comparison. Each
 # mutant is applied to a scratch copy of the source tree (the working tree is never touched), built
 # incrementally in a dedicated build folder, run against the default unit tests (those of ctest -L

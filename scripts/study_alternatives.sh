@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# The study of why some of the paper's AE trends are not reproduced (issue 4): the same Weibull-seed
+# The study of why some of the paper's AE trends are not reproduced: the same Weibull-seed
 # ensemble (every scheme on seeds 1..N) under each alternative reading of what the paper leaves
 # open — platen friction, the x0 reading, the artificial viscosity, the kernel-gradient correction,
-# unilateral platens that push but never pull (issue 12) — against SPEC.md's defaults. Nothing here changes a default; each variant is a --config file.
+# unilateral platens that push but never pull — against SPEC.md's defaults. Nothing here changes a default; each variant is a --config file.
 #   scripts/study_alternatives.sh [BUILD_DIR] [OUT_DIR] [SEEDS]
 #   VARIANTS="default unilateral_platens" scripts/study_alternatives.sh ...   (only those variants)
 # Writes OUT_DIR/<variant>/ensemble.json (resumable: an interrupted study keeps its finished runs)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Where the tensile failures of an ensemble were (issue 12): per scheme, the mean per run of the
+# Where the tensile failures of an ensemble were: per scheme, the mean per run of the
 # tensile AE events, of those after the peak, and where those post-peak events lie: in the main
 # shear band (the largest 8-connected cluster of failed particles at the end, as trends.cpp's
 # main_shear_band), else within ROWS rows of the bottom, else within ROWS rows of the platen, else

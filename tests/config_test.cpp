@@ -160,7 +160,7 @@ TEST(Config, PlatenMustBeNamed) {
             Platen::bonded);
 }
 
-// Unilateral walls (issue 12). The default writes no key, so the parameters of the goldens and of
+// Unilateral walls. The default writes no key, so the parameters of the goldens and of
 // every result from before the option compare equal key for key, and a missing key reads as
 // bilateral, so their ensembles resume.
 TEST(Config, ContactKeysOnlyWhenUnilateral) {

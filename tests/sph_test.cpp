@@ -295,7 +295,7 @@ TEST(Sph, TimeStepBeyondTheCourantLimitStopsWithinAFewSteps) {
   EXPECT_LE(b.memory_end, 2 * b.memory_start) << b.what;
 }
 
-// The slip of issue 10: the linear term of the artificial viscosity with the wrong sign, i.e. a
+// A one-character slip: the linear term of the artificial viscosity with the wrong sign, i.e. a
 // negative alpha (validate() refuses it). Approaching pairs are then pushed together: before these
 // checks the run went on clumping, 50 times slower, the neighbour list growing to 20 GB. It must
 // stop within a bounded number of steps, its memory bounded (at step 57 here: a density of 1318
@@ -320,7 +320,7 @@ TEST(Sph, StableRunIsNotFlagged) {
   EXPECT_NO_THROW(run_specimen(p, 1));
 }
 
-// Unilateral walls (loading.contact, issue 12).
+// Unilateral walls (loading.contact).
 namespace {
 RunParams small_elastic_run(Contact top, Contact bottom) {
   RunParams p = small_failure_run();

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Hostile input (issue 10): every case must end in a one-line error naming the field (or, in a
+# Hostile input: every case must end in a one-line error naming the field (or, in a
 # --batch stream, one error answer for the bad line while the stream goes on), never in a crash, a
 # silent wrap, an unbounded allocation or an exit 0 on a failed write.
 set -u

@@ -1,5 +1,5 @@
 #pragma once
-// Elastic verification of the SPH solver (issue 3): wave speeds and the plane-strain modulus.
+// Elastic verification of the SPH solver: wave speeds and the plane-strain modulus.
 #include <vector>
 
 #include "solver/params.hpp"

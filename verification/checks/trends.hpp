@@ -39,7 +39,7 @@ std::vector<Check> trend_checks(const std::vector<nlohmann::json>& results);
 // about the paper, not a failure of the software (the sanity checks, named otherwise, must pass).
 bool is_paper_trend(const Check& c);
 
-// AE counts move by about +-30% between cohesion fields (issue 4): a single-field difference of
+// AE counts move by about +-30% between cohesion fields (README, Weibull-seed ensembles): a single-field difference of
 // two schemes smaller than this share of their mean is within that noise.
 inline constexpr double ae_seed_noise = 0.30;
 

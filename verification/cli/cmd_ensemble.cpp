@@ -1,4 +1,4 @@
-// rocksph ensemble: the paper's schemes over many Weibull seeds (issue 6).
+// rocksph ensemble: the paper's schemes over many Weibull seeds.
 //   rocksph ensemble --seeds N | --seed-list 1,7,99  [--schemes 1,2,3,4 | --shapes 2.5,3]
 //                    [--jobs J] [--out DIR] [--config FILE.json] [--steps N] [--threads T] [--quiet]
 //   mpirun -np K rocksph ensemble ...   (a build with ROCKSPH_MPI=ON)
