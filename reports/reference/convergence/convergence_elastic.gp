@@ -1,4 +1,4 @@
-# the solution-verification section of rocksph's report (verification/convergence_report.cpp).
+# the solution-verification section of rocksph's report (verification/report/convergence_report.cpp).
 # Re-run: gnuplot convergence_elastic.gp
 if (!exists('out')) out = 'convergence_elastic.png'
 set terminal pngcairo size 1500,500 enhanced font 'Sans,11'

@@ -1,4 +1,4 @@
-# the solution-verification section of rocksph's report (verification/convergence_report.cpp).
+# the solution-verification section of rocksph's report (verification/report/convergence_report.cpp).
 # Re-run: gnuplot convergence_failure.gp
 if (!exists('out')) out = 'convergence_failure.png'
 set terminal pngcairo size 1800,850 enhanced font 'Sans,11'

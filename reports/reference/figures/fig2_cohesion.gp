@@ -1,4 +1,4 @@
-# fig2_cohesion: made by rocksph's report (verification/report.cpp). Re-run: gnuplot fig2_cohesion.gp
+# fig2_cohesion: made by rocksph's report (verification/report/report.cpp). Re-run: gnuplot fig2_cohesion.gp
 if (!exists('out')) out = 'fig2_cohesion.png'
 set terminal pngcairo size 1520,560 enhanced font 'Sans,11'
 set encoding utf8

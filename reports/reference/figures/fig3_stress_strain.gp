@@ -1,4 +1,4 @@
-# fig3_stress_strain: made by rocksph's report (verification/report.cpp). Re-run: gnuplot fig3_stress_strain.gp
+# fig3_stress_strain: made by rocksph's report (verification/report/report.cpp). Re-run: gnuplot fig3_stress_strain.gp
 if (!exists('out')) out = 'fig3_stress_strain.png'
 set terminal pngcairo size 1100,760 enhanced font 'Sans,11'
 set encoding utf8

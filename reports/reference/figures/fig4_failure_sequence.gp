@@ -1,4 +1,4 @@
-# fig4_failure_sequence: made by rocksph's report (verification/report.cpp). Re-run: gnuplot fig4_failure_sequence.gp
+# fig4_failure_sequence: made by rocksph's report (verification/report/report.cpp). Re-run: gnuplot fig4_failure_sequence.gp
 if (!exists('out')) out = 'fig4_failure_sequence.png'
 set terminal pngcairo size 1800,670 enhanced font 'Sans,11'
 set encoding utf8

@@ -1,4 +1,4 @@
-# fig5_failure_maps: made by rocksph's report (verification/report.cpp). Re-run: gnuplot fig5_failure_maps.gp
+# fig5_failure_maps: made by rocksph's report (verification/report/report.cpp). Re-run: gnuplot fig5_failure_maps.gp
 if (!exists('out')) out = 'fig5_failure_maps.png'
 set terminal pngcairo size 1440,770 enhanced font 'Sans,11'
 set encoding utf8

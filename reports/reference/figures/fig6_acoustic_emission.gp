@@ -1,4 +1,4 @@
-# fig6_acoustic_emission: made by rocksph's report (verification/report.cpp). Re-run: gnuplot fig6_acoustic_emission.gp
+# fig6_acoustic_emission: made by rocksph's report (verification/report/report.cpp). Re-run: gnuplot fig6_acoustic_emission.gp
 if (!exists('out')) out = 'fig6_acoustic_emission.png'
 set terminal pngcairo size 1400,1040 enhanced font 'Sans,11'
 set encoding utf8

@@ -1,4 +1,4 @@
-# gate_operating_characteristic: the gate section of rocksph's report (verification/gate_report.cpp).
+# gate_operating_characteristic: the gate section of rocksph's report (verification/report/gate_report.cpp).
 # Re-run: gnuplot gate_operating_characteristic.gp
 if (!exists('out')) out = 'gate_operating_characteristic.png'
 set terminal pngcairo size 1000,600 enhanced font 'Sans,11'
