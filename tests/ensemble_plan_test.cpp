@@ -13,6 +13,8 @@
 #include "verification/ensemble/ensemble_plan.hpp"
 #include "verification/documents/result_io.hpp"
 
+#include "ensemble_fixture.hpp"
+
 namespace rocksph {
 namespace {
 
@@ -78,24 +80,8 @@ TEST(Ensemble, AShapeBelowTheMinimumIsFiledUnderTheOptionOnce) {
   }
 }
 
-class EnsembleResume : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("rocksph_ensemble_test." + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    base_.geometry.width = 0.006;
-    base_.geometry.height = 0.012;
-    base_.numerics.steps = 10;
-    plan_ = plan_ensemble(base_, parse_scheme_list("1,4"), {1, 2});
-    for (const auto& r : plan_.runs) write_result(dir_ / r.dir, run_specimen(r.params, 1), nlohmann::json::object());
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path file(std::size_t run) const { return dir_ / plan_.runs[run].dir / "result.json"; }
-
-  fs::path dir_;
-  RunParams base_;
-  EnsemblePlan plan_;
-};
+// The ensemble of ensemble_fixture.hpp.
+class EnsembleResume : public SmallEnsembleOnDisk {};
 
 TEST_F(EnsembleResume, CompleteRunsAreKept) {
   EXPECT_TRUE(check_existing_run(file(0), plan_.runs[0].params).keep);
