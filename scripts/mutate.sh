@@ -33,7 +33,7 @@ mutants=(
   'solver/stress_drop.cpp|  if (target < 0.0) {|  if (target <= 0.0) {|killed'
   'solver/stress_drop.cpp|out.stress = Stress2{mean + k * half_diff, mean - k * half_diff, k * s.txy};|out.stress = Stress2{mean - k * half_diff, mean + k * half_diff, k * s.txy};|killed'
   'solver/stress_drop.cpp|return Mohr{-0.5 * (s.sx + s.sy),|return Mohr{0.5 * (s.sx + s.sy),|killed'
-  'solver/stress_drop.cpp|  const double rt0 = m.k1 * rt;|  const double rt0 = m.k2 * rt;|killed'
+  'solver/stress_drop.cpp|  const double rt0 = m.k1() * rt;|  const double rt0 = m.k2() * rt;|killed'
   'solver/stress_drop.cpp|    out.stress = Stress2{d.rt1, d.rt1, 0.0};|    out.stress = Stress2{d.rt0, d.rt0, 0.0};|killed'
   'solver/sph.cpp|const double pi_ij = (-av_c * mu + beta * mu * mu)|const double pi_ij = (av_c * mu + beta * mu * mu)|killed'
   'solver/sph.cpp|const double visc = vr < 0 ? pi_ij : 0.0;|const double visc = vr > 0 ? pi_ij : 0.0;|killed'

@@ -292,7 +292,9 @@ SphSolver::SphSolver(const RunParams& params, Particles particles, BoundaryConfi
       p_(std::move(particles)),
       boundaries_(boundaries),
       kernel_(params.geometry.h_over_dx * params.geometry.dx),
-      threads_(threads > 0 ? threads : omp_get_max_threads()) {
+      threads_(threads > 0 ? threads : omp_get_max_threads()),
+      strength_(params.heterogeneity.weibull_x0, radians(params.material.phi0_deg), radians(params.material.phi1_deg),
+                params.material.k1, params.material.k2) {
   const Elastic e(params.material);
   dt_ = params.numerics.dt;
   lambda_ = e.lambda;
@@ -301,9 +303,6 @@ SphSolver::SphSolver(const RunParams& params, Particles particles, BoundaryConfi
   h_ = kernel_.h();
   eta2h2_ = params.numerics.av_eta * params.numerics.av_eta * h_ * h_;
   height_ = p_.ny * params.geometry.dx;
-  phi0_ = radians(params.material.phi0_deg);
-  phi1_ = radians(params.material.phi1_deg);
-  trig_ = friction_trig(phi0_, phi1_);
   walls_ = {p_.nx * params.geometry.dx, height_, params.loading.platen_velocity,
             params.loading.platen == Platen::bonded};
   walls_.unilateral_top = params.loading.contact == Contact::unilateral;
@@ -341,7 +340,6 @@ void SphSolver::update_stress() {
   const bool jaumann = params_.numerics.jaumann;
   const bool failure = params_.material.failure;
   const bool correct = params_.numerics.gradient_correction;
-  const double k1 = params_.material.k1, k2 = params_.material.k2;
   const double* volume = volume_.data();
   const double slim = stress_limit_, rho_lo = rho_lo_, rho_hi = rho_hi_;
   bool bad = false;  // a stress or density out of bounds, or not finite
@@ -384,8 +382,8 @@ void SphSolver::update_stress() {
     double sxy = p_.sxy[i] + dt_ * dsxy;
     unsigned char flag = 0;
     if (failure) {
-      const Strength s{p_.cohesion[i], phi0_, phi1_, k1, k2};
-      const DropResult r = stress_drop_unchecked(Stress2{sxx, syy, sxy}, s, p_.state[i], trig_);
+      const DropResult r =
+          stress_drop_unchecked(Stress2{sxx, syy, sxy}, strength_.with_cohesion(p_.cohesion[i]), p_.state[i]);
       sxx = r.stress.sx, syy = r.stress.sy, sxy = r.stress.txy;
       p_.state[i] = r.state;
       if (r.event == FailureEvent::tensile) flag |= flag_ae_tensile;

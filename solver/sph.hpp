@@ -84,8 +84,9 @@ class SphSolver {
   long releases_ = 0;
   bool unilateral_ = false;
   double dt_, lambda_, shear_, c_sound_, h_, height_, eta2h2_;
-  double phi0_, phi1_;
-  FrictionTrig trig_;
+  // The material's friction and tensile ratios, with the cohesion scale in place of each particle's
+  // own cohesion, which update_stress() puts in (with_cohesion).
+  Strength strength_;
   // The stability bounds (step()): speed^2, stress magnitude, density interval, list candidates.
   double v2_limit_, stress_limit_, rho_lo_, rho_hi_;
   int max_candidates_;

@@ -80,10 +80,10 @@ struct Derived {
   double sin1;  // sinφ1
 };
 
-Derived derive(const Strength& m, const FrictionTrig& t) {
-  const double rt = m.cohesion / t.tan_phi0;
-  const double rt0 = m.k1 * rt;
-  return Derived{rt, rt0, m.k2 * rt0, t.sin_phi0, t.sin_phi1};
+Derived derive(const Strength& m) {
+  const double rt = m.cohesion() / m.tan_phi0();
+  const double rt0 = m.k1() * rt;
+  return Derived{rt, rt0, m.k2() * rt0, m.sin_phi0(), m.sin_phi1()};
 }
 
 // The initial Mohr-Coulomb line (Rt + C) sinφ0.
@@ -127,20 +127,30 @@ bool finite_bounded(double v) { return std::isfinite(v) && std::abs(v) <= max_ma
 
 }  // namespace
 
-double yield_radius(FailureState state, double centre, const Strength& m) {
-  return radius(state, centre, derive(m, friction_trig(m.phi0, m.phi1)));
+Strength::Strength(double cohesion, double phi0, double phi1, double k1, double k2)
+    : cohesion_(cohesion), tan_phi0_(std::tan(phi0)), sin_phi0_(std::sin(phi0)), sin_phi1_(std::sin(phi1)), k1_(k1),
+      k2_(k2) {
+  require(finite_bounded(cohesion) && cohesion > 0.0, "c", "must be finite and > 0");
+  require(std::isfinite(phi0) && phi0 > 0.0 && phi0 < std::numbers::pi / 2, "phi0",
+          "must lie in (0, pi/2) rad, i.e. (0, 90) degrees");
+  require(std::isfinite(phi1) && phi1 > 0.0 && phi1 <= phi0, "phi1", "must lie in (0, phi0]");
+  require(std::isfinite(k1) && k1 > 0.0 && k1 <= 1.0, "k1", "must lie in (0, 1]");
+  require(std::isfinite(k2) && k2 > 0.0 && k2 <= 1.0, "k2", "must lie in (0, 1]");
 }
 
-FrictionTrig friction_trig(double phi0, double phi1) {
-  return FrictionTrig{std::tan(phi0), std::sin(phi0), std::sin(phi1)};
+double yield_radius(FailureState state, double centre, const Strength& m) {
+  return radius(state, centre, derive(m));
+}
+
+void check_stress(const Stress2& s) {
+  const std::string bound = "must be finite with magnitude <= 1e100";
+  require(finite_bounded(s.sx), "sx", bound);
+  require(finite_bounded(s.sy), "sy", bound);
+  require(finite_bounded(s.txy), "txy", bound);
 }
 
 DropResult stress_drop_unchecked(const Stress2& s, const Strength& m, FailureState state) {
-  return stress_drop_unchecked(s, m, state, friction_trig(m.phi0, m.phi1));
-}
-
-DropResult stress_drop_unchecked(const Stress2& s, const Strength& m, FailureState state, const FrictionTrig& trig) {
-  const Derived d = derive(m, trig);
+  const Derived d = derive(m);
   const Mohr mc = mohr_of(s);
   DropResult out{s, state, FailureEvent::none, 1.0, mc.radius, mc.radius, false};
   transition(mc.centre, mc.radius, d, out.state, out.event);
@@ -165,16 +175,7 @@ DropResult stress_drop_unchecked(const Stress2& s, const Strength& m, FailureSta
 }
 
 DropResult stress_drop(const Stress2& s, const Strength& m, FailureState state) {
-  const std::string bound = "must be finite with magnitude <= 1e100";
-  require(finite_bounded(s.sx), "sx", bound);
-  require(finite_bounded(s.sy), "sy", bound);
-  require(finite_bounded(s.txy), "txy", bound);
-  require(finite_bounded(m.cohesion) && m.cohesion > 0.0, "c", "must be finite and > 0");
-  require(std::isfinite(m.phi0) && m.phi0 > 0.0 && m.phi0 < std::numbers::pi / 2, "phi0",
-          "must lie in (0, pi/2) rad, i.e. (0, 90) degrees");
-  require(std::isfinite(m.phi1) && m.phi1 > 0.0 && m.phi1 <= m.phi0, "phi1", "must lie in (0, phi0]");
-  require(std::isfinite(m.k1) && m.k1 > 0.0 && m.k1 <= 1.0, "k1", "must lie in (0, 1]");
-  require(std::isfinite(m.k2) && m.k2 > 0.0 && m.k2 <= 1.0, "k2", "must lie in (0, 1]");
+  check_stress(s);
   require(static_cast<unsigned>(state) <= static_cast<unsigned>(FailureState::shear), "state",
           "invalid failure state");
   return stress_drop_unchecked(s, m, state);

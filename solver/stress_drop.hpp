@@ -18,13 +18,33 @@ struct Stress2 {
   double sx, sy, txy;
 };
 
-// Strength of one particle. Angles in radians.
-struct Strength {
-  double cohesion;  // c > 0
-  double phi0;      // initial friction angle, (0, pi/2)
-  double phi1;      // residual friction angle, (0, phi0]
-  double k1;        // Rt0 = k1 Rt, (0, 1]
-  double k2;        // Rt1 = k2 Rt0, (0, 1]
+// Strength of one particle: what the map reads and nothing it ignores. The friction angles enter
+// only through their trigonometry, taken once here; the map never sees an angle, so no angle can
+// disagree with the values it uses.
+class Strength {
+ public:
+  // Angles in radians. Throws InputError naming the first bad field, in the order c, phi0, phi1,
+  // k1, k2: c finite > 0; phi0 in (0, pi/2); phi1 in (0, phi0]; k1 (Rt0 = k1 Rt) and k2
+  // (Rt1 = k2 Rt0) in (0, 1].
+  Strength(double cohesion, double phi0, double phi1, double k1, double k2);
+
+  // The same friction and tensile ratios with another cohesion, unchecked: for the solver, whose
+  // cohesions are drawn and validated once (SPEC.md §6), building one Strength per particle per step.
+  Strength with_cohesion(double cohesion) const {
+    Strength s = *this;
+    s.cohesion_ = cohesion;
+    return s;
+  }
+
+  double cohesion() const { return cohesion_; }
+  double tan_phi0() const { return tan_phi0_; }  // Rt = c / tan phi0
+  double sin_phi0() const { return sin_phi0_; }  // the initial line (Rt + C) sin phi0
+  double sin_phi1() const { return sin_phi1_; }  // the residual line (Rt + C) sin phi1
+  double k1() const { return k1_; }
+  double k2() const { return k2_; }
+
+ private:
+  double cohesion_, tan_phi0_, sin_phi0_, sin_phi1_, k1_, k2_;
 };
 
 struct DropResult {
@@ -37,20 +57,16 @@ struct DropResult {
   bool capped;         // the edge cap of SPEC.md §5.5 applied
 };
 
-// Throws InputError naming the field on non-finite stress or out-of-range strength
-// ("sx", "sy", "txy", "c", "phi0", "phi1", "k1", "k2"). Never returns NaN or infinity.
+// Throws InputError naming the field on a non-finite or huge stress ("sx", "sy", "txy", magnitude
+// <= 1e100, so the square in Eq. 5 cannot overflow).
+void check_stress(const Stress2& s);
+
+// Checks the stress (check_stress) and the state ("state"), then maps. A Strength is valid by
+// construction. Never returns NaN or infinity.
 DropResult stress_drop(const Stress2& s, const Strength& m, FailureState state);
 
 // The same map without validation, for the solver's inner loop (inputs already validated once).
 DropResult stress_drop_unchecked(const Stress2& s, const Strength& m, FailureState state);
-
-// The friction angles' trigonometry, computed once per material rather than once per call: the
-// solver calls the map for every particle at every step.
-struct FrictionTrig {
-  double tan_phi0, sin_phi0, sin_phi1;
-};
-FrictionTrig friction_trig(double phi0, double phi1);
-DropResult stress_drop_unchecked(const Stress2& s, const Strength& m, FailureState state, const FrictionTrig& trig);
 
 // Yield radius R(C) of a state (SPEC.md §5), C compression-positive centre.
 double yield_radius(FailureState state, double centre, const Strength& m);

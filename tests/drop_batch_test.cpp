@@ -30,6 +30,24 @@ TEST(DropBatch, ABadLineNamesItsFieldAndLine) {
   EXPECT_EQ(out["error"].get<std::string>().rfind("sx: must be a number", 0), 0u) << out.dump();
 }
 
+// The stress is checked before the strength is built, so a line bad in both names the stress, and a
+// line bad in two strength fields names the first of c, phi0, phi1, k1, k2.
+TEST(DropBatch, ALineBadInTwoPlacesNamesTheStressThenTheStrengthInOrder) {
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"sx": 1e300, "sy": 0, "txy": 0, "c": -1, "phi0": 95})", "sx"},
+      {R"({"sx": 0, "sy": 0, "txy": 2e100, "c": 30, "k1": 0})", "txy"},
+      {R"({"sx": 0, "sy": 0, "txy": 0, "c": 0, "phi0": 95})", "c"},
+      {R"({"sx": 0, "sy": 0, "txy": 0, "c": 30, "phi0": 90, "phi1": 95})", "phi0"},
+      {R"({"sx": 0, "sy": 0, "txy": 0, "c": 30, "phi1": 40, "k2": 2})", "phi1"},
+      {R"({"sx": 0, "sy": 0, "txy": 0, "c": 30, "k1": 1.5, "k2": 0})", "k1"},
+  };
+  for (const auto& [line, field] : cases) {
+    const auto [out, bad] = answer(line);
+    EXPECT_TRUE(bad) << line;
+    EXPECT_EQ(out["field"], field) << line << " -> " << out.dump();
+  }
+}
+
 TEST(DropBatch, TextThatIsNotAnObjectHasNoField) {
   for (const char* line : {"not json", "[1, 2]", "{\"sx\": 0,\x01}"}) {
     const auto [out, bad] = answer(line);

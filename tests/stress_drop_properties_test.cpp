@@ -56,7 +56,7 @@ FailureState any_state() {
   return *rc::gen::element(FailureState::intact, FailureState::tensile, FailureState::shear);
 }
 
-double rt_of(const Strength& m) { return m.cohesion / std::tan(m.phi0); }
+double rt_of(const Strength& m) { return m.cohesion() / m.tan_phi0(); }
 
 double scale(const Stress2& s, const Strength& m) {
   return std::max({std::abs(s.sx), std::abs(s.sy), std::abs(s.txy), rt_of(m)});
@@ -170,7 +170,7 @@ RC_GTEST_PROP(StressDropProperties, RadiusNeverIncreasesAndKInUnitInterval, ()) 
 RC_GTEST_PROP(StressDropProperties, InsideYieldRadiusIsBitUntouched, ()) {
   const Strength m = any_strength();
   const FailureState st = any_state();
-  const double rt = rt_of(m), rt1 = m.k2 * m.k1 * rt;
+  const double rt = rt_of(m), rt1 = m.k2() * m.k1() * rt;
   // A circle at a fraction f < 1 of R(C), with C > -Rt1 so that R(C) > 0 for every state.
   const double centre = -rt1 + grid(1, 400000, 1e-3);
   const double f = grid(0, 999, 1e-3), theta = grid(0, 1799, 0.1) * deg;

@@ -16,9 +16,11 @@ namespace rocksph {
 namespace {
 
 constexpr double deg = std::numbers::pi / 180.0;
-const Strength paper{30.0, 30.0 * deg, 5.0 * deg, 1.0 / 1.8, 0.5};  // c = 30 MPa
+// The paper's material with c = 30 MPa: the angles the closed forms read, and the Strength the map reads.
+const double phi0 = 30.0 * deg, phi1 = 5.0 * deg, k1 = 1.0 / 1.8, k2 = 0.5;
+const Strength paper{30.0, phi0, phi1, k1, k2};
 // Rounded exactly as the map rounds them, so that equality tests are meaningful.
-const double rt = 30.0 / std::tan(30.0 * deg), rt0 = paper.k1 * rt, rt1 = paper.k2 * rt0;
+const double rt = 30.0 / std::tan(30.0 * deg), rt0 = k1 * rt, rt1 = k2 * rt0;
 
 bool bit_equal(const Stress2& a, const Stress2& b) {
   return std::bit_cast<std::uint64_t>(a.sx) == std::bit_cast<std::uint64_t>(b.sx) &&
@@ -26,9 +28,10 @@ bool bit_equal(const Stress2& a, const Stress2& b) {
          std::bit_cast<std::uint64_t>(a.txy) == std::bit_cast<std::uint64_t>(b.txy);
 }
 
-// Uniaxial σ1 (compression-positive, along y) just past the initial line.
+// Uniaxial σ1 (compression-positive, along y) just past the initial line; every strength here has
+// φ0 = 30 degrees.
 Stress2 uniaxial_at_failure(const Strength& m) {
-  const double sigma1 = 2.0 * m.cohesion * std::cos(m.phi0) / (1.0 - std::sin(m.phi0));
+  const double sigma1 = 2.0 * m.cohesion() * std::cos(phi0) / (1.0 - std::sin(phi0));
   Stress2 s{0.0, -sigma1, 0.0};
   while (stress_drop(s, m, FailureState::intact).event == FailureEvent::none)
     s.sy = std::nextafter(s.sy, -std::numeric_limits<double>::infinity());
@@ -36,7 +39,7 @@ Stress2 uniaxial_at_failure(const Strength& m) {
 }
 
 TEST(StressDrop, WorkedUniaxialCaseSpecNumbers) {
-  const double c = paper.cohesion;
+  const double c = paper.cohesion();
   const Stress2 in = uniaxial_at_failure(paper);
   EXPECT_NEAR(-in.sy / c, 3.464, 3.464e-3);  // SPEC.md §5, to its printed precision
   const DropResult r = stress_drop(in, paper, FailureState::intact);
@@ -51,8 +54,8 @@ TEST(StressDrop, WorkedUniaxialCaseSpecNumbers) {
 }
 
 TEST(StressDrop, WorkedUniaxialCaseClosedForms) {
-  const double c = paper.cohesion, s0 = std::sin(paper.phi0), s1 = std::sin(paper.phi1);
-  const double sigma1 = 2.0 * c * std::cos(paper.phi0) / (1.0 - s0), centre = sigma1 / 2;
+  const double c = paper.cohesion(), s0 = std::sin(phi0), s1 = std::sin(phi1);
+  const double sigma1 = 2.0 * c * std::cos(phi0) / (1.0 - s0), centre = sigma1 / 2;
   const Stress2 in = uniaxial_at_failure(paper);
   EXPECT_NEAR(-in.sy, sigma1, 1e-12 * sigma1);  // the map's threshold is the closed form
   const DropResult r = stress_drop(in, paper, FailureState::intact);
@@ -103,7 +106,7 @@ TEST(StressDrop, ModeChangeOfTensileFailedParticle) {
   const DropResult r = stress_drop(in, paper, FailureState::tensile);
   EXPECT_EQ(r.event, FailureEvent::mode_change);
   EXPECT_EQ(r.state, FailureState::shear);
-  EXPECT_NEAR(r.r1, (rt + 55.0) * std::sin(paper.phi1), 1e-12 * 110);
+  EXPECT_NEAR(r.r1, (rt + 55.0) * std::sin(phi1), 1e-12 * 110);
   EXPECT_NEAR(mohr_of(r.stress).radius, r.r1, 1e-12 * 110);
 }
 
@@ -113,7 +116,7 @@ TEST(StressDrop, FailedParticleReturnsToResidualSurface) {
   const DropResult r = stress_drop(in, paper, FailureState::shear);
   EXPECT_EQ(r.event, FailureEvent::none);
   EXPECT_EQ(r.state, FailureState::shear);
-  EXPECT_NEAR(mohr_of(r.stress).radius, (rt + 60.0) * std::sin(paper.phi1), 1e-12 * 80);
+  EXPECT_NEAR(mohr_of(r.stress).radius, (rt + 60.0) * std::sin(phi1), 1e-12 * 80);
   EXPECT_NEAR(mohr_of(r.stress).centre, 60.0, 1e-12 * 80);
   // Tensile-failed, C = -5, r0 = 20 > C + Rt1 = 9.43 (and below the line 23.5): back to the cut-off.
   const DropResult t = stress_drop({25.0, -15.0, 0.0}, paper, FailureState::tensile);
@@ -221,7 +224,7 @@ TEST(StressDrop, ExactlyOnTheTensionCutOffStaysIntact) {
   const Mohr mc = mohr_of(at);
   ASSERT_EQ(mc.centre, centre);
   ASSERT_EQ(mc.radius, on);  // sqrt(t^2) = |t| in IEEE arithmetic
-  ASSERT_LT(on, (rt + centre) * std::sin(paper.phi0));
+  ASSERT_LT(on, (rt + centre) * std::sin(phi0));
   const DropResult r = stress_drop(at, paper, FailureState::intact);
   EXPECT_EQ(r.event, FailureEvent::none);
   EXPECT_EQ(r.state, FailureState::intact);
@@ -238,7 +241,7 @@ TEST(StressDrop, ExactlyOnTheTensionCutOffStaysIntact) {
 // particle fails in shear and a tensile-failed one changes mode (SPEC.md §5: "r0 >= the line").
 TEST(StressDrop, ExactlyOnTheInitialLineFailsInShear) {
   const double centre = 40.0;                           // compression 40 MPa: sx = sy = -40
-  const double line = (rt + centre) * std::sin(paper.phi0);  // 45.98, below C + Rt1 = 54.43
+  const double line = (rt + centre) * std::sin(phi0);  // 45.98, below C + Rt1 = 54.43
   const Stress2 at{-40.0, -40.0, line};
   ASSERT_EQ(mohr_of(at).centre, centre);
   ASSERT_EQ(mohr_of(at).radius, line);
@@ -249,7 +252,7 @@ TEST(StressDrop, ExactlyOnTheInitialLineFailsInShear) {
   const DropResult tensile = stress_drop(at, paper, FailureState::tensile);
   EXPECT_EQ(tensile.event, FailureEvent::mode_change);
   EXPECT_EQ(tensile.state, FailureState::shear);
-  EXPECT_NEAR(mohr_of(tensile.stress).radius, (rt + centre) * std::sin(paper.phi1), 1e-12);
+  EXPECT_NEAR(mohr_of(tensile.stress).radius, (rt + centre) * std::sin(phi1), 1e-12);
   const Stress2 inside{-40.0, -40.0, std::nextafter(line, 0.0)};
   EXPECT_EQ(stress_drop(inside, paper, FailureState::intact).event, FailureEvent::none);
   EXPECT_EQ(stress_drop(inside, paper, FailureState::tensile).event, FailureEvent::none);
@@ -293,31 +296,85 @@ TEST(StressDrop, KClampsToOneWhenNewRadiusIsNotSmaller) {
   EXPECT_TRUE(bit_equal(r.stress, in));
 }
 
-void expect_field(const Stress2& s, const Strength& m, const char* field) {
+template <class F>
+void expect_field(F&& call, const char* field) {
   try {
-    stress_drop(s, m, FailureState::intact);
+    call();
     ADD_FAILURE() << "accepted bad " << field;
   } catch (const InputError& e) {
     EXPECT_EQ(e.field, field);
   }
 }
 
+void expect_stress_field(const Stress2& s, const char* field) {
+  expect_field([&] { stress_drop(s, paper, FailureState::intact); }, field);
+}
+
+void expect_strength_field(double c, double p0, double p1, double r1, double r2, const char* field) {
+  expect_field([&] { Strength(c, p0, p1, r1, r2); }, field);
+}
+
 TEST(StressDrop, InvalidInputNamesTheField) {
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   const Stress2 ok{-1.0, -2.0, 0.5};
-  expect_field({nan, -2.0, 0.5}, paper, "sx");
-  expect_field({-1.0, inf, 0.5}, paper, "sy");
-  expect_field({-1.0, -2.0, -inf}, paper, "txy");
-  expect_field({1e300, -2.0, 0.5}, paper, "sx");
-  for (double c : {0.0, -1.0, nan, inf}) expect_field(ok, {c, paper.phi0, paper.phi1, paper.k1, paper.k2}, "c");
+  expect_stress_field({nan, -2.0, 0.5}, "sx");
+  expect_stress_field({-1.0, inf, 0.5}, "sy");
+  expect_stress_field({-1.0, -2.0, -inf}, "txy");
+  expect_stress_field({1e300, -2.0, 0.5}, "sx");
+  for (double c : {0.0, -1.0, nan, inf}) expect_strength_field(c, phi0, phi1, k1, k2, "c");
   for (double p : {0.0, -0.1, std::numbers::pi / 2, 2.0, nan})
-    expect_field(ok, {30.0, p, std::min(paper.phi1, 0.01), paper.k1, paper.k2}, "phi0");
-  for (double p : {0.0, -0.1, 31.0 * deg, nan}) expect_field(ok, {30.0, paper.phi0, p, paper.k1, paper.k2}, "phi1");
+    expect_strength_field(30.0, p, std::min(phi1, 0.01), k1, k2, "phi0");
+  for (double p : {0.0, -0.1, 31.0 * deg, nan}) expect_strength_field(30.0, phi0, p, k1, k2, "phi1");
   for (double k : {0.0, -0.5, 1.0000001, nan}) {
-    expect_field(ok, {30.0, paper.phi0, paper.phi1, k, paper.k2}, "k1");
-    expect_field(ok, {30.0, paper.phi0, paper.phi1, paper.k1, k}, "k2");
+    expect_strength_field(30.0, phi0, phi1, k, k2, "k1");
+    expect_strength_field(30.0, phi0, phi1, k1, k, "k2");
   }
-  EXPECT_NO_THROW(stress_drop(ok, {30.0, paper.phi0, paper.phi0, 1.0, 1.0}, FailureState::intact));
+  // Two bad strength fields: the first in the order c, phi0, phi1, k1, k2 is named.
+  expect_strength_field(-1.0, 2.0, phi1, k1, k2, "c");
+  expect_strength_field(30.0, phi0, nan, 0.0, k2, "phi1");
+  expect_strength_field(30.0, phi0, phi1, 2.0, 0.0, "k1");
+  EXPECT_NO_THROW(stress_drop(ok, Strength(30.0, phi0, phi0, 1.0, 1.0), FailureState::intact));
+  EXPECT_NO_THROW(stress_drop(ok, paper, FailureState::intact));
+}
+
+// The map reads the friction only as the trigonometry the Strength took, once, of its angles: the
+// same doubles the solver used when it took them itself, so the goldens did not move.
+TEST(StressDrop, StrengthCarriesTheTrigonometryOfItsAngles) {
+  for (const double degrees : {30.0, 5.0, 17.3, 44.999, 89.9}) {
+    const double a = degrees * deg;
+    const Strength m(12.5, a, a, 0.25, 0.75);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(m.tan_phi0()), std::bit_cast<std::uint64_t>(std::tan(a)));
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(m.sin_phi0()), std::bit_cast<std::uint64_t>(std::sin(a)));
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(m.sin_phi1()), std::bit_cast<std::uint64_t>(std::sin(a)));
+    EXPECT_EQ(m.cohesion(), 12.5);
+    EXPECT_EQ(m.k1(), 0.25);
+    EXPECT_EQ(m.k2(), 0.75);
+  }
+  EXPECT_EQ(paper.sin_phi1(), std::sin(phi1));
+  EXPECT_NE(paper.sin_phi0(), paper.sin_phi1());
+}
+
+// The solver's per-particle strength: another cohesion, everything else as it was, and the map on
+// it equals the map on a Strength built with that cohesion from the start.
+TEST(StressDrop, WithCohesionChangesOnlyTheCohesion) {
+  const Strength twice = paper.with_cohesion(60.0), direct(60.0, phi0, phi1, k1, k2);
+  EXPECT_EQ(twice.cohesion(), 60.0);
+  EXPECT_EQ(paper.cohesion(), 30.0);
+  EXPECT_EQ(twice.tan_phi0(), paper.tan_phi0());
+  EXPECT_EQ(twice.sin_phi0(), paper.sin_phi0());
+  EXPECT_EQ(twice.sin_phi1(), paper.sin_phi1());
+  EXPECT_EQ(twice.k1(), paper.k1());
+  EXPECT_EQ(twice.k2(), paper.k2());
+  // C = 130, r0 = 120.1 > (Rt + C) sin φ0 = 116.96 at c = 60 MPa: a shear failure when intact.
+  const Stress2 in{-10.0, -250.0, 5.0};
+  EXPECT_EQ(stress_drop(in, twice, FailureState::intact).event, FailureEvent::shear);
+  EXPECT_EQ(stress_drop(in, paper, FailureState::intact).event, FailureEvent::shear);
+  for (FailureState st : {FailureState::intact, FailureState::tensile, FailureState::shear}) {
+    const DropResult a = stress_drop(in, twice, st), b = stress_drop(in, direct, st);
+    EXPECT_TRUE(bit_equal(a.stress, b.stress));
+    EXPECT_EQ(a.state, b.state);
+    EXPECT_EQ(a.event, b.event);
+  }
 }
 
 TEST(StressDrop, StateNames) {

@@ -16,8 +16,8 @@ double eq13_d21(double centre1, double c1, double centre2, double c2, double phi
 }
 
 Stress2 stress_at_shear_failure(double centre, const Strength& m) {
-  const double rt = m.cohesion / std::tan(m.phi0);
-  const double r0 = (rt + centre) * std::sin(m.phi0);
+  const double rt = m.cohesion() / m.tan_phi0();
+  const double r0 = (rt + centre) * m.sin_phi0();
   // Compression-positive σ1 = C + r0 along y, σ3 = C - r0 along x; tension-positive storage.
   Stress2 s{-(centre - r0), -(centre + r0), 0.0};
   // Rounding may leave the circle a hair inside the line: push σy (more compression) one ulp at a
@@ -35,10 +35,16 @@ Stress2 stress_at_shear_failure(double centre, const Strength& m) {
 
 namespace {
 
-// The paper's strength (SPEC.md §2) with c = 30 MPa; the map is homogeneous in (σ, c).
-Strength paper_strength(double c = 30.0) {
+// The paper's strength (SPEC.md §2) with c = 30 MPa; the map is homogeneous in (σ, c). The closed
+// forms read the angles and take their own trigonometry; the map reads its Strength.
+struct PaperStrength {
+  double c, phi0, phi1, k1, k2;
+  Strength map() const { return Strength(c, phi0, phi1, k1, k2); }
+};
+
+PaperStrength paper_strength(double c = 30.0) {
   const Material m = paper_material();
-  return Strength{c, radians(m.phi0_deg), radians(m.phi1_deg), m.k1, m.k2};
+  return PaperStrength{c, radians(m.phi0_deg), radians(m.phi1_deg), m.k1, m.k2};
 }
 
 double as_bool(bool b) { return b ? 1.0 : 0.0; }
@@ -50,7 +56,7 @@ double max_abs_change(const Stress2& a, const Stress2& b) {
 // The smallest uniaxial σ1 (σ3 = 0, compression-positive) at which the map reports a failure,
 // by bisection on the map alone: independent of the closed form it is compared with.
 double uniaxial_failure_sigma1(const Strength& m) {
-  double lo = 0.0, hi = 10.0 * m.cohesion;
+  double lo = 0.0, hi = 10.0 * m.cohesion();
   while (true) {
     const double mid = 0.5 * (lo + hi);
     if (mid <= lo || mid >= hi) return hi;  // adjacent doubles
@@ -61,11 +67,12 @@ double uniaxial_failure_sigma1(const Strength& m) {
 
 // SPEC.md §5 worked case: uniaxial compression, shear failure on the initial line, drop to φ1.
 void worked_uniaxial_case(std::vector<Check>& out) {
-  const Strength m = paper_strength();
-  const double c = m.cohesion, s0 = std::sin(m.phi0), s1 = std::sin(m.phi1);
-  const double rt = c / std::tan(m.phi0);
+  const PaperStrength p = paper_strength();
+  const Strength m = p.map();
+  const double c = p.c, s0 = std::sin(p.phi0), s1 = std::sin(p.phi1);
+  const double rt = c / std::tan(p.phi0);
   // Closed forms: r0 = σ1/2 = (Rt + σ1/2) sinφ0  =>  σ1 = 2c cosφ0 / (1 - sinφ0).
-  const double sigma1_fail = 2.0 * c * std::cos(m.phi0) / (1.0 - s0);
+  const double sigma1_fail = 2.0 * c * std::cos(p.phi0) / (1.0 - s0);
   const double centre = 0.5 * sigma1_fail;
   const double r1 = (rt + centre) * s1;  // Eq. 6; the cut-off C + Rt1 = 2.21c does not bind
   const double tol = 1e-9 * c;
@@ -101,8 +108,9 @@ void worked_uniaxial_case(std::vector<Check>& out) {
 
 // Tensile failure landing on the residual cut-off, then a later return to it.
 void tensile_cases(std::vector<Check>& out) {
-  const Strength m = paper_strength();
-  const double rt = m.cohesion / std::tan(m.phi0), rt1 = m.k2 * m.k1 * rt;
+  const PaperStrength p = paper_strength();
+  const Strength m = p.map();
+  const double rt = p.c / std::tan(p.phi0), rt1 = p.k2 * p.k1 * rt;
   // σx = -0.1 Rt, σy = +0.6 Rt (tension-positive): C = -0.25 Rt, r0 = 0.35 Rt, σ3 = -0.6 Rt < -Rt0 =
   // -0.556 Rt; the initial line (Rt + C) sinφ0 = 0.375 Rt > r0, so tension only; C + Rt1 = 0.028 Rt > 0.
   const Stress2 in{-0.1 * rt, 0.6 * rt, 0.0};
@@ -132,17 +140,18 @@ void tensile_cases(std::vector<Check>& out) {
 
 // A shear-failed particle loaded further returns to its residual line (SPEC.md §5 step 4).
 void residual_return(std::vector<Check>& out) {
-  const Strength m = paper_strength();
-  const double c = m.cohesion, rt = c / std::tan(m.phi0);
-  const double sigma1_fail = 2.0 * c * std::cos(m.phi0) / (1.0 - std::sin(m.phi0));
-  const double centre = 0.5 * sigma1_fail, r1 = (rt + centre) * std::sin(m.phi1);
+  const PaperStrength p = paper_strength();
+  const Strength m = p.map();
+  const double c = p.c, rt = c / std::tan(p.phi0);
+  const double sigma1_fail = 2.0 * c * std::cos(p.phi0) / (1.0 - std::sin(p.phi0));
+  const double centre = 0.5 * sigma1_fail, r1 = (rt + centre) * std::sin(p.phi1);
   // The worked case after its drop (σ1 along y), then 0.5c more compression on y: C rises by 0.25c
   // and r by 0.25c, past the residual line, which rises only by 0.25c sinφ1.
   const Stress2 dropped{-(centre - r1), -(centre + r1), 0.0};
   const Stress2 loaded{dropped.sx, dropped.sy - 0.5 * c, 0.0};
   const DropResult r = stress_drop(loaded, m, FailureState::shear);
   const double centre_new = centre + 0.25 * c;
-  out.push_back(make_check("drop.shear_return.radius", (rt + centre_new) * std::sin(m.phi1),
+  out.push_back(make_check("drop.shear_return.radius", (rt + centre_new) * std::sin(p.phi1),
                            mohr_of(r.stress).radius, 1e-9 * c, "MPa",
                            "residual line (Rt + C) sin(phi1) at the new centre C + 0.25c vs the map's "
                            "output radius"));
@@ -154,8 +163,9 @@ void residual_return(std::vector<Check>& out) {
 
 // SPEC.md §5 step 5: mean tension beyond Rt1 in a failed state.
 void edge_cap(std::vector<Check>& out) {
-  const Strength m = paper_strength();
-  const double rt = m.cohesion / std::tan(m.phi0), rt1 = m.k2 * m.k1 * rt;
+  const PaperStrength p = paper_strength();
+  const Strength m = p.map();
+  const double rt = p.c / std::tan(p.phi0), rt1 = p.k2 * p.k1 * rt;
   // σx = σy = 2 Rt1, τ = 0.3 Rt1: C = -2 Rt1, R = C + Rt1 = -Rt1 < 0; r0 = 0.3 Rt1 stays under the
   // initial line (Rt - 2 Rt1) sinφ0 = 0.22 Rt, so no mode change.
   const Stress2 in{2.0 * rt1, 2.0 * rt1, 0.3 * rt1};
@@ -181,7 +191,8 @@ void edge_cap(std::vector<Check>& out) {
 // Eq. 13 and its three sign cases (paper Section 5.2; SPEC.md §8).
 void eq13_cases(std::vector<Check>& out) {
   const double c1 = 20.0, c2 = 40.0;  // MPa; (c2 - c1)/tanφ0 = 34.64 MPa
-  const Strength m1 = paper_strength(c1), m2 = paper_strength(c2);
+  const PaperStrength p1 = paper_strength(c1);
+  const Strength m1 = p1.map(), m2 = paper_strength(c2).map();
   struct Case {
     const char* name;
     double centre1, centre2, sign;
@@ -194,10 +205,10 @@ void eq13_cases(std::vector<Check>& out) {
       {"eq13.case3_left_negative", 60.0, 10.0, -1.0, "C2 < C1, bracket -50 + 34.64 < 0 => d21 < 0"},
   };
   for (const Case& k : cases) {
-    const DropResult p1 = stress_drop(stress_at_shear_failure(k.centre1, m1), m1, FailureState::intact);
-    const DropResult p2 = stress_drop(stress_at_shear_failure(k.centre2, m2), m2, FailureState::intact);
-    const double measured = (p2.r0 - p2.r1) - (p1.r0 - p1.r1);
-    const double expected = eq13_d21(k.centre1, c1, k.centre2, c2, m1.phi0, m1.phi1);
+    const DropResult d1 = stress_drop(stress_at_shear_failure(k.centre1, m1), m1, FailureState::intact);
+    const DropResult d2 = stress_drop(stress_at_shear_failure(k.centre2, m2), m2, FailureState::intact);
+    const double measured = (d2.r0 - d2.r1) - (d1.r0 - d1.r1);
+    const double expected = eq13_d21(k.centre1, c1, k.centre2, c2, p1.phi0, p1.phi1);
     out.push_back(make_check(std::string(k.name) + ".d21", expected, measured, 1e-9, "MPa",
                              std::string("closed form (C2-C1+(c2-c1)/tan phi0)(sin phi0-sin phi1) vs the map's "
                                          "(r0-r1) of particle 2 minus particle 1; c1 = 20, c2 = 40 MPa; ") +

@@ -31,8 +31,9 @@ ordered_json drop_answer(const DropRecord& r) {
   const FailureState state = parse_failure_state(r.state);
   for (auto [value, field] : {std::pair{r.phi0, "phi0"}, {r.phi1, "phi1"}})
     if (!std::isfinite(value)) throw InputError(field, "must be a finite angle in degrees");
-  const Strength m{r.c, radians(r.phi0), radians(r.phi1), r.k1, r.k2};
-  const DropResult d = stress_drop({r.sx, r.sy, r.txy}, m, state);
+  const Stress2 stress{r.sx, r.sy, r.txy};
+  check_stress(stress);  // a bad stress is named before a bad strength, whatever else is wrong
+  const DropResult d = stress_drop_unchecked(stress, Strength(r.c, radians(r.phi0), radians(r.phi1), r.k1, r.k2), state);
   ordered_json out;
   out["state"] = std::string(to_string(d.state));
   out["event"] = d.event == FailureEvent::none ? ordered_json(nullptr) : ordered_json(std::string(to_string(d.event)));
