@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include "solver/run.hpp"
 #include "solver/specimen.hpp"
@@ -81,6 +83,14 @@ double modulus_slope(const RunResult& r) {
   return slope(strain, stress);
 }
 
+// A measured wave speed against the continuum speed carried over to the lattice (speed_factor);
+// the tolerance is relative to that expected speed.
+Check wave_speed_check(const char* name, const RunParams& base, double continuum, double measured, double rel_tol,
+                       std::string description) {
+  const double expected = speed_factor(base) * continuum;
+  return make_check(name, expected, measured, rel_tol * expected, "m/s", std::move(description));
+}
+
 }  // namespace
 
 double p_wave_column_width(const RunParams& p) {
@@ -108,10 +118,8 @@ std::vector<Check> elastic_checks(int threads, const RunParams& base, const RunP
   // 1. P-wave speed: laterally confined column (mirror walls on both faces) = 1D strain.
   {
     const double continuum = e.p_wave;
-    const double expected = speed_factor(base) * continuum;
-    const double measured = measured_p_wave_speed(run, threads);
-    checks.push_back(make_check(
-        "p_wave_speed", expected, measured, 0.01 * expected, "m/s",
+    checks.push_back(wave_speed_check(
+        "p_wave_speed", base, continuum, measured_p_wave_speed(run, threads), 0.01,
         printf_text("1D-strain front in a %.0f x 200 mm confined column, stations 20-100 mm below the platen; "
             "continuum sqrt((lambda+2G)/rho) = %.0f m/s times the lattice factor (%.4f) expected for "
             "this discretisation; tolerance 1%%: the half-amplitude pick on a 1 mm lattice",
@@ -120,10 +128,8 @@ std::vector<Check> elastic_checks(int threads, const RunParams& base, const RunP
   // 2. Bar wave speed: the same with free lateral faces (plane-strain bar).
   {
     const double continuum = std::sqrt(e.bar_modulus / rho);
-    const double expected = speed_factor(base) * continuum;
-    const double measured = measured_bar_wave_speed(run, threads);
-    checks.push_back(make_check(
-        "bar_wave_speed", expected, measured, 0.05 * expected, "m/s",
+    checks.push_back(wave_speed_check(
+        "bar_wave_speed", base, continuum, measured_bar_wave_speed(run, threads), 0.05,
         printf_text("front in a 10 x 600 mm bar with free faces, stations 80-400 mm below the platen; continuum "
             "sqrt(E/((1-nu^2) rho)) = %.0f m/s times the lattice factor %.4f; tolerance 5%%: the two "
             "outer layers of each free face have truncated kernel support and are softer (measured "
