@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -86,6 +87,13 @@ void trend_units(const std::string& metric_name, double& scale, const char*& f, 
 }
 
 
+// A Markdown table's header row and the separator row under it.
+std::string table_head(std::initializer_list<const char*> columns) {
+  std::string head = "|", rule = "|";
+  for (const char* c : columns) head += std::string(" ") + c + " |", rule += "---|";
+  return head + "\n" + rule + "\n";
+}
+
 // The parts of an ensemble document every table and figure reads.
 struct View {
   const json& e;
@@ -158,12 +166,11 @@ std::string intro(const View& v) {
 
 std::string per_scheme_table(const View& v) {
   const json& e = v.e;
-  const json& schemes = v.schemes;
   std::ostringstream md;
   md << "### Per scheme: mean ± sd [95% interval of the mean]\n\n"
-     << "| scheme | peak σ_c (MPa) | ε_c (10^-3) | AE before peak | final AE | final AE (%) | max AE rate | "
-        "max-rate strain − ε_c (10^-3) |\n|---|---|---|---|---|---|---|---|\n";
-  for (const auto& s : schemes) {
+     << table_head({"scheme", "peak σ_c (MPa)", "ε_c (10^-3)", "AE before peak", "final AE", "final AE (%)",
+                    "max AE rate", "max-rate strain − ε_c (10^-3)"});
+  for (const auto& s : v.schemes) {
     const std::string label = s.at("label");
     md << "| " << scheme_name(s) << " | " << stat_cell(metric(e, label, "peak_stress_MPa"), "%.2f") << " | "
        << stat_cell(metric(e, label, "peak_strain"), "%.3f", 1e3) << " | "
@@ -183,8 +190,8 @@ std::string paper_beside_ensemble(const View& v) {
   std::ostringstream md;
   const json& paper = e.at("paper");
   md << "### The paper's single field beside the ensemble\n\n"
-     << "| quantity | scheme | paper (one field) | ensemble mean [95% interval] | ensemble min – max | paper inside "
-        "min – max |\n|---|---|---|---|---|---|\n";
+     << table_head({"quantity", "scheme", "paper (one field)", "ensemble mean [95% interval]", "ensemble min – max",
+                    "paper inside min – max"});
   bool any_paper = false;
   for (const char* q : {"ae_before_peak", "ae_total", "ae_percent"}) {
     for (const char* which : {"scheme1", "scheme4"}) {
@@ -217,12 +224,11 @@ std::string paper_beside_ensemble(const View& v) {
 }
 
 std::string trend_tables(const View& v) {
-  const json& e = v.e;
   const json& schemes = v.schemes;
   std::ostringstream md;
-  md << "### Trend verdicts\n\n| trend | paper | per pair (seeds following the trend, sign-test p) | verdict |\n"
-        "|---|---|---|---|\n";
-  for (const auto& t : e.at("trends")) {
+  md << "### Trend verdicts\n\n"
+     << table_head({"trend", "paper", "per pair (seeds following the trend, sign-test p)", "verdict"});
+  for (const auto& t : v.e.at("trends")) {
     std::string pairs;
     for (const auto& c : t.at("comparisons"))
       pairs += (pairs.empty() ? "" : "; ") + comparison_name(c, schemes) + ": " + c.at("verdict").get<std::string>() +
@@ -233,9 +239,8 @@ std::string trend_tables(const View& v) {
        << (t.at("verdict").is_null() ? std::string("–") : t.at("verdict").get<std::string>()) << "** |\n";
   }
   md << "\n### Paired differences (later scheme − earlier, per seed)\n\n"
-     << "| trend | pair | holds | mean difference | 95% interval | sign-test p | verdict |\n"
-        "|---|---|---|---|---|---|---|\n";
-  for (const auto& t : e.at("trends")) {
+     << table_head({"trend", "pair", "holds", "mean difference", "95% interval", "sign-test p", "verdict"});
+  for (const auto& t : v.e.at("trends")) {
     double scale;
     const char* f;
     std::string unit;
