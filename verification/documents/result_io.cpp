@@ -28,6 +28,15 @@ void append_number(std::string& out, double v) {
 }
 void append_number(std::string& out, long v) { out += std::to_string(v); }
 
+// One CSV line: the values comma-separated, each as append_number writes it (so a count given as
+// long stays an integer).
+template <class First, class... Rest>
+void append_csv_row(std::string& out, First first, Rest... rest) {
+  append_number(out, first);
+  ((out += ',', append_number(out, rest)), ...);
+  out += '\n';
+}
+
 void check_particles(const Particles& p) {
   const std::size_t n = p.size();
   if (n != static_cast<std::size_t>(p.nx) * static_cast<std::size_t>(p.ny))
@@ -189,29 +198,15 @@ std::string result_json_text(const nlohmann::json& result) {
 
 std::string curve_csv(const RunResult& r) {
   std::string out = "step,strain,stress_MPa\n";
-  for (const auto& c : r.curve) {
-    append_number(out, static_cast<long>(c.step));
-    out += ',';
-    append_number(out, c.strain);
-    out += ',';
-    append_number(out, c.stress / Pa_per_MPa);
-    out += '\n';
-  }
+  for (const auto& c : r.curve) append_csv_row(out, static_cast<long>(c.step), c.strain, c.stress / Pa_per_MPa);
   return out;
 }
 
 std::string ae_csv(const RunResult& r) {
   std::string out = "step_end,strain,events,cumulative\n";
-  for (const auto& b : r.ae) {
-    append_number(out, static_cast<long>(b.step_end));
-    out += ',';
-    append_number(out, b.strain);
-    out += ',';
-    append_number(out, static_cast<long>(b.events));
-    out += ',';
-    append_number(out, static_cast<long>(b.cumulative));
-    out += '\n';
-  }
+  for (const auto& b : r.ae)
+    append_csv_row(out, static_cast<long>(b.step_end), b.strain, static_cast<long>(b.events),
+                   static_cast<long>(b.cumulative));
   return out;
 }
 
