@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string_view>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include "solver/fingerprint.hpp"
@@ -114,6 +115,12 @@ long need_columns(const std::filesystem::path& path, const nlohmann::json& obj, 
 
 }  // namespace
 
+// The summary's fields that result.json keeps as the solver does, each under its field's name (ADL
+// finds this to_json); result_to_json adds the peak stress in MPa and the fingerprint in hex.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Summary, peak_strain, peak_step, ae_before_peak, ae_total, ae_rate_max,
+                                   ae_rate_max_strain, failed_shear, failed_tensile, mode_changes, capped_events,
+                                   capped_particles, final_strain)
+
 nlohmann::json result_to_json(const RunResult& r, const nlohmann::json& provenance) {
   const Particles& p = r.final_state;
   check_particles(p);
@@ -123,20 +130,10 @@ nlohmann::json result_to_json(const RunResult& r, const nlohmann::json& provenan
   j["schema"] = result_schema;
   j["parameters"] = params_to_json(r.params);
   j["provenance"] = provenance;
-  j["summary"] = {{"peak_stress_MPa", s.peak_stress / Pa_per_MPa},
-                  {"peak_strain", s.peak_strain},
-                  {"peak_step", s.peak_step},
-                  {"ae_before_peak", s.ae_before_peak},
-                  {"ae_total", s.ae_total},
-                  {"ae_rate_max", s.ae_rate_max},
-                  {"ae_rate_max_strain", s.ae_rate_max_strain},
-                  {"failed_shear", s.failed_shear},
-                  {"failed_tensile", s.failed_tensile},
-                  {"mode_changes", s.mode_changes},
-                  {"capped_events", s.capped_events},
-                  {"capped_particles", s.capped_particles},
-                  {"final_strain", s.final_strain},
-                  {"fingerprint", fingerprint_hex(s.fingerprint)}};
+  nlohmann::json summary = s;
+  summary["peak_stress_MPa"] = s.peak_stress / Pa_per_MPa;
+  summary["fingerprint"] = fingerprint_hex(s.fingerprint);
+  j["summary"] = std::move(summary);
   j["performance"] = {{"wall_seconds", r.wall_seconds},
                       {"particle_steps_per_second", r.particle_steps_per_second},
                       {"threads", r.threads}};
