@@ -102,21 +102,24 @@ void validate_series(const json& j) {
   require_ascending(j, "ae.step_end");
 }
 
+// What a golden shares with the result it was blessed from, after the schema (and a golden's scheme).
+void validate_run_contents(const json& d) {
+  require_object(d, "summary");
+  require_object(d, "parameters");
+  validate_series(d);
+}
+
 }  // namespace
 
 void validate_result_json(const json& r) {
   require_schema(r, kResultSchema);
-  require_object(r, "summary");
-  require_object(r, "parameters");
-  validate_series(r);
+  validate_run_contents(r);
 }
 
 void validate_golden_json(const json& g) {
   require_schema(g, kGoldenSchema);
   if (!g.contains("scheme") || !g["scheme"].is_number_integer()) throw InputError("scheme", "missing or not an integer");
-  require_object(g, "summary");
-  require_object(g, "parameters");
-  validate_series(g);
+  validate_run_contents(g);
 }
 
 void validate_tolerances_json(const json& t) {
