@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "verification/documents/atomic_file.hpp"
 #include "verification/documents/format.hpp"
@@ -237,11 +238,57 @@ std::vector<int> state_array(const ReportRun& r, const std::string& path) {
   return out;
 }
 
-// Fig. 4: failure sequence of one run at six stages.
-void fig4(Figures& f, const ReportRun& r, const std::vector<Fig4Stage>& stages) {
+struct InitialPositions {
+  std::vector<double> x, y;  // mm
+};
+
+InitialPositions initial_positions(const ReportRun& r) {
   std::size_t n = r.n();
   auto x0 = initial(r.sized("final_state.x_mm", n), r.sized("final_state.ux_mm", n));
   auto y0 = initial(r.sized("final_state.y_mm", n), r.sized("final_state.uy_mm", n));
+  return {std::move(x0), std::move(y0)};
+}
+
+// Fig. 4 and Fig. 5: failure maps side by side at the particles' initial positions under one title,
+// with the mode legend drawn once for all of them.
+class FailureMaps {
+ public:
+  // `top`: the pixels above the plot areas, for the figure's title and the panels' titles.
+  FailureMaps(Figures& f, std::size_t panels, int width, int top, const ReportRun& axes, const std::string& title)
+      : f_(f), panels_(panels), width_(width), top_(top),
+        height_(map_canvas_height(panels, width, kLeft, kRight, top, kBottom, aspect_of(axes))) {
+    body_ << "set multiplot title " << gp_text(title) << "\n" << map_axes(axes) << "unset key\n"
+          << mode_legend(width_, height_);
+  }
+
+  // Panel k: the states of run r's particles at `at`, written to the data file `dat`.
+  void panel(std::size_t k, const ReportRun& r, const std::string& dat, const InitialPositions& at,
+             const std::vector<int>& state, const std::string& title) {
+    f_.data(dat, failure_blocks(at.x, at.y, state));
+    body_ << "set title " << gp_text(title) << "\n"
+          << rocksph::panel(k, panels_, width_, height_, kLeft, kRight, top_, kBottom)
+          << failure_plot(dat, 0.5 * r.dx(), false);
+    // The legend's objects and labels are set once; later panels would draw them again.
+    if (k == 0) body_ << "unset object\nunset label\n";
+  }
+
+  void render(const std::string& name) {
+    body_ << "unset multiplot\n";
+    f_.render(name, width_, height_, body_.str());
+  }
+
+ private:
+  static constexpr int kLeft = 75, kRight = 15, kBottom = 110;  // margins in pixels
+  Figures& f_;
+  std::size_t panels_;
+  int width_, top_, height_;
+  std::ostringstream body_;
+};
+
+// Fig. 4: failure sequence of one run at six stages.
+void fig4(Figures& f, const ReportRun& r, const std::vector<Fig4Stage>& stages) {
+  std::size_t n = r.n();
+  const InitialPositions at = initial_positions(r);
   auto fail = state_array(r, "final_state.fail_step");
   auto final_state = state_array(r, "final_state.state");
   // The mode of each particle's AE event (the event list); the final state where it has none.
@@ -257,58 +304,37 @@ void fig4(Figures& f, const ReportRun& r, const std::vector<Fig4Stage>& stages) 
       mode[static_cast<std::size_t>(p)] = e["mode"].get<std::string>() == "tensile" ? 1 : 2;
     }
   }
-  const int width = std::max(900, 300 * static_cast<int>(stages.size()));
-  const int height = map_canvas_height(stages.size(), width, 75, 15, 140, 110, aspect_of(r));
-  std::ostringstream body;
-  body << "set multiplot title "
-       << gp_text("Fig. 4  Failure sequence of " + r.label() +
-                  ": particles failed by each stage, in the mode of their AE event, at their initial positions")
-       << "\n"
-       << map_axes(r) << "unset key\n" << mode_legend(width, height);
+  FailureMaps maps(f, stages.size(), std::max(900, 300 * static_cast<int>(stages.size())), 140, r,
+                   "Fig. 4  Failure sequence of " + r.label() +
+                       ": particles failed by each stage, in the mode of their AE event, at their initial positions");
   for (std::size_t k = 0; k < stages.size(); ++k) {
     std::vector<int> st(n, 0);
     int failed = 0;
     for (std::size_t i = 0; i < n; ++i)
       if (fail[i] >= 0 && fail[i] <= stages[k].step) st[i] = mode[i] == 1 ? 1 : 2, ++failed;
-    std::string name = std::string("fig4_") + kPanel[k] + ".dat";
-    f.data(name, failure_blocks(x0, y0, st));
-    body << "set title " << gp_text(std::string("(") + kPanel[k] + ") " + stages[k].what + "\nε_a = " +
-                                    format_number(stages[k].strain * 1e3, "%.3f") + "×10^{-3}, step " +
-                                    std::to_string(stages[k].step) + "\n" + std::to_string(failed) + " failed")
-         << "\n"
-         << panel(k, stages.size(), width, height, 75, 15, 140, 110) << failure_plot(name, 0.5 * r.dx(), false);
-    if (k == 0) body << "unset object\nunset label\n";
+    maps.panel(k, r, std::string("fig4_") + kPanel[k] + ".dat", at, st,
+               std::string("(") + kPanel[k] + ") " + stages[k].what + "\nε_a = " +
+                   format_number(stages[k].strain * 1e3, "%.3f") + "×10^{-3}, step " + std::to_string(stages[k].step) +
+                   "\n" + std::to_string(failed) + " failed");
   }
-  body << "unset multiplot\n";
-  f.render("fig4_failure_sequence", width, height, body.str());
+  maps.render("fig4_failure_sequence");
 }
 
 // Fig. 5: final failure maps.
 void fig5(Figures& f, const std::vector<ReportRun>& runs) {
-  const int width = std::max(600, 360 * static_cast<int>(runs.size()));
-  const int height = map_canvas_height(runs.size(), width, 75, 15, 120, 110, aspect_of(runs[0]));
-  std::ostringstream body;
-  body << "set multiplot title "
-       << gp_text("Fig. 5  Final failure maps (ε_a at the end of the run), at the particles' initial positions") << "\n"
-       << map_axes(runs[0]) << "unset key\n" << mode_legend(width, height);
+  FailureMaps maps(f, runs.size(), std::max(600, 360 * static_cast<int>(runs.size())), 120, runs[0],
+                   "Fig. 5  Final failure maps (ε_a at the end of the run), at the particles' initial positions");
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const ReportRun& r = runs[k];
-    std::size_t n = r.n();
-    auto x0 = initial(r.sized("final_state.x_mm", n), r.sized("final_state.ux_mm", n));
-    auto y0 = initial(r.sized("final_state.y_mm", n), r.sized("final_state.uy_mm", n));
+    const InitialPositions at = initial_positions(r);
     auto st = state_array(r, "final_state.state");
     int sh = 0, te = 0;
     for (int s : st) sh += s == 2, te += s == 1;
-    std::string name = "fig5_scheme" + std::to_string(r.scheme) + ".dat";
-    f.data(name, failure_blocks(x0, y0, st));
-    body << "set title " << gp_text(std::string("(") + kPanel[k] + ") " + r.label() + "\nshear " + std::to_string(sh) +
-                                    ", tensile " + std::to_string(te))
-         << "\n"
-         << panel(k, runs.size(), width, height, 75, 15, 120, 110) << failure_plot(name, 0.5 * r.dx(), false);
-    if (k == 0) body << "unset object\nunset label\n";
+    maps.panel(k, r, "fig5_scheme" + std::to_string(r.scheme) + ".dat", at, st,
+               std::string("(") + kPanel[k] + ") " + r.label() + "\nshear " + std::to_string(sh) + ", tensile " +
+                   std::to_string(te));
   }
-  body << "unset multiplot\n";
-  f.render("fig5_failure_maps", width, height, body.str());
+  maps.render("fig5_failure_maps");
 }
 
 // Fig. 6: AE rate and cumulative AE.
