@@ -18,6 +18,7 @@
 #include "verification/documents/atomic_file.hpp"
 #include "verification/documents/config.hpp"
 #include "verification/cli/command.hpp"
+#include "verification/cli/run_options.hpp"
 #include "verification/ensemble/ensemble.hpp"
 #include "verification/golden/golden.hpp"
 #include "verification/ensemble/golden_ensemble.hpp"
@@ -149,12 +150,12 @@ const bool registered = register_command(
       add_reference_option(sub);
       sub.add_option("--reason", o->reason, "why the goldens change (recorded in each golden)")->required();
       sub.add_option("--schemes", o->schemes, "schemes to bless, comma-separated (default 1,2,3,4)")->delimiter(',');
-      sub.add_option("--threads", o->threads, "OpenMP threads (0: default; results are identical for any count)");
+      add_threads_option(sub, o->threads, "OpenMP threads (0: default; results are identical for any count)");
       sub.add_option("--out-dir", o->out_dir, "where scheme<N>.json go (default: golden/ of the reference folder, see --reference)");
       sub.add_flag("--ensemble", o->ensemble, "bless the golden ensemble (ensemble.json) for rocksph gate instead");
-      sub.add_option("--seeds", o->seeds, "with --ensemble: seeds 1..N0 (default 24)");
-      sub.add_option("--config", o->config, "with --ensemble: reference parameters over the defaults (gate --base)");
-      sub.add_option("--jobs", o->jobs, "with --ensemble: runs at a time (default 2)");
+      add_seeds_option(sub, o->seeds, "with --ensemble: seeds 1..N0 (default 24)");
+      add_config_file_option(sub, o->config, "with --ensemble: reference parameters over the defaults (gate --base)");
+      add_jobs_option(sub, o->jobs, "with --ensemble: runs at a time (default 2)");
       sub.add_option("--work", o->work, "with --ensemble: where the runs go, resumable (default out/bless-ensemble)");
       return [o]() { return bless(*o); };
     });

@@ -21,6 +21,7 @@
 #include "solver/params.hpp"
 #include "verification/documents/atomic_file.hpp"
 #include "verification/cli/command.hpp"
+#include "verification/cli/run_options.hpp"
 #include "verification/documents/config.hpp"
 #include "verification/convergence/convergence.hpp"
 #include "verification/report/convergence_report.hpp"
@@ -323,20 +324,20 @@ const bool registered = register_command(
     "converge", "Refine the lattice: elastic and failure quantities against dx and h/dx (solution verification)",
     [](CLI::App& sub) {
       auto o = std::make_shared<ConvergeOpts>();
-      sub.add_option("--out", o->out, "Study folder, resumable (default out/convergence)");
+      add_out_option(sub, o->out, "Study folder, resumable (default out/convergence)");
       sub.add_option("--dx", o->dx, "Lattice spacings in mm, coarse to fine, halving (default 2,1,0.5,0.25)")->type_name("LIST");
       sub.add_option("--h-over-dx", o->h_over_dx, "h/dx of the elastic series; the first over --dx, the others over "
                      "--h-dx (default 1.2,1.5,2)")->type_name("LIST");
       sub.add_option("--h-dx", o->h_dx, "Spacings in mm for the other h/dx (default 2,1,0.5)")->type_name("LIST");
       sub.add_option("--schemes", o->schemes, "Schemes of the failure study (default 1,4)")->type_name("LIST");
-      sub.add_option("--seeds", o->seeds, "Seeds 1..N per scheme and dx (default 3)");
+      add_seeds_option(sub, o->seeds, "Seeds 1..N per scheme and dx (default 3)");
       sub.add_option("--cell", o->cell_mm, "Side of the cohesion field's cells in mm (default 1: the paper's lattice)");
       sub.add_flag("--elastic-only", o->elastic_only, "Only the elastic series");
       sub.add_flag("--failure-only", o->failure_only, "Only the failure runs");
-      sub.add_option("--jobs", o->jobs, "Failure runs at a time, each single-threaded (default 2)");
-      sub.add_option("--threads", o->threads, "OpenMP threads of the elastic measurements (default all)");
-      sub.add_option("--config", o->config, "Base parameters over the defaults (the paper's)");
-      sub.add_flag("--no-run", o->no_run, "Use what DIR holds, run nothing");
+      add_jobs_option(sub, o->jobs, "Failure runs at a time, each single-threaded (default 2)");
+      add_threads_option(sub, o->threads, "OpenMP threads of the elastic measurements (default all)");
+      add_config_file_option(sub, o->config, "Base parameters over the defaults (the paper's)");
+      add_no_run_flag(sub, o->no_run, "Use what DIR holds, run nothing");
       return std::function<int()>([o] { return converge_command(*o); });
     });
 

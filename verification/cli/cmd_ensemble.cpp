@@ -216,7 +216,7 @@ const bool registered = register_command(
     [](CLI::App& sub) {
       auto o = std::make_shared<EnsembleOpts>();
       add_reference_option(sub);
-      auto* seeds = sub.add_option("--seeds", o->seeds, "Seeds 1..N");
+      auto* seeds = add_seeds_option(sub, o->seeds, "Seeds 1..N");
       sub.add_option("--seed-list", o->seed_list, "Seeds as a list, e.g. 1,7,99 (instead of --seeds)")
           ->type_name("LIST")
           ->excludes(seeds);
@@ -225,12 +225,11 @@ const bool registered = register_command(
       sub.add_option("--shapes", o->shapes, "Weibull shapes m, e.g. 2.5,3 (instead of --schemes)")
           ->type_name("LIST")
           ->excludes(schemes);
-      sub.add_option("--jobs", o->jobs,
-                     "Runs at a time (local default: all cores; under mpirun: per rank, default 1)");
+      add_jobs_option(sub, o->jobs, "Runs at a time (local default: all cores; under mpirun: per rank, default 1)");
       add_config_options(sub, o->run);
-      add_threads_option(sub, o->run, "OpenMP threads per run (default 1: runs are spread over --jobs)");
-      sub.add_option("--out", o->out, "Output folder (default out/ensemble)");
-      sub.add_flag("--quiet", o->quiet, "No progress lines (errors are still reported)");
+      add_threads_option(sub, o->run.threads, "OpenMP threads per run (default 1: runs are spread over --jobs)");
+      add_out_option(sub, o->out, "Output folder (default out/ensemble)");
+      add_quiet_flag(sub, o->quiet, "No progress lines (errors are still reported)");
       sub.add_flag("--report", o->report,
                    "Also write DIR/report/ (report.md, report.html, figures/) with the ensemble section");
       sub.footer(mpi_built ? "MPI: built in (ROCKSPH_WITH_MPI); launch with mpirun -np K rocksph ensemble ..."

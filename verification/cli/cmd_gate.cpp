@@ -247,19 +247,19 @@ const bool registered = register_command(
     [](CLI::App& sub) {
       auto o = std::make_shared<GateOpts>();
       add_reference_option(sub);
-      sub.add_option("--config", o->config, "The change: a JSON parameters file over the reference parameters");
+      add_config_file_option(sub, o->config, "The change: a JSON parameters file over the reference parameters");
       sub.add_option("--base", o->base, "The reference parameters over the defaults, as the golden was blessed (default none)");
-      auto* seeds = sub.add_option("--seeds", o->seeds, "Seeds 1..N of the golden ensemble, one look (default 16)");
+      auto* seeds = add_seeds_option(sub, o->seeds, "Seeds 1..N of the golden ensemble, one look (default 16)");
       sub.add_option("--max-seeds", o->max_seeds, "Sequential: add --batch seeds per look up to N")->excludes(seeds);
       sub.add_option("--batch", o->batch, "Seeds added per look with --max-seeds (default 8)");
       sub.add_option("--schemes", o->schemes, "The schemes to judge, e.g. 1,4 (default: all of the golden's)")
           ->type_name("LIST");
       sub.add_option("--expect", o->expect, "unchanged (default) or changed: what exit status 0 means");
-      sub.add_option("--golden", o->golden, "The golden ensemble (default golden/ensemble.json of the reference folder)");
-      sub.add_option("--margins", o->margins, "The reviewed margins (default gate.json of the reference folder)");
-      sub.add_option("--jobs", o->jobs, "Runs at a time (local default: all cores; under mpirun: per rank, 1)");
-      sub.add_option("--out", o->out, "Output folder: gate.json, gate.md, gate.junit.xml, runs/ (default out/gate)");
-      sub.add_flag("--quiet", o->quiet, "No progress lines");
+      add_golden_margins_options(sub, o->golden, o->margins,
+                                 "The reviewed margins (default gate.json of the reference folder)");
+      add_jobs_option(sub, o->jobs, "Runs at a time (local default: all cores; under mpirun: per rank, 1)");
+      add_out_option(sub, o->out, "Output folder: gate.json, gate.md, gate.junit.xml, runs/ (default out/gate)");
+      add_quiet_flag(sub, o->quiet, "No progress lines");
       sub.footer(mpi_built ? "MPI: built in; mpirun -np K rocksph gate ... spreads the runs over the ranks"
                            : "MPI: not in this build; runs locally");
       return std::function<int()>([o] { return gate_command(*o); });

@@ -222,11 +222,10 @@ const bool registered = register_command(
       sub.add_option("--sizes", o->sizes, "Gate sizes (seeds) to calibrate (default 8,16)")->type_name("LIST");
       sub.add_option("--trials", o->trials, "Resampled trials per case (default 400)");
       sub.add_option("--trial-seed", o->trial_seed, "Seed of the trials' draws");
-      sub.add_option("--jobs", o->jobs, "Runs at a time (default 2)");
-      sub.add_flag("--no-run", o->no_run, "Use the complete runs of the pool as it is, run nothing");
-      sub.add_option("--out", o->out, "The calibration document (default POOL/gate_calibration.json)");
-      sub.add_option("--golden", o->golden, "The golden ensemble (default golden/ensemble.json of the reference folder)");
-      sub.add_option("--margins", o->margins, "The margins (default gate.json of the reference folder)");
+      add_jobs_option(sub, o->jobs, "Runs at a time (default 2)");
+      add_no_run_flag(sub, o->no_run, "Use the complete runs of the pool as it is, run nothing");
+      add_out_option(sub, o->out, "The calibration document (default POOL/gate_calibration.json)");
+      add_golden_margins_options(sub, o->golden, o->margins, "The margins (default gate.json of the reference folder)");
       sub.add_option("--base", o->base, "Reference parameters over the defaults, as the golden was blessed");
       return std::function<int()>([o] { return calibrate_command(*o); });
     });

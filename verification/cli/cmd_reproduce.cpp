@@ -180,12 +180,12 @@ const bool registered = register_command(
     [](CLI::App& sub) {
       auto o = std::make_shared<Opts>();
       add_reference_option(sub);
-      sub.add_option("--out", o->out, "Report folder")->capture_default_str();
-      sub.add_option("--jobs", o->jobs, "Runs at once (each single-threaded)")->capture_default_str();
+      add_out_option(sub, o->out, "Report folder")->capture_default_str();
+      add_jobs_option(sub, o->jobs, "Runs at once (each single-threaded)")->capture_default_str();
       sub.add_option("--golden-dir", o->golden_dir, "Goldens to compare with (default golden/ of the reference folder)");
       sub.add_option("--ensemble-seeds", o->ensemble_seeds, "Seeds of the ensemble section (0: none)")
           ->capture_default_str();
-      sub.add_flag("--quiet", o->quiet, "No progress lines");
+      add_quiet_flag(sub, o->quiet, "No progress lines");
       return std::function<int()>([o] { return reproduce(*o); });
     });
 

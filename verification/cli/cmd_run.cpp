@@ -114,10 +114,10 @@ const bool registered = register_command(
       auto o = std::make_shared<RunOpts>();
       add_shape_seed_options(sub, o->run);
       add_config_options(sub, o->run);
-      add_threads_option(sub, o->run, "OpenMP threads (default: all cores)");
-      sub.add_option("--out", o->out, "Output folder (default out/run-scheme<N> or out/run-m<M>)");
+      add_threads_option(sub, o->run.threads, "OpenMP threads (default: all cores)");
+      add_out_option(sub, o->out, "Output folder (default out/run-scheme<N> or out/run-m<M>)");
       sub.add_option("--vtk-every", o->vtk_every, "Write DIR/vtk/step_NNNNNN.vtk every N steps (0: never)");
-      sub.add_flag("--quiet", o->quiet, "No progress lines (errors are still reported)");
+      add_quiet_flag(sub, o->quiet, "No progress lines (errors are still reported)");
       return std::function<int()>([o] { return run_command(*o); });
     });
 

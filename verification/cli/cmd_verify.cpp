@@ -15,6 +15,7 @@
 #include "verification/documents/atomic_file.hpp"
 #include "verification/report/check_report.hpp"
 #include "verification/cli/command.hpp"
+#include "verification/cli/run_options.hpp"
 #include "verification/checks/elastic_checks.hpp"
 #include "verification/documents/result_io.hpp"
 #include "verification/checks/trends.hpp"
@@ -79,7 +80,7 @@ const bool registered = rocksph::cli::register_command(
       rocksph::cli::add_reference_option(sub);
       sub.add_option("--json", opts->json_path, "Also write the checks as JSON to FILE (atomically)")
           ->type_name("FILE");
-      sub.add_option("--threads", opts->threads, "Threads for the SPH runs of the elastic checks")
+      rocksph::add_threads_option(sub, opts->threads, "Threads for the SPH runs of the elastic checks")
           ->capture_default_str();
       sub.add_flag("--analytic-only", opts->analytic_only, "Run only the analytic (hand-derived) checks");
       sub.add_option("--trends", opts->trends,

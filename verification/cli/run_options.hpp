@@ -24,10 +24,16 @@ struct RunOptions {
   std::optional<std::string> max_memory;  // --max-memory BYTES[K|M|G|T] (default: physical memory)
 };
 
+// --config FILE: a JSON parameters file over the defaults (config_params reads it).
+template <class App>
+void add_config_file_option(App& sub, std::string& file, const std::string& help) {
+  sub.add_option("--config", file, help);
+}
+
 // --config and --steps (every command that makes runs).
 template <class App>
 void add_config_options(App& sub, RunOptions& o) {
-  sub.add_option("--config", o.config, "JSON parameters file (applied first; options override it)");
+  add_config_file_option(sub, o.config, "JSON parameters file (applied first; options override it)");
   sub.add_option("--steps", o.steps, "Number of time steps (default " + std::to_string(Numerics{}.steps) + ")");
   sub.add_option("--max-memory", o.max_memory,
                  "Refuse a specimen whose memory estimate exceeds this, e.g. 2G (default: the physical memory)")
@@ -45,9 +51,10 @@ void add_shape_seed_options(App& sub, RunOptions& o) {
   sub.add_option("--seed", o.seed, "Seed of the cohesion field, 0..2^64-1 (default 2020)")->type_name("UINT");
 }
 
-template <class App>
-void add_threads_option(App& sub, RunOptions& o, const char* help) {
-  sub.add_option("--threads", o.threads, help);
+// --threads N: OpenMP threads (resolve_threads reads RunOptions::threads).
+template <class App, class T>
+auto* add_threads_option(App& sub, T& threads, const std::string& help) {
+  return sub.add_option("--threads", threads, help);
 }
 
 // An unsigned 64-bit integer written in decimal digits only; InputError(option, ...) otherwise.
