@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string_view>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include "solver/fingerprint.hpp"
@@ -27,6 +28,15 @@ void append_number(std::string& out, double v) {
   out.append(buf, end);
 }
 void append_number(std::string& out, long v) { out += std::to_string(v); }
+
+// One CSV line: the values comma-separated, each as append_number writes it (so a count given as
+// long stays an integer).
+template <class First, class... Rest>
+void append_csv_row(std::string& out, First first, Rest... rest) {
+  append_number(out, first);
+  ((out += ',', append_number(out, rest)), ...);
+  out += '\n';
+}
 
 void check_particles(const Particles& p) {
   const std::size_t n = p.size();
@@ -105,6 +115,12 @@ long need_columns(const std::filesystem::path& path, const nlohmann::json& obj, 
 
 }  // namespace
 
+// The summary's fields that result.json keeps as the solver does, each under its field's name (ADL
+// finds this to_json); result_to_json adds the peak stress in MPa and the fingerprint in hex.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Summary, peak_strain, peak_step, ae_before_peak, ae_total, ae_rate_max,
+                                   ae_rate_max_strain, failed_shear, failed_tensile, mode_changes, capped_events,
+                                   capped_particles, final_strain)
+
 nlohmann::json result_to_json(const RunResult& r, const nlohmann::json& provenance) {
   const Particles& p = r.final_state;
   check_particles(p);
@@ -114,20 +130,10 @@ nlohmann::json result_to_json(const RunResult& r, const nlohmann::json& provenan
   j["schema"] = result_schema;
   j["parameters"] = params_to_json(r.params);
   j["provenance"] = provenance;
-  j["summary"] = {{"peak_stress_MPa", s.peak_stress / Pa_per_MPa},
-                  {"peak_strain", s.peak_strain},
-                  {"peak_step", s.peak_step},
-                  {"ae_before_peak", s.ae_before_peak},
-                  {"ae_total", s.ae_total},
-                  {"ae_rate_max", s.ae_rate_max},
-                  {"ae_rate_max_strain", s.ae_rate_max_strain},
-                  {"failed_shear", s.failed_shear},
-                  {"failed_tensile", s.failed_tensile},
-                  {"mode_changes", s.mode_changes},
-                  {"capped_events", s.capped_events},
-                  {"capped_particles", s.capped_particles},
-                  {"final_strain", s.final_strain},
-                  {"fingerprint", fingerprint_hex(s.fingerprint)}};
+  nlohmann::json summary = s;
+  summary["peak_stress_MPa"] = s.peak_stress / Pa_per_MPa;
+  summary["fingerprint"] = fingerprint_hex(s.fingerprint);
+  j["summary"] = std::move(summary);
   j["performance"] = {{"wall_seconds", r.wall_seconds},
                       {"particle_steps_per_second", r.particle_steps_per_second},
                       {"threads", r.threads}};
@@ -189,29 +195,15 @@ std::string result_json_text(const nlohmann::json& result) {
 
 std::string curve_csv(const RunResult& r) {
   std::string out = "step,strain,stress_MPa\n";
-  for (const auto& c : r.curve) {
-    append_number(out, static_cast<long>(c.step));
-    out += ',';
-    append_number(out, c.strain);
-    out += ',';
-    append_number(out, c.stress / Pa_per_MPa);
-    out += '\n';
-  }
+  for (const auto& c : r.curve) append_csv_row(out, static_cast<long>(c.step), c.strain, c.stress / Pa_per_MPa);
   return out;
 }
 
 std::string ae_csv(const RunResult& r) {
   std::string out = "step_end,strain,events,cumulative\n";
-  for (const auto& b : r.ae) {
-    append_number(out, static_cast<long>(b.step_end));
-    out += ',';
-    append_number(out, b.strain);
-    out += ',';
-    append_number(out, static_cast<long>(b.events));
-    out += ',';
-    append_number(out, static_cast<long>(b.cumulative));
-    out += '\n';
-  }
+  for (const auto& b : r.ae)
+    append_csv_row(out, static_cast<long>(b.step_end), b.strain, static_cast<long>(b.events),
+                   static_cast<long>(b.cumulative));
   return out;
 }
 
