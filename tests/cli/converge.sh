@@ -4,10 +4,7 @@
 # a second invocation resumes (runs nothing); the fixed-grid cohesion at dx = 1 mm reproduces the
 # ordinary run bit for bit; bad options give one line naming the option and exit 2.
 set -u
-ROCKSPH=${ROCKSPH:-${ROCKSPH_BUILD_DIR:-build}/rocksph}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+. "$(dirname "$0")/common.bash"
 fail=0
 die() { echo "FAIL $*"; fail=1; }
 

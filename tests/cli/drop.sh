@@ -2,10 +2,7 @@
 # rocksph drop: single mode, JSON Lines batch (good and bad lines, round-trip of numbers, streaming in
 # bounded memory), and input errors.
 set -euo pipefail
-ROCKSPH=${ROCKSPH:-${ROCKSPH_BUILD_DIR:-build}/rocksph}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+. "$(dirname "$0")/common.bash"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 ok() { echo "ok   $*"; }
 # jq -e exits non-zero unless the filter yields true.

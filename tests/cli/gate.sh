@@ -7,10 +7,7 @@
 # exit 2; under mpirun (when built with MPI) the verdicts equal the local ones; gate-calibrate
 # writes its rates.
 set -u
-ROCKSPH=${ROCKSPH:-${ROCKSPH_BUILD_DIR:-build}/rocksph}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+. "$(dirname "$0")/common.bash"
 fail=0
 die() { echo "FAIL $*"; fail=1; }
 

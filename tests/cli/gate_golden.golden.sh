@@ -8,10 +8,7 @@
 # The outcome is deterministic (bitwise runs); the gate's error rates are measured in
 # reference/gate_calibration.json, not here.
 set -u
-ROCKSPH=${ROCKSPH:-${ROCKSPH_BUILD_DIR:-build}/rocksph}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+. "$(dirname "$0")/common.bash"
 fail=0
 die() { echo "FAIL $*"; fail=1; }
 echo '{"material": {"youngs": 25000233422.17234}}' >harmless.json

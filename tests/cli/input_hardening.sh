@@ -3,10 +3,7 @@
 # --batch stream, one error answer for the bad line while the stream goes on), never in a crash, a
 # silent wrap, an unbounded allocation or an exit 0 on a failed write.
 set -u
-ROCKSPH=${ROCKSPH:-${ROCKSPH_BUILD_DIR:-build}/rocksph}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+. "$(dirname "$0")/common.bash"
 failures=0
 sanitized=0
 grep -q "ROCKSPH_SANITIZE:BOOL=ON" "${ROCKSPH_BUILD_DIR:-/nonexistent}/CMakeCache.txt" 2>/dev/null && sanitized=1

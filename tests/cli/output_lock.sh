@@ -3,10 +3,7 @@
 # holds DIR/.rocksph.lock (here this script, through flock(1), with a pid written into the file) each
 # is refused at once with one line naming the folder and that pid, exit 2, and runs nothing.
 set -u
-ROCKSPH=${ROCKSPH:-${ROCKSPH_BUILD_DIR:-build}/rocksph}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+. "$(dirname "$0")/common.bash"
 failures=0
 bad() { echo "FAIL $*"; failures=$((failures + 1)); }
 ok() { echo "ok   $*"; }

@@ -3,10 +3,7 @@
 # and the first run's pid) while the first finishes; a run killed at any point (SIGKILL before each
 # rename it makes, and at random times) leaves the complete old set or the complete new one.
 set -u
-ROCKSPH=${ROCKSPH:-${ROCKSPH_BUILD_DIR:-build}/rocksph}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+. "$(dirname "$0")/common.bash"
 failures=0
 bad() { echo "FAIL $*"; failures=$((failures + 1)); }
 ok() { echo "ok   $*"; }

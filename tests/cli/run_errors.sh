@@ -2,10 +2,7 @@
 # rocksph run refuses bad input: non-zero exit, ONE line on stderr naming the field, and no
 # result.json (nor a half-written file) left in --out.
 set -u
-ROCKSPH=${ROCKSPH:-${ROCKSPH_BUILD_DIR:-build}/rocksph}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+. "$(dirname "$0")/common.bash"
 fail=0
 
 echo '{"numerics": {"steps": 10,}}' > malformed.json

@@ -2,11 +2,8 @@
 # A short rocksph run: result.json with schema rocksph.result/1, curve.csv, ae.csv and VTK snapshots;
 # its parameters block, fed back as --config, reproduces the fingerprint; 1 and 2 threads agree.
 set -u
-ROCKSPH=${ROCKSPH:-${ROCKSPH_BUILD_DIR:-build}/rocksph}
+. "$(dirname "$0")/common.bash"
 STEPS=${STEPS:-200}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
 fail=0
 die() { echo "FAIL $*"; fail=1; }
 

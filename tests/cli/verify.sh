@@ -2,10 +2,7 @@
 # rocksph verify: the analytic checks pass (exit 0), --json writes them all with pass = true, and an
 # unwritable --json path fails with a non-zero exit and leaves nothing behind.
 set -euo pipefail
-ROCKSPH=${ROCKSPH:-${ROCKSPH_BUILD_DIR:-build}/rocksph}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+. "$(dirname "$0")/common.bash"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 "$ROCKSPH" verify --analytic-only --json out/checks.json > table.txt || { cat table.txt; fail "verify --analytic-only exited non-zero"; }
