@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# ensemble and gate take the output folder's lock, as run and reproduce do: while another process
-# holds DIR/.rocksph.lock (here this script, through flock(1), with a pid written into the file) each
-# is refused at once with one line naming the folder and that pid, exit 2, and runs nothing.
+# ensemble, gate and bless --ensemble take their folder's lock, as run and reproduce do: while
+# another process holds DIR/.rocksph.lock (here this script, through flock(1), with a pid written into
+# the file) each is refused at once with one line naming the option, the folder and that pid, exit 2,
+# and runs nothing. (bless, converge, gate-calibrate and reproduce lock each ensemble folder they run
+# into in the same place, run_local_ensemble.)
 set -u
 . "$(dirname "$0")/common.bash"
 failures=0
@@ -21,27 +23,30 @@ hold() {
 }
 release() { exec 9>&-; }
 
-check_refused() {  # what, dir, command...
-  local what=$1 dir=$2 rc start ms
-  shift 2
+check_refused() {  # what, option, dir, lines of stderr (bless first says its reference folder), command...
+  local what=$1 option=$2 dir=$3 lines=$4 rc start ms
+  shift 4
   hold "$dir" || return
   start=$(date +%s%N)
   "$@" >"$what.out" 2>"$what.err"
   rc=$?
   ms=$((($(date +%s%N) - start) / 1000000))
   release
-  if [ "$rc" -eq 2 ] && [ "$(wc -l <"$what.err")" -eq 1 ] && [ ! -s "$what.out" ] &&
-    grep -qxF -- "rocksph: error: --out: $dir is being written by another rocksph process (pid 4242)" "$what.err"; then
+  if [ "$rc" -eq 2 ] && [ "$(wc -l <"$what.err")" -eq "$lines" ] && [ ! -s "$what.out" ] &&
+    [ "$(tail -n 1 "$what.err")" = "rocksph: error: $option: $dir is being written by another rocksph process (pid 4242)" ]; then
     ok "$what: refused in $ms ms: $(cat "$what.err")"
   else
     bad "$what: exit $rc: $(head -c 300 "$what.err")"
   fi
   [ -z "$(find "$dir" -name result.json)" ] || bad "$what: a run was made while the lock was held"
-  [ ! -e "$dir/ensemble.json" ] && [ ! -e "$dir/gate.json" ] || bad "$what: a document was written"
+  [ ! -e "$dir/ensemble.json" ] && [ ! -e "$dir/gate.json" ] && [ ! -e held_bless_golden/ensemble.json ] ||
+    bad "$what: a document was written"
 }
 
-check_refused ensemble held_ensemble "$ROCKSPH" ensemble --config small.json --schemes 1,4 --seeds 2 --jobs 1 --out held_ensemble
-check_refused gate held_gate "$ROCKSPH" gate --seeds 8 --jobs 1 --out held_gate
+check_refused ensemble --out held_ensemble 1 "$ROCKSPH" ensemble --config small.json --schemes 1,4 --seeds 2 --jobs 1 --out held_ensemble
+check_refused gate --out held_gate 1 "$ROCKSPH" gate --seeds 8 --jobs 1 --out held_gate
+check_refused bless_ensemble --work held_bless 2 "$ROCKSPH" bless --ensemble --reason lock --config small.json --seeds 1 --jobs 1 \
+  --work held_bless --out-dir held_bless_golden
 
 # Released, the same ensemble runs.
 "$ROCKSPH" ensemble --config small.json --schemes 1 --seeds 1 --jobs 1 --quiet --out held_ensemble 2>free.err ||

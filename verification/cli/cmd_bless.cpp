@@ -49,8 +49,9 @@ int bless_ensemble(const BlessOpts& o, const fs::path& dir) {
   EnsemblePlan plan = plan_ensemble(base, parse_scheme_list("1,2,3,4"), seeds_up_to(o.seeds));
   if (o.jobs < 1) throw InputError("--jobs", "must be >= 1");
   const nlohmann::json prov = provenance(1, process_command_line());
-  run_local_ensemble(plan, o.work, o.jobs, prov,
-                     [](const std::string& line) { std::cerr << "bless: " << line << "\n" << std::flush; });
+  run_local_ensemble(
+      plan, o.work, o.jobs, prov,
+      [](const std::string& line) { std::cerr << "bless: " << line << "\n" << std::flush; }, "--work");
   GoldenEnsemble g;
   g.base = plan.base;
   g.seeds = plan.seeds;

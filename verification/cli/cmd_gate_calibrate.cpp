@@ -182,7 +182,7 @@ int calibrate_command(const CalibrateOpts& o) {
   if (!o.no_run)
     for (const auto& part : p.parts) {
       say(part.name + ":");
-      run_local_ensemble(part.plan, fs::path(o.pool) / part.name, o.jobs, prov, say);
+      run_local_ensemble(part.plan, fs::path(o.pool) / part.name, o.jobs, prov, say, "--pool");
     }
 
   double wall = 0;

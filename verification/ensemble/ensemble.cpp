@@ -12,6 +12,7 @@
 #include "solver/run.hpp"
 #include "verification/documents/atomic_file.hpp"
 #include "verification/documents/config.hpp"
+#include "verification/documents/output_set.hpp"
 #include "verification/documents/provenance.hpp"
 #include "verification/documents/result_io.hpp"
 #include "verification/ensemble/runner.hpp"
@@ -275,8 +276,13 @@ void write_ensemble_provenance(const fs::path& out, const nlohmann::json& proven
 }
 
 nlohmann::json run_local_ensemble(const EnsemblePlan& plan, const fs::path& out, int jobs,
-                                  const nlohmann::json& provenance, const std::function<void(const std::string&)>& say) {
+                                  const nlohmann::json& provenance, const std::function<void(const std::string&)>& say,
+                                  const char* option) {
   const auto start = clock_type::now();
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw InputError(option, "cannot make " + out.string() + ": " + ec.message());
+  const OutputLock lock(out, option);  // a second writer would redo the same runs into the same folders
   std::vector<std::string> reasons;
   const std::vector<EnsembleTodo> todo = ensemble_todo(plan, out, &reasons);
   if (say) {

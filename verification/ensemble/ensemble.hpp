@@ -70,11 +70,13 @@ void write_ensemble_provenance(const std::filesystem::path& out, const nlohmann:
                                const EnsembleRecord& record, const std::string& ensemble_text,
                                const nlohmann::json& hashes);
 
-// The local ensemble in one call (for `rocksph reproduce`): resume, run the rest on `jobs` threads,
-// write ensemble.json and provenance.json (the provenance plus an "ensemble" block of timings).
-// Returns ensemble.json's document.
+// The local ensemble in one call (reproduce, bless --ensemble, converge, gate-calibrate): lock
+// `out` (OutputLock; `option` names it in errors), resume, run the rest on `jobs` threads, write
+// ensemble.json and provenance.json (the provenance plus an "ensemble" block of timings). Returns
+// ensemble.json's document.
 nlohmann::json run_local_ensemble(const EnsemblePlan& plan, const std::filesystem::path& out, int jobs,
                                   const nlohmann::json& provenance,
-                                  const std::function<void(const std::string&)>& say = {});
+                                  const std::function<void(const std::string&)>& say = {},
+                                  const char* option = "--out");
 
 }  // namespace rocksph
