@@ -293,8 +293,8 @@ SphSolver::SphSolver(const RunParams& params, Particles particles, BoundaryConfi
       boundaries_(boundaries),
       kernel_(params.geometry.h_over_dx * params.geometry.dx),
       threads_(threads > 0 ? threads : omp_get_max_threads()),
-      strength_(params.heterogeneity.weibull_x0, radians(params.material.phi0_deg), radians(params.material.phi1_deg),
-                params.material.k1, params.material.k2) {
+      strength_(1.0, radians(params.material.phi0_deg), radians(params.material.phi1_deg), params.material.k1,
+                params.material.k2) {
   const Elastic e(params.material);
   dt_ = params.numerics.dt;
   lambda_ = e.lambda;

@@ -84,8 +84,8 @@ class SphSolver {
   long releases_ = 0;
   bool unilateral_ = false;
   double dt_, lambda_, shear_, c_sound_, h_, height_, eta2h2_;
-  // The material's friction and tensile ratios, with the cohesion scale in place of each particle's
-  // own cohesion, which update_stress() puts in (with_cohesion).
+  // The material's friction and tensile ratios; its cohesion (1 Pa) only holds the place of each
+  // particle's own, which update_stress() puts in (with_cohesion).
   Strength strength_;
   // The stability bounds (step()): speed^2, stress magnitude, density interval, list candidates.
   double v2_limit_, stress_limit_, rho_lo_, rho_hi_;

@@ -111,6 +111,31 @@ TEST(Sph, UniformCompressionOfTheLatticeGivesTheLatticeFactor) {
 
 // Continuity (SPEC.md §3): d rho/dt = -rho div v. Under the compression above an interior particle's
 // SPH divergence is -0.9452 e, so its density rises by rho0 0.9452 e dt in the one step.
+// The solver takes the friction's trigonometry once, through the checked Strength: parameters that
+// never went through validate() cannot reach the map with an angle it refuses.
+TEST(Sph, AStrengthTheMapRefusesIsRefusedByTheSolver) {
+  const RunParams ok = small_failure_run();
+  const Particles part = make_specimen(ok);
+  EXPECT_NO_THROW(SphSolver(ok, part, BoundaryConfig{}, 1));
+  const auto field_of = [&](RunParams p) {
+    try {
+      SphSolver s(p, part, BoundaryConfig{}, 1);
+    } catch (const InputError& e) {
+      return e.field;
+    }
+    return std::string("accepted");
+  };
+  RunParams p = ok;
+  p.material.phi1_deg = 40.0;  // above phi0 = 30
+  EXPECT_EQ(field_of(p), "phi1");
+  p = ok;
+  p.material.phi0_deg = 90.0;
+  EXPECT_EQ(field_of(p), "phi0");
+  p = ok;
+  p.material.k2 = 0.0;
+  EXPECT_EQ(field_of(p), "k2");
+}
+
 TEST(Sph, CompressionRaisesTheDensityByTheContinuityEquation) {
   RunParams p = small_failure_run();
   p.material.failure = false;
