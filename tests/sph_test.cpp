@@ -163,8 +163,12 @@ TEST(Sph, AeEventsCarryTheModeOfTheFailure) {
   for (const AeRecord& a : r.events)
     if (first[static_cast<std::size_t>(a.particle)] < 0) first[static_cast<std::size_t>(a.particle)] = static_cast<int>(a.mode);
   for (std::size_t i = 0; i < first.size(); ++i) {
-    if (r.final_state.state[i] == FailureState::tensile) EXPECT_EQ(first[i], static_cast<int>(FailureState::tensile)) << i;
-    if (first[i] == static_cast<int>(FailureState::shear)) EXPECT_EQ(r.final_state.state[i], FailureState::shear) << i;
+    if (r.final_state.state[i] == FailureState::tensile) {
+      EXPECT_EQ(first[i], static_cast<int>(FailureState::tensile)) << i;
+    }
+    if (first[i] == static_cast<int>(FailureState::shear)) {
+      EXPECT_EQ(r.final_state.state[i], FailureState::shear) << i;
+    }
   }
 }
 

@@ -147,22 +147,22 @@ EnsemblePlan plan_ensemble(const RunParams& base, std::vector<EnsembleScheme> sc
 // ------------------------------------------------------------------------------------ resume
 ExistingRun check_existing_run(const fs::path& result_json, const RunParams& planned) {
   std::error_code ec;
-  if (!fs::exists(result_json, ec)) return {false, "missing"};
+  if (!fs::exists(result_json, ec)) return {false, "missing", {}};
   nlohmann::json r;
   try {
     r = read_result(result_json);
   } catch (const std::exception& e) {
-    return {false, std::string("unreadable: ") + e.what()};
+    return {false, std::string("unreadable: ") + e.what(), {}};
   }
   RunParams found;
   try {
     found = params_from_json(r.at("parameters"));
   } catch (const std::exception& e) {
-    return {false, std::string("unreadable parameters: ") + e.what()};
+    return {false, std::string("unreadable parameters: ") + e.what(), {}};
   }
   if (!params_equal(found, planned)) {
     std::string d = first_difference(params_to_json(found), params_to_json(planned), "");
-    return {false, "parameters differ: " + (d.empty() ? std::string("(field-by-field)") : d)};
+    return {false, "parameters differ: " + (d.empty() ? std::string("(field-by-field)") : d), {}};
   }
   return {true, "complete", std::move(r)};
 }
