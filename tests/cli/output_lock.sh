@@ -45,7 +45,8 @@ check_refused() {  # what, option, dir, lines of stderr (bless first says its re
 
 check_refused ensemble --out held_ensemble 1 "$ROCKSPH" ensemble --config small.json --schemes 1,4 --seeds 2 --jobs 1 --out held_ensemble
 check_refused gate --out held_gate 1 "$ROCKSPH" gate --seeds 8 --jobs 1 --out held_gate
-check_refused bless_ensemble --work held_bless 2 "$ROCKSPH" bless --ensemble --reason lock --config small.json --seeds 1 --jobs 1 \
+# bless refuses to run under CI before it looks at any folder; unset CI so the lock is what is tested.
+check_refused bless_ensemble --work held_bless 2 env -u CI "$ROCKSPH" bless --ensemble --reason lock --config small.json --seeds 1 --jobs 1 \
   --work held_bless --out-dir held_bless_golden
 
 # Released, the same ensemble runs.
