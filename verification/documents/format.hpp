@@ -15,7 +15,8 @@ std::string printf_text(const char* pattern, Args... args) {
   if (n < 0) return {};
   if (static_cast<std::size_t>(n) < sizeof small) return std::string(small, static_cast<std::size_t>(n));
   std::string out(static_cast<std::size_t>(n) + 1, '\0');
-  std::snprintf(out.data(), out.size(), pattern, args...);
+  // Its count is read, not dropped: g++ warns of truncation on a bounded call whose count is unused.
+  if (std::snprintf(out.data(), out.size(), pattern, args...) != n) return {};
   out.resize(static_cast<std::size_t>(n));
   return out;
 }
