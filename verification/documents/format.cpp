@@ -1,9 +1,29 @@
 #include "verification/documents/format.hpp"
 
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
 #include <sstream>
 
 namespace rocksph {
+
+std::string printf_text(const char* pattern, ...) {
+  std::va_list args, again;  // a va_list is used up by one pass; the retry reads its copy
+  va_start(args, pattern);
+  va_copy(again, args);
+  std::string out(128, '\0');
+  const int n = std::vsnprintf(out.data(), out.size(), pattern, args);
+  va_end(args);
+  bool ok = n >= 0;
+  if (ok && static_cast<std::size_t>(n) >= out.size()) {
+    out.assign(static_cast<std::size_t>(n) + 1, '\0');
+    ok = std::vsnprintf(out.data(), out.size(), pattern, again) == n;
+  }
+  va_end(again);
+  if (!ok) return {};
+  out.resize(static_cast<std::size_t>(n));
+  return out;
+}
 
 std::string format_number(double v, const char* pattern) {
   if (std::isnan(v)) return "nan";

@@ -1,25 +1,16 @@
 #pragma once
 // Numbers as text for notes, tables and messages. Each call names its printf pattern, so every
 // output keeps the exact digits it was written with.
-#include <cstdio>
 #include <string>
 #include <string_view>
 
 namespace rocksph {
 
-// snprintf(pattern, args...) into a string of whatever length it needs.
-template <class... Args>
-std::string printf_text(const char* pattern, Args... args) {
-  char small[128];
-  const int n = std::snprintf(small, sizeof small, pattern, args...);
-  if (n < 0) return {};
-  if (static_cast<std::size_t>(n) < sizeof small) return std::string(small, static_cast<std::size_t>(n));
-  std::string out(static_cast<std::size_t>(n) + 1, '\0');
-  // Its count is read, not dropped: g++ warns of truncation on a bounded call whose count is unused.
-  if (std::snprintf(out.data(), out.size(), pattern, args...) != n) return {};
-  out.resize(static_cast<std::size_t>(n));
-  return out;
-}
+// snprintf(pattern, ...) into a string of whatever length it needs. Compiled once in format.cpp,
+// so the compiler checks each call's arguments against its pattern (the format attribute) but does
+// not guess at the length of a text the function sizes for itself (g++ 12 warned of truncations
+// into the first buffer that the retry mends).
+std::string printf_text(const char* pattern, ...) __attribute__((format(printf, 1, 2)));
 
 // v through a pattern of one double conversion; a NaN of either sign is "nan" (printf would give
 // "-nan" for some).
