@@ -11,17 +11,20 @@ std::string printf_text(const char* pattern, ...) {
   std::va_list args, again;  // a va_list is used up by one pass; the retry reads its copy
   va_start(args, pattern);
   va_copy(again, args);
-  std::string out(128, '\0');
-  const int n = std::vsnprintf(out.data(), out.size(), pattern, args);
+  char small[128];  // most texts fit: a number, a table cell, a line of a note
+  const int n = std::vsnprintf(small, sizeof small, pattern, args);
   va_end(args);
-  bool ok = n >= 0;
-  if (ok && static_cast<std::size_t>(n) >= out.size()) {
+  std::string out;
+  if (n >= 0 && static_cast<std::size_t>(n) < sizeof small) {
+    out.assign(small, static_cast<std::size_t>(n));
+  } else if (n >= 0) {
     out.assign(static_cast<std::size_t>(n) + 1, '\0');
-    ok = std::vsnprintf(out.data(), out.size(), pattern, again) == n;
+    if (std::vsnprintf(out.data(), out.size(), pattern, again) == n)
+      out.resize(static_cast<std::size_t>(n));
+    else
+      out.clear();
   }
   va_end(again);
-  if (!ok) return {};
-  out.resize(static_cast<std::size_t>(n));
   return out;
 }
 
