@@ -6,7 +6,7 @@
 # 0.5, 0.25 mm and at h/dx 1.5 and 2 over 2, 1, 0.5 mm, each with and without the gradient
 # correction; failure runs of schemes 1 and 4 on seeds 1-3 at dx = 2, 1, 0.5, 0.25 mm with the
 # cohesion drawn on the paper's 1 mm cells. The cost is measured and written into the document
-# (README, Solution verification).
+# (docs/measurements.md; the study itself: docs/verification.md, Solution verification).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 study=${STUDY:-$root/out/convergence}

@@ -13,7 +13,7 @@
 # the suite could see, with the reason in the list; they are reported, not counted. Exit 1 when a
 # non-equivalent mutant survives. Cost: one full build of the copy, then per mutant one translation
 # unit, two links and the tests (measured on a 2-core machine beside other builds: 25 min for the
-# copy's build, 9-103 s per mutant, about 30 min for the list; README, Mutation testing).
+# copy's build, 9-103 s per mutant, about 30 min for the list; docs/measurements.md; docs/developing.md, Mutation testing).
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 work=${1:-$root/build-mutate}

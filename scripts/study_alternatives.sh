@@ -6,7 +6,7 @@
 #   scripts/study_alternatives.sh [BUILD_DIR] [OUT_DIR] [SEEDS]
 #   VARIANTS="default unilateral_platens" scripts/study_alternatives.sh ...   (only those variants)
 # Writes OUT_DIR/<variant>/ensemble.json (resumable: an interrupted study keeps its finished runs)
-# and OUT_DIR/study.md, the tables quoted in the README. About 100 s per variant at 8 seeds on this
+# and OUT_DIR/study.md, the tables quoted in docs/results.md. About 100 s per variant at 8 seeds on this
 # machine when idle (13 min when it is shared with other work).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

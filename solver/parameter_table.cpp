@@ -112,6 +112,19 @@ std::size_t check_ranges(const RunParams& p, std::size_t from, std::string_view 
   return table.size();
 }
 
+std::vector<ParamChange> params_diff(const RunParams& a, const RunParams& b) {
+  std::vector<ParamChange> out;
+  for (const Parameter& e : kTable) {
+    const ParamValue from = e.value(a), to = e.value(b);
+    if (!(from == to)) out.push_back({&e, from, to});
+  }
+  return out;
+}
+
+std::string ParamChange::text() const {
+  return parameter->field() + ": " + value_text(*parameter, from) + " -> " + value_text(*parameter, to);
+}
+
 std::string number_text(double v) {
   std::array<char, 64> buf{};
   const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <type_traits>
 #include <variant>
+#include <vector>
 
 #include "solver/params.hpp"
 
@@ -125,6 +126,16 @@ void check_range(const Parameter& e, const RunParams& p);
 // check_range on the entries from index `from` through the one whose field is `through` (to the end
 // when empty); returns the index after it. validate() interleaves its cross-field checks this way.
 std::size_t check_ranges(const RunParams& p, std::size_t from, std::string_view through = {});
+
+// One parameter that differs between two parameter sets.
+struct ParamChange {
+  const Parameter* parameter;
+  ParamValue from, to;
+  std::string text() const;  // "material.phi1_deg: 5 -> 6"
+};
+// Every entry of the table whose value differs between a and b, in table order. Both sides are whole
+// RunParams, so a key one file omits (its default) compares as the default.
+std::vector<ParamChange> params_diff(const RunParams& a, const RunParams& b);
 
 // Texts for messages and the reference: a number as short as round-trips ("1e8", "0.8", "1.5e-7"),
 // a range ("(0, 90)", "> 0", "[1, inf)" as ">= 1"), a value ("0.001", "9000", "true", "bonded").

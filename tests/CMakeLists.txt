@@ -4,7 +4,8 @@ add_executable(rocksph_tests ${ROCKSPH_TEST_SOURCES})
 target_link_libraries(rocksph_tests PRIVATE rocksph_verification rapidcheck rapidcheck_gtest GTest::gtest GTest::gtest_main)
 target_compile_definitions(rocksph_tests PRIVATE ROCKSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 include(GoogleTest)
-# A fixed RapidCheck seed in CI (README: how to replay a counterexample); overridable from the environment.
+# A fixed RapidCheck seed in CI (docs/developing.md, Property tests: how to replay a counterexample);
+# overridable from the environment.
 if(DEFINED ENV{RC_PARAMS})
   set(ROCKSPH_RC_PARAMS "$ENV{RC_PARAMS}")
 else()

@@ -42,13 +42,8 @@ TEST_F(EnsembleDocument, EnsembleDocumentFromTheResults) {
 TEST(Ensemble, TrendsAcrossSyntheticSchemes) {
   RunParams base;
   EnsemblePlan p = plan_ensemble(base, parse_scheme_list("1,2,3"), {1, 2, 3});
-  const auto& ms = ensemble_metrics();
-  auto index = [&](const std::string& n) {
-    for (std::size_t k = 0; k < ms.size(); ++k)
-      if (n == ms[k].name) return k;
-    ADD_FAILURE() << n;
-    return std::size_t{0};
-  };
+  const auto& ms = metric_table();
+  auto index = [](const char* n) { return metric_index(n); };
   std::vector<RunMetrics> per_run(p.runs.size());
   for (std::size_t i = 0; i < p.runs.size(); ++i) {
     const double s = static_cast<double>(p.runs[i].scheme_index), seed = static_cast<double>(p.runs[i].seed);

@@ -50,7 +50,7 @@ class SyntheticPool : public ::testing::Test {
     golden.members.assign(1, {});
     pool.realisations.assign(1, {});
     pool.changes.assign(1, std::vector<std::vector<EnsembleMember>>(1));
-    CalibrationChange c{"shift", "material", "youngs", 1, 1, 16};
+    CalibrationChange c{"shift", find_parameter("material.youngs"), 1, 1, 16};
     pool.change_list = {c};
     for (std::uint64_t s = 1; s <= 16; ++s) {
       golden.seeds.push_back(s);
@@ -59,9 +59,9 @@ class SyntheticPool : public ::testing::Test {
         EnsembleMember m;
         m.seed = s;
         m.fingerprint = tag + std::to_string(s);
-        m.metrics.assign(ensemble_metrics().size(), 1.0);
-        m.metrics[0] = field + extra + gsl_ran_gaussian(r.get(), 0.1);
-        m.metrics[3] = 700 + gsl_ran_gaussian(r.get(), 10);
+        m.metrics.assign(metric_table().size(), 1.0);
+        m.metrics[metric_index("peak_stress_MPa")] = field + extra + gsl_ran_gaussian(r.get(), 0.1);
+        m.metrics[metric_index("ae_total")] = 700 + gsl_ran_gaussian(r.get(), 10);
         return m;
       };
       golden.members[0].push_back(make(0, "g"));

@@ -28,7 +28,7 @@ TEST(GateReport, SectionFromACalibration) {
   g.schemes = {1, 2, 3, 4};
   g.members.assign(4, {});
   pool.realisations.assign(4, {});
-  pool.change_list = {{"phi1_6", "material", "phi1_deg", 6, 5, 8}};
+  pool.change_list = {{"phi1_6", find_parameter("material.phi1_deg"), 6, 5, 8}};
   pool.changes.assign(1, std::vector<std::vector<EnsembleMember>>(4));
   for (std::uint64_t s = 1; s <= 8; ++s) g.seeds.push_back(s);
   for (std::size_t sc = 0; sc < 4; ++sc)
@@ -38,10 +38,10 @@ TEST(GateReport, SectionFromACalibration) {
         EnsembleMember m;
         m.seed = s;
         m.fingerprint = std::to_string(gsl_rng_get(r.get()));
-        m.metrics.assign(ensemble_metrics().size(), 1.0);
+        m.metrics.assign(metric_table().size(), 1.0);
         for (auto& v : m.metrics) v = 10 + gsl_ran_gaussian(r.get(), 0.1);
-        m.metrics[0] = field + extra + gsl_ran_gaussian(r.get(), 0.05);
-        m.metrics[14] = 0.3 + gsl_ran_gaussian(r.get(), 0.01);
+        m.metrics[metric_index("peak_stress_MPa")] = field + extra + gsl_ran_gaussian(r.get(), 0.05);
+        m.metrics[metric_index("band_outside_share")] = 0.3 + gsl_ran_gaussian(r.get(), 0.01);
         return m;
       };
       g.members[sc].push_back(make(0));

@@ -26,16 +26,16 @@ json margins_doc() {
       {"metric": "band_outside_share", "kind": "absolute", "value": 0.05, "why": "test"}]})");
 }
 
-// A member with every metric of ensemble_metrics() at `base` (peak 40 MPa) plus noise, and an
+// A member with every metric of metric_table() at `base` (peak 40 MPa) plus noise, and an
 // elastic curve of 10 samples rising to 20 MPa.
 EnsembleMember member(std::uint64_t seed, double peak, double ae, double share, double elastic_scale = 1.0) {
   EnsembleMember m;
   m.seed = seed;
   m.fingerprint = "fp" + std::to_string(seed) + "-" + std::to_string(peak) + "-" + std::to_string(ae);
-  m.metrics.assign(ensemble_metrics().size(), 1.0);
-  m.metrics[0] = peak;
-  m.metrics[3] = ae;
-  m.metrics[14] = share;
+  m.metrics.assign(metric_table().size(), 1.0);
+  m.metrics[metric_index("peak_stress_MPa")] = peak;
+  m.metrics[metric_index("ae_total")] = ae;
+  m.metrics[metric_index("band_outside_share")] = share;
   m.first_ae_step = 200;
   for (int k = 0; k < 10; ++k) {
     m.elastic_step.push_back(20 * k);
@@ -65,8 +65,9 @@ class GateJudge : public ::testing::Test {
       s.reference.push_back(&golden[i]);
       s.candidate.push_back(&candidate[i]);
     }
-    s.scale.assign(ensemble_metrics().size(), 1.0);
-    s.scale[0] = 40, s.scale[3] = 700, s.scale[14] = 0.3;
+    s.scale.assign(metric_table().size(), 1.0);
+    s.scale[metric_index("peak_stress_MPa")] = 40, s.scale[metric_index("ae_total")] = 700;
+    s.scale[metric_index("band_outside_share")] = 0.3;
     return {s};
   }
   std::vector<double> field_peak;
@@ -186,14 +187,6 @@ TEST(GateSettings, BadMarginsNameTheirField) {
   expect_field(d, "schema");
 }
 
-TEST(Gate, ParameterDifferences) {
-  RunParams a, b;
-  EXPECT_TRUE(parameter_differences(a, b).empty());
-  b.material.phi1_deg = 6;
-  const auto d = parameter_differences(a, b);
-  ASSERT_EQ(d.size(), 1u);
-  EXPECT_EQ(d[0], "material.phi1_deg: 5.0 -> 6.0");
-}
 
 }  // namespace
 }  // namespace rocksph

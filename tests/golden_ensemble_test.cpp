@@ -40,8 +40,8 @@ TEST(GoldenEnsemble, AMemberIsTheRunUpToItsFirstEvent) {
   std::size_t before = 0;
   for (const auto& s : r["curve"]["step"]) before += s.get<long>() < first;
   EXPECT_EQ(m.elastic_step.size(), before);
-  EXPECT_EQ(m.metrics.size(), ensemble_metrics().size());
-  EXPECT_EQ(m.metrics[0], r["summary"]["peak_stress_MPa"].get<double>());
+  EXPECT_EQ(m.metrics.size(), metric_table().size());
+  EXPECT_EQ(m.metrics[metric_index("peak_stress_MPa")], r["summary"]["peak_stress_MPa"].get<double>());
 }
 
 GoldenEnsemble two_by_two() {
@@ -73,7 +73,8 @@ TEST(GoldenEnsemble, RoundTrip) {
       EXPECT_EQ(back.members[s][k].metrics, g.members[s][k].metrics);  // bitwise, through the JSON text
       EXPECT_EQ(back.members[s][k].elastic_stress_MPa, g.members[s][k].elastic_stress_MPa);
     }
-  EXPECT_DOUBLE_EQ(golden_mean(back, 1, 0), (g.members[1][0].metrics[0] + g.members[1][1].metrics[0]) / 2);
+  const std::size_t peak = metric_index("peak_stress_MPa");
+  EXPECT_DOUBLE_EQ(golden_mean(back, 1, peak), (g.members[1][0].metrics[peak] + g.members[1][1].metrics[peak]) / 2);
 }
 
 void expect_field(const json& doc, const std::string& field) {

@@ -14,9 +14,9 @@ namespace {
 constexpr const char* kBegin = "<!-- parameter reference: begin";
 constexpr const char* kEnd = "<!-- parameter reference: end";
 
-// The lines of the README between the markers' lines.
+// The lines of docs/parameters.md between the markers' lines.
 std::string readme_section() {
-  std::ifstream in(std::string(ROCKSPH_SOURCE_DIR) + "/README.md");
+  std::ifstream in(std::string(ROCKSPH_SOURCE_DIR) + "/docs/parameters.md");
   std::string line, section;
   bool inside = false;
   while (std::getline(in, line)) {
@@ -27,10 +27,10 @@ std::string readme_section() {
   return "(no section between \"" + std::string(kBegin) + "\" and \"" + kEnd + "\")";
 }
 
-// The README cannot drift from the table: regenerate it with `rocksph params`.
+// docs/parameters.md cannot drift from the table: regenerate it with `rocksph params`.
 TEST(ParameterReference, ReadmeSectionIsTheGeneratedTable) {
   EXPECT_EQ(readme_section(), parameter_reference_markdown())
-      << "README.md's parameter reference differs from the table: paste the output of `rocksph params` "
+      << "docs/parameters.md's parameter reference differs from the table: paste the output of `rocksph params` "
          "between its markers";
 }
 

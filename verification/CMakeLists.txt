@@ -1,4 +1,4 @@
-# The harness in layers, each folder a library (README, Layout). A layer sees the headers of the
+# The harness in layers, each folder a library (docs/developing.md, Layout and layers). A layer sees the headers of the
 # layers it links and no others: its include root build/layers/NAME holds one link,
 # verification/NAME -> this folder, and include roots travel along target_link_libraries only. A
 # lower layer that includes a higher layer's header therefore does not compile ("No such file"), so

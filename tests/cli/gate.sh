@@ -33,7 +33,7 @@ grep -q '^gate: run 32 of 32 done' same.err || die "no progress lines"
 [ "$(jq -r .verdict phi/gate.json)" = changed ] || die "phi1 = 6: verdict $(jq -r .verdict phi/gate.json)"
 jq -e '[.cells[] | select(.verdict == "changed") | .metric] | index("peak_stress_MPa") != null' phi/gate.json >/dev/null ||
   die "phi1 = 6: peak_stress_MPa not among the changed cells"
-jq -e '.changed_parameters == ["material.phi1_deg: 5.0 -> 6.0"]' phi/gate.json >/dev/null || die "changed_parameters"
+jq -e '.changed_parameters == ["material.phi1_deg: 5 -> 6"]' phi/gate.json >/dev/null || die "changed_parameters"
 jq -e '.cells[0] | has("ci") and has("ci_percent") and has("p_difference_holm") and has("p_equivalence")' phi/gate.json \
   >/dev/null || die "a cell lacks its interval or p-values"
 grep -q '^1 *peak_stress_MPa *changed' phi.out || die "the table does not show scheme 1's peak as changed"

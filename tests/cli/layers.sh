@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# The layers of verification/ (README, Layout) are enforced by the build: each layer compiles with
+# The layers of verification/ (docs/developing.md, Layout and layers) are enforced by the build: each layer compiles with
 # the include roots of the layers it links and no others. For every pair of layers, a one-line
 # probe that includes a header of the other layer is preprocessed with this layer's include roots
 # (build/layers/NAME.includes, written by CMake): it must succeed exactly for the layers below in
 # the table here and fail with "No such file" for every other, so a new target link that breaks the
-# layering, or a lost one, fails this test until the table and the README say so.
+# layering, or a lost one, fails this test until the table and docs/developing.md say so.
 set -u
 : "${ROCKSPH_BUILD_DIR:?set ROCKSPH_BUILD_DIR to the build folder}"
 : "${ROCKSPH_SOURCE_DIR:?set ROCKSPH_SOURCE_DIR to the source folder}"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# rocksph params: the Markdown parameter reference, exactly the README's section, exit 0; an
-# argument is refused.
+# rocksph params: the Markdown parameter reference, exactly docs/parameters.md's section, exit 0;
+# an argument is refused.
 set -u
 : "${ROCKSPH:?set ROCKSPH to the rocksph binary}"
 : "${ROCKSPH_SOURCE_DIR:?set ROCKSPH_SOURCE_DIR to the source tree}"
@@ -14,9 +14,9 @@ grep -q '^| `loading.platen` | frictionless \\| bonded | frictionless |' <<<"$ou
 rows=$(grep -c '^| `' <<<"$out")
 [ "$rows" -eq 33 ] || fail "$rows rows, expected 33"
 
-# The README's section is the same text.
-readme=$(sed -n '/^<!-- parameter reference: begin/,/^<!-- parameter reference: end/p' "$ROCKSPH_SOURCE_DIR/README.md" | sed '1d;$d')
-[ "$readme" = "$out" ] || fail "README's parameter reference differs from 'rocksph params'"
+# docs/parameters.md's section is the same text.
+readme=$(sed -n '/^<!-- parameter reference: begin/,/^<!-- parameter reference: end/p' "$ROCKSPH_SOURCE_DIR/docs/parameters.md" | sed '1d;$d')
+[ "$readme" = "$out" ] || fail "docs/parameters.md's parameter reference differs from 'rocksph params'"
 
 "$ROCKSPH" params extra >/dev/null 2>&1 && fail "an extra argument accepted"
 echo "cli.params: ok"

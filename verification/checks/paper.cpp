@@ -39,6 +39,13 @@ RunParams shape_params(double m, const RunParams& base) {
 
 RunParams scheme_params(int scheme, const RunParams& base) { return shape_params(scheme_shape(scheme), base); }
 
+bool is_paper_specimen(const RunParams& p) {
+  const RunParams paper{};
+  const LatticeSize a = lattice_size(p.geometry), b = lattice_size(paper.geometry);
+  return a.nx * a.ny == b.nx * b.ny && p.numerics.steps == paper.numerics.steps &&
+         p.loading.platen_velocity == paper.loading.platen_velocity;
+}
+
 const std::vector<PaperTable1Row>& paper_table1() {
   // SPEC.md §9: the text gives the AE of schemes 1 and 4 only.
   static const std::vector<PaperTable1Row> rows = {{1, scheme_shape(1), 318, 1082, 21.6},

@@ -29,6 +29,10 @@ RunParams scheme_params(int scheme, const RunParams& base = {});
 // The paper's material (SPEC.md §2: rho, E, nu, phi0, phi1, k1, k2): the solver's defaults.
 inline Material paper_material() { return Material{}; }
 
+// The paper's specimen and loading (SPEC.md §2): 5000 particles (50 x 100 mm at 1 mm), 9000 steps at
+// 0.2 m/s. Only for it do AE counts compare with the paper's numbers; elsewhere its trends do.
+bool is_paper_specimen(const RunParams& p);
+
 // One scheme's AE values as the paper's text gives them (SPEC.md §9); 0 where the text has none.
 struct PaperTable1Row {
   int scheme;
@@ -53,7 +57,7 @@ inline constexpr int kPaperPrePeakShareSmallest = 4;
 // One of the paper's results over the schemes, in the order the checks list them.
 struct PaperTrend {
   std::string name;          // the single-field check is "trend." + name
-  std::string metric;        // the ensemble metric it is measured on (verification/ensemble/ensemble.hpp)
+  std::string metric;        // the metric it is measured on (a name of verification/ensemble/metrics.hpp)
   int direction;             // +1 rises with m, -1 falls; 0: an ordering of the schemes, no direction
   bool across_schemes;       // compared between schemes (false: holds within each scheme)
   std::string statement;     // the result in words

@@ -27,7 +27,7 @@
 #include "verification/report/convergence_report.hpp"
 #include "verification/checks/elastic_checks.hpp"
 #include "verification/ensemble/ensemble.hpp"
-#include "verification/gate/gate.hpp"
+#include "solver/parameter_table.hpp"
 #include "verification/ensemble/golden_ensemble.hpp"
 #include "verification/documents/reference_dir.hpp"
 #include "verification/documents/provenance.hpp"
@@ -245,7 +245,7 @@ ojson golden_fingerprint_check(const StudyPlan& plan) {
   for (const auto& [dx, ensemble] : plan.failure) {
     RunParams plain = ensemble.base;
     plain.heterogeneity.cell = 0;
-    if (dx != golden.base.geometry.dx || !parameter_differences(golden.base, plain).empty()) continue;
+    if (dx != golden.base.geometry.dx || !params_diff(golden.base, plain).empty()) continue;
     for (const auto& r : ensemble.runs) {
       const int scheme = ensemble.schemes[r.scheme_index].scheme;
       for (std::size_t s = 0; s < golden.schemes.size(); ++s)

@@ -20,6 +20,7 @@
 #include "verification/ensemble/ensemble.hpp"
 #include "verification/gate/gate.hpp"
 #include "verification/gate/gate_calibration.hpp"
+#include "verification/gate/gate_run.hpp"
 #include "verification/golden/golden.hpp"
 #include "verification/documents/provenance.hpp"
 #include "verification/documents/result_io.hpp"
@@ -79,12 +80,11 @@ Inputs read_inputs(const CalibrateOpts& o) {
   Inputs in;
   in.golden_file = o.golden.empty() ? reference_dir().path / "golden" / "ensemble.json" : fs::path(o.golden);
   in.margins_file = o.margins.empty() ? reference_dir().path / "gate.json" : fs::path(o.margins);
-  in.settings = gate_settings_from_json(read_json_file(in.margins_file, "--margins"));
-  in.golden = golden_ensemble_from_json(read_json_file(in.golden_file, "--golden"));
+  GateReference g = read_gate_reference(in.golden_file, in.margins_file, o.base);
+  in.settings = std::move(g.settings);
+  in.golden = std::move(g.golden);
+  in.reference = g.reference;
   const GoldenEnsemble& golden = in.golden;
-  in.reference = o.base.empty() ? RunParams{} : params_from_json(read_json_file(o.base, "--base"));
-  if (const auto d = parameter_differences(in.reference, golden.base); !d.empty())
-    throw InputError("golden.base_parameters", "blessed with other parameters (" + d.front() + ")");
   if (o.perturbations < 1 || o.perturbations > 64) throw InputError("--perturbations", "must lie in 1..64");
   const long have = static_cast<long>(golden.seeds.size());
   if (o.change_seeds && (*o.change_seeds < 2 || *o.change_seeds > have))

@@ -69,18 +69,11 @@ void pretty(std::string& out, const J& j, int indent) {
 
 Verdict worst(Verdict a, Verdict b) { return static_cast<int>(a) > static_cast<int>(b) ? a : b; }
 
-std::size_t metric_index(const std::string& name) {
-  const auto& ms = ensemble_metrics();
-  for (std::size_t k = 0; k < ms.size(); ++k)
-    if (ms[k].name == name) return k;
-  throw std::logic_error("ensemble: unknown metric " + name);
-}
-
 // values[scheme][metric][seed]
 using SchemeValues = std::vector<std::vector<std::vector<double>>>;
 
 SchemeValues scheme_values(const EnsemblePlan& plan, const std::vector<RunMetrics>& per_run) {
-  const std::size_t nmetrics = ensemble_metrics().size(), nseeds = plan.seeds.size();
+  const std::size_t nmetrics = metric_table().size(), nseeds = plan.seeds.size();
   SchemeValues values(plan.schemes.size(), std::vector<std::vector<double>>(nmetrics));
   for (std::size_t s = 0; s < plan.schemes.size(); ++s)
     for (std::size_t k = 0; k < nseeds; ++k)
@@ -143,7 +136,7 @@ ojson mean_curve(const EnsemblePlan& plan, const std::vector<RunMetrics>& per_ru
 }
 
 ojson per_scheme_json(const EnsemblePlan& plan, const std::vector<RunMetrics>& per_run, const SchemeValues& values) {
-  const auto& metrics = ensemble_metrics();
+  const auto& metrics = metric_table();
   ojson per_scheme;
   for (std::size_t s = 0; s < plan.schemes.size(); ++s) {
     ojson e;
@@ -205,49 +198,12 @@ ojson trend_json(const TrendInfo& t, const EnsemblePlan& plan, const SchemeValue
 }  // namespace
 
 // ------------------------------------------------------------------------------------ metrics
-const std::vector<MetricInfo>& ensemble_metrics() {
-  static const std::vector<MetricInfo> m = {
-      {"peak_stress_MPa", "peak sigma_c (MPa)"},
-      {"peak_strain", "strain at the peak eps_c"},
-      {"ae_before_peak", "AE events up to the peak"},
-      {"ae_total", "final AE (events in the whole run)"},
-      {"ae_rate_max", "maximum AE rate (events per AE bin)"},
-      {"ae_rate_max_strain", "strain at the maximum AE rate"},
-      {"failed_shear", "particles shear-failed at the end"},
-      {"failed_tensile", "particles tensile-failed at the end"},
-      {"mode_changes", "tensile-failed particles that later failed in shear"},
-      {"capped_events", "applications of the edge cap"},
-      {"capped_particles", "particles ever capped"},
-      {"ae_percent", "final AE as a share of the particles (%)"},
-      {"pre_peak_ae_share", "AE before the peak / final AE"},
-      {"rate_max_after_peak_strain", "strain of the maximum AE rate minus the peak strain"},
-      {"band_outside_share", "failed particles outside the main shear band / failed"},
-      {"band_spans", "the main shear band reaches two faces (1) or not (0)"},
-  };
-  return m;
-}
-
 RunMetrics run_metrics(const nlohmann::json& r) {
   RunMetrics out;
-  const auto& s = r.at("summary");
-  auto num = [&](const char* k) { return s.at(k).get<double>(); };
-  const double particles = static_cast<double>(r.at("cohesion_MPa").size());
-  const double ae_total = num("ae_total");
-  const ShearBand band = main_shear_band(r);
-  for (const auto& m : ensemble_metrics()) {
-    const std::string name = m.name;
-    double v = 0;
-    if (name == "ae_percent") v = particles > 0 ? 100.0 * ae_total / particles : 0.0;
-    else if (name == "pre_peak_ae_share") v = ae_total > 0 ? num("ae_before_peak") / ae_total : 0.0;
-    else if (name == "rate_max_after_peak_strain") v = num("ae_rate_max_strain") - num("peak_strain");
-    else if (name == "band_outside_share") v = band.outside_share;
-    else if (name == "band_spans") v = band.spans ? 1.0 : 0.0;
-    else v = num(m.name);
-    out.values.push_back(v);
-  }
+  out.values = metric_values(r);
   out.strain = r.at("curve").at("strain").get<std::vector<double>>();
   out.stress_MPa = r.at("curve").at("stress_MPa").get<std::vector<double>>();
-  out.fingerprint = s.at("fingerprint").get<std::string>();
+  out.fingerprint = r.at("summary").at("fingerprint").get<std::string>();
   return out;
 }
 

@@ -12,21 +12,15 @@
 
 #include "verification/ensemble/ensemble_plan.hpp"
 #include "verification/ensemble/ensemble_stats.hpp"
+#include "verification/ensemble/metrics.hpp"
 #include "verification/checks/paper.hpp"
 
 namespace rocksph {
 
 inline constexpr const char* ensemble_schema = "rocksph.ensemble/1";
 
-// The per-run numbers summarised per scheme: result.json's summary keys plus a few derived ones.
-struct MetricInfo {
-  const char* name;
-  const char* what;
-};
-const std::vector<MetricInfo>& ensemble_metrics();
-
 struct RunMetrics {
-  std::vector<double> values;  // in ensemble_metrics() order
+  std::vector<double> values;  // in metric_table() order (verification/ensemble/metrics.hpp)
   std::vector<double> strain;  // the sigma_a-eps_a curve
   std::vector<double> stress_MPa;
   std::string fingerprint;

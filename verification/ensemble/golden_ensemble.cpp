@@ -56,7 +56,8 @@ EnsembleMember member_of_result(const json& r) {
 }
 
 ojson golden_ensemble_json(const GoldenEnsemble& g) {
-  const auto& metrics = ensemble_metrics();
+  const auto& metrics = metric_table();
+  auto held = [&](std::size_t k) { return golden_has_metric(g, k); };
   ojson j;
   j["schema"] = golden_ensemble_schema;
   j["note"] = "per scheme and seed: the summary metrics, the final-state fingerprint, the step of the first AE event "
@@ -69,14 +70,16 @@ ojson golden_ensemble_json(const GoldenEnsemble& g) {
   j["schemes"] = g.schemes;
   j["seeds"] = g.seeds;
   ojson names = ojson::array();
-  for (const auto& m : metrics) names.push_back(m.name);
+  for (std::size_t k = 0; k < metrics.size(); ++k)
+    if (held(k)) names.push_back(metrics[k].name);
   j["metrics"] = names;
   ojson runs = ojson::object();
   for (std::size_t s = 0; s < g.schemes.size(); ++s) {
     ojson list = ojson::array();
     for (const auto& m : g.members[s]) {
       ojson values = ojson::object();
-      for (std::size_t k = 0; k < metrics.size(); ++k) values[metrics[k].name] = m.metrics.at(k);
+      for (std::size_t k = 0; k < metrics.size(); ++k)
+        if (held(k)) values[metrics[k].name] = m.metrics.at(k);
       list.push_back({{"seed", m.seed},
                       {"fingerprint", m.fingerprint},
                       {"first_ae_step", m.first_ae_step},
@@ -123,7 +126,18 @@ GoldenEnsemble golden_ensemble_from_json(const json& j) {
     g.seeds.push_back(seeds[i].get<std::uint64_t>());
   }
 
-  const auto& metrics = ensemble_metrics();
+  const auto& metrics = metric_table();
+  g.has_metric.assign(metrics.size(), false);
+  const json& names = need(j, "metrics", at);
+  if (!names.is_array() || names.empty()) throw InputError(at + ".metrics", "must be a non-empty array of metric names");
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string mat = at + ".metrics[" + std::to_string(i) + "]";
+    const Metric* m = names[i].is_string() ? find_metric(names[i].get<std::string>()) : nullptr;
+    if (!m) throw InputError(mat, "not a metric of this build (known: " + metric_names() + ")");
+    const std::size_t k = metric_index(m->name);
+    if (g.has_metric[k]) throw InputError(mat, "\"" + std::string(m->name) + "\" is listed twice");
+    g.has_metric[k] = true;
+  }
   const json& runs = need(j, "runs", at);
   for (int scheme : g.schemes) {
     const std::string key = "scheme" + std::to_string(scheme);
@@ -147,7 +161,8 @@ GoldenEnsemble golden_ensemble_from_json(const json& j) {
       if (!first.is_number_integer()) throw InputError(rat + ".first_ae_step", "not an integer");
       m.first_ae_step = first.get<long>();
       const json& values = need(r, "metrics", rat);
-      for (const auto& mi : metrics) m.metrics.push_back(need_number(values, mi.name, rat + ".metrics"));
+      for (std::size_t k = 0; k < metrics.size(); ++k)
+        m.metrics.push_back(g.has_metric[k] ? need_number(values, metrics[k].name, rat + ".metrics") : NAN);
       const json& elastic = need(r, "elastic", rat);
       const json& steps = need(elastic, "step", rat + ".elastic");
       const json& stress = need(elastic, "stress_MPa", rat + ".elastic");
@@ -165,6 +180,8 @@ GoldenEnsemble golden_ensemble_from_json(const json& j) {
   }
   return g;
 }
+
+bool golden_has_metric(const GoldenEnsemble& g, std::size_t k) { return g.has_metric.empty() || g.has_metric.at(k); }
 
 double golden_mean(const GoldenEnsemble& g, std::size_t s, std::size_t k) {
   double sum = 0;

@@ -14,13 +14,8 @@ namespace {
 using json = nlohmann::json;
 
 std::size_t metric_named(const std::string& name, const std::string& field) {
-  const auto& ms = ensemble_metrics();
-  std::string known;
-  for (std::size_t k = 0; k < ms.size(); ++k) {
-    if (name == ms[k].name) return k;
-    known += (k ? ", " : "") + std::string(ms[k].name);
-  }
-  throw InputError(field, "unknown metric \"" + name + "\" (known: " + known + ")");
+  if (const Metric* m = find_metric(name)) return metric_index(m->name);
+  throw InputError(field, "unknown metric \"" + name + "\" (known: " + metric_names() + ")");
 }
 
 double positive(const json& j, const char* key, const std::string& field) {
@@ -70,9 +65,18 @@ GateSettings gate_settings_from_json(const json& j) {
   return s;
 }
 
+void check_margins_against_golden(const GateSettings& settings, const GoldenEnsemble& golden) {
+  for (std::size_t i = 0; i < settings.margins.size(); ++i)
+    if (!golden_has_metric(golden, settings.margins[i].index))
+      throw InputError("margins[" + std::to_string(i) + "].metric",
+                       "the golden ensemble has no values of \"" + settings.margins[i].metric +
+                           "\" (blessed before the metric existed): bless it again (rocksph bless --ensemble)");
+}
+
 ElasticDifference elastic_difference(const EnsembleMember& golden, const EnsembleMember& candidate) {
   ElasticDifference d;
-  const double peak = std::max(std::abs(golden.metrics.at(0)), 1e-12);  // peak_stress_MPa
+  static const std::size_t peak_stress = metric_index("peak_stress_MPa");
+  const double peak = std::max(std::abs(golden.metrics.at(peak_stress)), 1e-12);
   d.samples = std::min(golden.elastic_step.size(), candidate.elastic_step.size());
   for (std::size_t k = 0; k < d.samples; ++k) {
     if (golden.elastic_step[k] != candidate.elastic_step[k])
@@ -160,18 +164,6 @@ int gate_exit_status(CellVerdict overall, bool expect_changed) {
   if (overall == CellVerdict::inconclusive) return 3;
   const bool changed = overall == CellVerdict::changed;
   return changed == expect_changed ? 0 : 1;
-}
-
-
-std::vector<std::string> parameter_differences(const RunParams& from, const RunParams& to) {
-  const nlohmann::json a = params_to_json(from), b = params_to_json(to);
-  std::vector<std::string> out;
-  for (const auto& [group, values] : b.items())
-    for (const auto& [key, v] : values.items()) {
-      const auto& old = a.at(group).at(key);
-      if (old != v) out.push_back(group + "." + key + ": " + old.dump() + " -> " + v.dump());
-    }
-  return out;
 }
 
 }  // namespace rocksph

@@ -23,8 +23,8 @@ namespace rocksph {
 inline constexpr const char* gate_settings_schema = "rocksph.gate/1";
 
 struct GateMargin {
-  std::string metric;     // a name of ensemble_metrics()
-  std::size_t index = 0;  // into ensemble_metrics()
+  std::string metric;     // a name of metric_table() (verification/ensemble/metrics.hpp)
+  std::size_t index = 0;  // into metric_table()
   bool relative = true;   // value x |golden mean of the scheme|, else value in the metric's unit
   double value = 0;
   double floor = 0;       // relative: the smallest margin, in the metric's unit (a golden mean near 0)
@@ -40,6 +40,10 @@ struct GateSettings {
 
 // reference/gate.json; InputError naming the field ("margins[2].value: must be > 0").
 GateSettings gate_settings_from_json(const nlohmann::json& j);
+
+// A margin on a metric the golden ensemble lacks (blessed before the metric was added) is refused:
+// InputError naming the margin ("margins[7].metric").
+void check_margins_against_golden(const GateSettings& settings, const GoldenEnsemble& golden);
 
 // The elastic layer of one pair of runs: the samples before the first AE event of both (the runs
 // sample the same steps), the largest |difference| / golden peak stress, bitwise equal or not.
@@ -92,6 +96,4 @@ GateLook judge_gate(const std::vector<SchemeSample>& samples, const GateSettings
 // expect_changed false: identical or equivalent match; true: changed matches.
 int gate_exit_status(CellVerdict overall, bool expect_changed);
 
-// "group.key: a -> b" for every parameter that differs between two parameter sets.
-std::vector<std::string> parameter_differences(const RunParams& from, const RunParams& to);
 }  // namespace rocksph

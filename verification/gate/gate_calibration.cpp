@@ -67,7 +67,7 @@ std::vector<SchemeSample> samples_of(const CalibrationPool& pool, const Pick& pi
       x.reference.push_back(pick[s][i].first);
       x.candidate.push_back(pick[s][i].second);
     }
-    for (std::size_t m = 0; m < ensemble_metrics().size(); ++m) x.scale.push_back(golden_mean(g, s, m));
+    for (std::size_t m = 0; m < metric_table().size(); ++m) x.scale.push_back(golden_mean(g, s, m));
     out.push_back(std::move(x));
   }
   return out;
@@ -168,15 +168,25 @@ std::vector<double> harmless_perturbations(std::size_t k, std::uint64_t seed) {
   return eps;
 }
 
-std::vector<CalibrationChange> default_changes() {
-  return {{"phi1_6", "material", "phi1_deg", 6.0, 5.0, 16},
-          {"phi1_5.5", "material", "phi1_deg", 5.5, 5.0, 8},
-          {"k2_0.6", "material", "k2", 0.6, 0.5, 8},
-          {"k2_0.55", "material", "k2", 0.55, 0.5, 8},
-          {"x0_33.3", "heterogeneity", "weibull_x0", 33.3e6, 33.0e6, 8}};
+namespace {
+
+CalibrationChange change_of(const char* name, const char* field, double value, std::size_t seeds) {
+  const Parameter* p = find_parameter(field);
+  if (!p || p->kind() != ParamKind::number) throw std::logic_error(std::string("default_changes: no number ") + field);
+  return {name, p, value, std::get<double>(p->default_value()), seeds};
 }
 
-nlohmann::json change_config(const CalibrationChange& c) { return {{c.group, {{c.key, c.value}}}}; }
+}  // namespace
+
+std::vector<CalibrationChange> default_changes() {
+  return {change_of("phi1_6", "material.phi1_deg", 6.0, 16), change_of("phi1_5.5", "material.phi1_deg", 5.5, 8),
+          change_of("k2_0.6", "material.k2", 0.6, 8), change_of("k2_0.55", "material.k2", 0.55, 8),
+          change_of("x0_33.3", "heterogeneity.weibull_x0", 33.3e6, 8)};
+}
+
+nlohmann::json change_config(const CalibrationChange& c) {
+  return {{std::string(c.parameter->group), {{std::string(c.parameter->key), c.value}}}};
+}
 
 namespace {
 
@@ -194,6 +204,7 @@ std::vector<std::size_t> perturbed_seeds(const CalibrationPool& pool) {
 ojson pool_json(const CalibrationPool& pool, std::size_t eligible) {
   const GoldenEnsemble& g = *pool.golden;
   const std::size_t nseeds = g.seeds.size();
+  const std::size_t ae_total = metric_index("ae_total");
   std::size_t realisations = 0, decorrelated = 0, perturbed = 0;
   double elastic = 0;
   for (std::size_t s = 0; s < g.schemes.size(); ++s)
@@ -202,7 +213,7 @@ ojson pool_json(const CalibrationPool& pool, std::size_t eligible) {
       realisations += r.size();
       for (std::size_t i = 1; i < r.size(); ++i) {
         ++perturbed;
-        if (r[i].fingerprint != r[0].fingerprint && r[i].metrics[3] != r[0].metrics[3]) ++decorrelated;  // ae_total
+        if (r[i].fingerprint != r[0].fingerprint && r[i].metrics[ae_total] != r[0].metrics[ae_total]) ++decorrelated;
         elastic = std::max(elastic, elastic_difference(r[0], r[i]).max_of_peak);
       }
     }
@@ -222,7 +233,7 @@ ojson pool_json(const CalibrationPool& pool, std::size_t eligible) {
 // Per scheme and metric: the spread over the golden fields against the pooled spread within a field.
 ojson chaos_spread(const CalibrationPool& pool, const std::vector<std::size_t>& eligible) {
   const GoldenEnsemble& g = *pool.golden;
-  const auto& metrics = ensemble_metrics();
+  const auto& metrics = metric_table();
   ojson spread = ojson::object();
   for (std::size_t s = 0; s < g.schemes.size(); ++s) {
     ojson per = ojson::object();
@@ -304,7 +315,7 @@ ojson change_power(const Trials& trials, std::size_t c, std::size_t largest, Rng
   const std::size_t have = pool.changes[c].front().size();
   ojson pj;
   pj["name"] = ch.name;
-  pj["parameter"] = ch.group + "." + ch.key;
+  pj["parameter"] = ch.parameter->field();
   pj["value"] = ch.value;
   pj["reference"] = ch.reference;
   pj["relative_change"] = ch.relative_change();

@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "solver/parameter_table.hpp"
 #include "verification/gate/gate.hpp"
 #include "verification/ensemble/golden_ensemble.hpp"
 
@@ -26,14 +27,16 @@ inline constexpr const char* gate_calibration_schema = "rocksph.gate_calibration
 // `seed` (u, then a uniform draw for the sign, per k); youngs_k = youngs * (1 + eps_k).
 std::vector<double> harmless_perturbations(std::size_t k, std::uint64_t seed);
 
-// A real change of the study: a name, the parameter it sets, its value and the reference value.
+// A real change of the study: a name, the parameter it sets (a number of the parameter table), its
+// value, and the reference value: the table's default, the parameters the golden is blessed with.
 struct CalibrationChange {
-  std::string name, group, key;
+  std::string name;
+  const Parameter* parameter = nullptr;
   double value = 0, reference = 0;
   std::size_t seeds = 16;  // runs on the golden's first seeds
   double relative_change() const { return (value - reference) / reference; }
 };
-// phi1 6 and 5.5 deg, k2 0.6 and 0.55, x0 33.3 MPa (against 5 deg, 0.5, 33 MPa); phi1 = 6 deg
+// phi1 6 and 5.5 deg, k2 0.6 and 0.55, x0 33.3 MPa (against the defaults 5 deg, 0.5, 33 MPa); phi1 = 6 deg
 // (the change the gate must catch) on 16 seeds, the others on 8.
 std::vector<CalibrationChange> default_changes();
 // The --config document of a change: {"group": {"key": value}}.

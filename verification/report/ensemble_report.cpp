@@ -16,6 +16,7 @@
 #include "solver/params.hpp"
 #include "verification/documents/atomic_file.hpp"
 #include "verification/ensemble/ensemble.hpp"
+#include "verification/documents/config.hpp"
 #include "verification/documents/format.hpp"
 #include "verification/checks/paper.hpp"
 
@@ -77,16 +78,6 @@ std::string comparison_name(const json& c, const json& schemes) {
   return short_of(c.at("from").get<std::string>()) + "→" + short_of(c.at("to").get<std::string>());
 }
 
-// The scale and format a trend's differences are shown in.
-void trend_units(const std::string& metric_name, double& scale, const char*& f, std::string& unit) {
-  scale = 1, f = "%.1f", unit = "";
-  if (metric_name == "peak_stress_MPa") f = "%.2f", unit = " MPa";
-  else if (metric_name == "peak_strain" || metric_name == "rate_max_after_peak_strain")
-    scale = 1e3, f = "%.3f", unit = " ×1e-3";
-  else if (metric_name == "band_outside_share") f = "%.3f";
-}
-
-
 // A Markdown table's header row and the separator row under it.
 std::string table_head(std::initializer_list<const char*> columns) {
   std::string head = "|", rule = "|";
@@ -112,13 +103,15 @@ View view_of(const json& e) {
   const json& seeds = e.at("seeds");
   const std::size_t ns = schemes.size(), nseeds = seeds.size();
   if (ns == 0 || nseeds == 0) throw InputError("ensemble", "no schemes or no seeds");
-  const json& base = e.at("base_parameters");
-  const double w = num(base.at("geometry").at("width")), h = num(base.at("geometry").at("height")),
-               dx = num(base.at("geometry").at("dx"));
-  const long particles = std::lround(w / dx) * std::lround(h / dx);
-  const bool paper_specimen = particles == 5000 && base.at("numerics").at("steps").get<int>() == 9000 &&
-                              num(base.at("loading").at("platen_velocity")) == 0.2;
-  return {e, schemes, seeds, ns, nseeds, w, h, particles, paper_specimen};
+  RunParams base;
+  try {
+    base = params_from_json(e.at("base_parameters"));
+  } catch (const InputError& x) {
+    throw x.refiled("ensemble.base_parameters." + x.field);
+  }
+  const LatticeSize lattice = lattice_size(base.geometry);
+  return {e, schemes, seeds, ns, nseeds, base.geometry.width, base.geometry.height,
+          static_cast<long>(lattice.nx * lattice.ny), is_paper_specimen(base)};
 }
 
 // The ensemble figures: data files and gnuplot scripts in the section's folder.
@@ -241,10 +234,10 @@ std::string trend_tables(const View& v) {
   md << "\n### Paired differences (later scheme − earlier, per seed)\n\n"
      << table_head({"trend", "pair", "holds", "mean difference", "95% interval", "sign-test p", "verdict"});
   for (const auto& t : v.e.at("trends")) {
-    double scale;
-    const char* f;
-    std::string unit;
-    trend_units(t.at("metric").get<std::string>(), scale, f, unit);
+    const Metric& metric = metric_table().at(metric_index(t.at("metric").get<std::string>()));
+    const double scale = metric.display_scale;
+    const char* f = metric.format;
+    const std::string unit = metric.unit;
     std::vector<std::pair<const json*, bool>> rows;  // (comparison, first to last)
     for (const auto& c : t.at("comparisons")) rows.push_back({&c, false});
     if (t.contains("first_to_last")) rows.push_back({&t.at("first_to_last"), true});
