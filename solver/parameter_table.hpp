@@ -101,7 +101,7 @@ struct Parameter {
   Range range;
   std::string_view doc;    // one line
   std::span<const std::string_view> names = {};  // kind choice: the names, by enumerator value
-  Written written = Written::always;
+  Written written = Written::unless_default;  // a new parameter never changes a file at its default
   std::string_view range_note = {};  // said with the range, e.g. "0 = Weibull"
 
   ParamKind kind() const { return access.kind; }

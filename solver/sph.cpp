@@ -491,7 +491,7 @@ void SphSolver::step(StepEvents& events) {
 #pragma omp single
     {
       ++step_;
-      walls_.platen_y = height_ - params_.loading.platen_velocity * time();
+      walls_.platen_y = height_ - walls_.platen_velocity * time();
       // An unstable step keeps its list (the passes below stay bounded) and throws after the region.
       if (!kick_bad_ && exceeds_skin(list_, walls_, d2max)) {
         try {

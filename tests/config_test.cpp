@@ -153,6 +153,18 @@ TEST(Config, OutOfRangeValuesAreNamedByValidate) {
   EXPECT_EQ(field_of(R"({"heterogeneity":{"weibull_m":0}})"), "heterogeneity.weibull_m");
 }
 
+// read_params reads and type-checks only: the caller validates what it runs, once, after its own
+// changes; params_from_json is read_params and validate().
+TEST(Config, ReadParamsLeavesTheRangesToTheCaller) {
+  const auto j = nlohmann::json::parse(R"({"geometry":{"dx":-1}, "numerics":{"steps":-5}})");
+  const RunParams p = read_params(j);
+  EXPECT_EQ(p.geometry.dx, -1);
+  EXPECT_EQ(p.numerics.steps, -5);
+  EXPECT_EQ(field_of(j.dump()), "geometry.dx");
+  EXPECT_THROW(read_params(nlohmann::json::parse(R"({"numerics":{"steps":"many"}})")), InputError);
+  EXPECT_THROW(read_params(nlohmann::json::parse(R"({"material":{"phii0":30}})")), InputError);
+}
+
 TEST(Config, PlatenMustBeNamed) {
   EXPECT_EQ(field_of(R"({"loading":{"platen":"glued"}})"), "loading.platen");
   EXPECT_EQ(field_of(R"({"loading":{"platen":1}})"), "loading.platen");

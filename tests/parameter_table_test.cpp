@@ -150,6 +150,53 @@ TEST(ParameterTable, EveryEntryRoundTripsThroughJsonExactly) {
   }
 }
 
+// The keys every result.json has had since the first: the only entries written at their default. A
+// new entry is left out at its default (the table's default policy), so no golden changes; one added
+// to this list changes every result.json written from then on.
+TEST(ParameterTable, OnlyTheFirstKeysAreWrittenAtTheirDefault) {
+  const std::set<std::string> first = {
+      "geometry.width", "geometry.height", "geometry.dx", "geometry.h_over_dx", "geometry.skin_over_dx",
+      "geometry.lateral_roller", "material.density", "material.youngs", "material.poisson", "material.phi0_deg",
+      "material.phi1_deg", "material.k1", "material.k2", "material.failure", "heterogeneity.weibull_m",
+      "heterogeneity.weibull_x0", "heterogeneity.mean_matched", "heterogeneity.seed", "heterogeneity.uniform_cohesion",
+      "loading.platen_velocity", "loading.platen", "numerics.dt", "numerics.steps", "numerics.av_alpha",
+      "numerics.av_beta", "numerics.av_eta", "numerics.gradient_correction", "numerics.jaumann",
+      "numerics.curve_every", "numerics.ae_bin"};
+  for (const Parameter& e : parameter_table())
+    EXPECT_EQ(e.written == Written::always, first.count(e.field()) == 1) << e.field();
+  const Parameter added{"numerics", "new_key", field<&RunParams::numerics, &Numerics::ae_bin>, "", {}, "a new line"};
+  EXPECT_EQ(added.written, Written::unless_default);
+}
+
+// params_diff: every entry, both sides, whatever a file left out.
+TEST(ParameterTable, ParamsDiffNamesExactlyTheEntriesThatDiffer) {
+  EXPECT_TRUE(params_diff(RunParams{}, RunParams{}).empty());
+  for (const Parameter& e : parameter_table()) {
+    RunParams p;
+    e.access.set(p, other_values(e).front());
+    for (const auto& [a, b] : {std::pair{RunParams{}, p}, std::pair{p, RunParams{}}}) {
+      const auto d = params_diff(a, b);
+      ASSERT_EQ(d.size(), 1u) << e.field();
+      EXPECT_EQ(d[0].parameter, &e);
+      EXPECT_TRUE(d[0].from == e.value(a) && d[0].to == e.value(b)) << e.field();
+      EXPECT_EQ(d[0].text(), e.field() + ": " + value_text(e, e.value(a)) + " -> " + value_text(e, e.value(b)));
+    }
+  }
+  // A key one side's file omits (written only when not the default) compares as its default.
+  const RunParams unilateral = params_from_json(nlohmann::json::parse(R"({"loading": {"contact": "unilateral"}})"));
+  const auto d = params_diff(RunParams{}, unilateral);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].text(), "loading.contact: bilateral -> unilateral");
+  EXPECT_EQ(params_diff(unilateral, RunParams{})[0].text(), "loading.contact: unilateral -> bilateral");
+  RunParams two;
+  two.material.phi1_deg = 6;
+  two.numerics.steps = 10;
+  const auto both = params_diff(RunParams{}, two);
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(both[0].text(), "material.phi1_deg: 5 -> 6");  // table order
+  EXPECT_EQ(both[1].text(), "numerics.steps: 9000 -> 10");
+}
+
 TEST(ParameterTable, OnlyTheMarkedEntriesAreLeftOutAtTheirDefault) {
   const nlohmann::json j = params_to_json(RunParams{});
   for (const Parameter& e : parameter_table())

@@ -47,8 +47,16 @@ grep -q 'What changed' phi/gate.md || die "gate.md lacks what changed"
 grep -q '32 runs complete, 0 to do' phi2.err || die "the second gate redid its runs"
 grep -q '<failure message="changed' phi/gate.junit.xml || die "junit: no failure for a changed cell"
 
+# A change of a key the golden's file leaves out at its default (unilateral platens) is named.
+echo '{"loading": {"contact": "unilateral"}}' >unilateral.json
+"$ROCKSPH" gate --base small.json --golden ref/ensemble.json --seeds 2 --schemes 4 --jobs 2 --config unilateral.json \
+  --out uni >uni.out 2>uni.err; rc=$?
+[ $rc -ne 2 ] || die "unilateral: exit 2: $(cat uni.err)"
+jq -e '.changed_parameters == ["loading.contact: bilateral -> unilateral"]' uni/gate.json >/dev/null ||
+  die "unilateral: changed_parameters $(jq -c .changed_parameters uni/gate.json)"
+
 # Sequential: looks of 4 up to 8 seeds, each at alpha / 2.
-"$ROCKSPH" gate --base small.json --golden ref/ensemble.json --max-seeds 8 --batch 4 --jobs 2 --config harmless.json \
+"$ROCKSPH" gate --base small.json --golden ref/ensemble.json --max-seeds 8 --seeds-per-look 4 --jobs 2 --config harmless.json \
   --out seq >seq.out 2>/dev/null; rc=$?
 [ $rc -le 3 ] && [ $rc -ne 2 ] || die "sequential: exit $rc"
 jq -e '.looks_planned == 2 and .alpha_per_look == 0.025 and (.looks | length) >= 1' seq/gate.json >/dev/null ||
@@ -73,6 +81,8 @@ bad "--max-seeds" --base small.json --golden ref/ensemble.json --max-seeds 12 --
 bad "golden.runs.scheme4" --base small.json --golden short.json --out b6
 bad "--expect" --base small.json --golden ref/ensemble.json --expect maybe --out b7
 bad "--golden" --base small.json --golden missing.json --out b8
+bad "--seeds-per-look" --base small.json --golden ref/ensemble.json --batch 4 --max-seeds 8 --out b9  # the old name
+bad "--seeds-per-look" --base small.json --golden ref/ensemble.json --seeds-per-look 1 --max-seeds 8 --out b10
 [ ! -e b1/gate.json ] && [ ! -e b3/runs ] || die "bad input wrote outputs"
 
 # Under mpirun the verdicts and intervals are the local ones.

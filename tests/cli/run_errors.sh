@@ -51,6 +51,14 @@ expect no_shape         scheme
 expect m_zero           heterogeneity.weibull_m --m 0
 expect seed_negative    seed              --scheme 1 --seed -3
 expect threads_negative threads           --scheme 1 --threads -2
+# Validated once, with the options over the file: a config's steps that --steps replaces are not judged.
+echo '{"numerics": {"steps": -5}, "geometry": {"width": 0.006, "height": 0.012}}' > replaced.json
+if "$ROCKSPH" run --scheme 1 --config replaced.json --steps 2 --quiet --out "$work/replaced" 2>"$work/replaced.stderr" &&
+   [ -s "$work/replaced/result.json" ]; then
+  echo "ok   replaced_by_option (the file's steps -5 under --steps 2)"
+else
+  echo "FAIL replaced_by_option: $(cat "$work/replaced.stderr")"; fail=1
+fi
 # The run itself fails (its snapshot folder cannot be made under a file): nothing is written.
 "$ROCKSPH" run --scheme 1 --steps 2 --vtk-every 1 --quiet --out "$work/not_a_folder/run" 2>"$work/io.stderr"
 rc=$?

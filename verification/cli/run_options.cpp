@@ -52,7 +52,7 @@ RunParams config_params(const RunOptions& o, bool* config_sets_shape) {
   bool sets_shape = false;
   if (!o.config.empty()) {
     nlohmann::json cfg = read_json_file(o.config, "config");
-    params = params_from_json(cfg);
+    params = read_params(cfg);  // validated once, with the options over it (validate_options)
     if (cfg.is_object()) {
       auto h = cfg.find("heterogeneity");
       sets_shape = h != cfg.end() && h->is_object() &&

@@ -136,13 +136,18 @@ nlohmann::json params_to_json(const RunParams& p) {
   return j;
 }
 
-RunParams params_from_json(const nlohmann::json& j, RunParams p) {
+RunParams read_params(const nlohmann::json& j, RunParams p) {
   if (!j.is_object()) throw InputError("config", "must be a JSON object");
   const std::vector<std::string> groups = names(parameter_groups());
   for (const auto& [k, v] : j.items())
     if (std::find(groups.begin(), groups.end(), k) == groups.end()) unknown_key(k, k, groups);
   for (const std::string& group : groups)
     if (auto it = j.find(group); it != j.end()) read_group(group, *it, p);
+  return p;
+}
+
+RunParams params_from_json(const nlohmann::json& j, RunParams base) {
+  RunParams p = read_params(j, std::move(base));
   validate(p);
   return p;
 }

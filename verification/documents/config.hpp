@@ -15,9 +15,14 @@ namespace rocksph {
 // Every field, doubles at full (round-trip) precision, seed as an unsigned integer.
 nlohmann::json params_to_json(const RunParams& p);
 
-// Applies a (possibly partial) object on top of `base`, then validate()s the result.
-// Throws InputError naming the dotted key: unknown keys ("material.phii0: unknown key"),
-// wrong types ("numerics.steps: must be an integer"), out-of-range values (from validate()).
+// Applies a (possibly partial) object on top of `base`. Throws InputError naming the dotted key:
+// unknown keys ("material.phii0: unknown key"), wrong types ("numerics.steps: must be an integer").
+// Values are not validated: the caller validates the parameters it will run, once, after its own
+// changes (a config file with command-line options over it: verification/cli/run_options.cpp).
+RunParams read_params(const nlohmann::json& j, RunParams base = {});
+// read_params, then validate(): a document that must hold a whole, valid parameter set (a result's
+// parameters, a golden's base, a --base or --config file used as it is). Out-of-range values throw
+// InputError naming the field (from validate()).
 RunParams params_from_json(const nlohmann::json& j, RunParams base = {});
 
 // The limits of every JSON text rocksph reads (files and --batch lines): deeper nesting would make

@@ -237,6 +237,21 @@ ojson ensemble_json(const EnsemblePlan& plan, const std::vector<RunMetrics>& per
   return j;
 }
 
+RunParams ensemble_base_parameters(const nlohmann::json& ensemble) {
+  if (!ensemble.is_object() || !ensemble.contains("base_parameters"))
+    throw InputError("ensemble.base_parameters", "missing");
+  nlohmann::json base = ensemble.at("base_parameters");
+  if (base.is_object() && base.contains("heterogeneity") && base["heterogeneity"].is_object()) {
+    base["heterogeneity"].erase("weibull_m");
+    base["heterogeneity"].erase("seed");
+  }
+  try {
+    return params_from_json(base);
+  } catch (const InputError& e) {
+    throw e.refiled("ensemble.base_parameters." + e.field);
+  }
+}
+
 std::string ensemble_json_text(const ojson& ensemble) {
   std::string out;
   pretty(out, ensemble, 0);

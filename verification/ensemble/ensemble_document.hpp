@@ -36,6 +36,11 @@ const std::vector<TrendInfo>& ensemble_trends();
 // The ensemble document. per_run[i] belongs to plan.runs[i]. Throws std::runtime_error when the
 // curves of one scheme are not sampled on the same strain grid.
 nlohmann::ordered_json ensemble_json(const EnsemblePlan& plan, const std::vector<RunMetrics>& per_run);
+// The parameters every run of an ensemble document shares (its base_parameters, whose Weibull shape
+// and seed say "per scheme" and "per run": read as the defaults). InputError naming the field under
+// "ensemble.base_parameters".
+RunParams ensemble_base_parameters(const nlohmann::json& ensemble);
+
 // Small objects and every array of numbers on one line; ends with a newline.
 std::string ensemble_json_text(const nlohmann::ordered_json& ensemble);
 

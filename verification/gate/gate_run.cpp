@@ -91,9 +91,8 @@ GateSetup gate_setup(const GateRequest& r) {
   s.settings = std::move(g.settings);
   s.golden = std::move(g.golden);
   const RunParams& reference = g.reference;
-  s.candidate = r.change_file.empty() ? reference
-                                      : params_from_json(read_json_file(r.change_file, "--config"), reference);
-  validate(s.candidate);
+  s.candidate = r.change_file.empty() ? reference : read_params(read_json_file(r.change_file, "--config"), reference);
+  validate(s.candidate);  // the change over the reference: the parameters every run of the gate gets
   s.changed = params_diff(s.golden.base, s.candidate);
   refuse_per_run_parameters(s.changed);
   s.scheme_index = chosen_schemes(r, s.golden);

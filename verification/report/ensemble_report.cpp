@@ -103,12 +103,7 @@ View view_of(const json& e) {
   const json& seeds = e.at("seeds");
   const std::size_t ns = schemes.size(), nseeds = seeds.size();
   if (ns == 0 || nseeds == 0) throw InputError("ensemble", "no schemes or no seeds");
-  RunParams base;
-  try {
-    base = params_from_json(e.at("base_parameters"));
-  } catch (const InputError& x) {
-    throw x.refiled("ensemble.base_parameters." + x.field);
-  }
+  const RunParams base = ensemble_base_parameters(e);
   const LatticeSize lattice = lattice_size(base.geometry);
   return {e, schemes, seeds, ns, nseeds, base.geometry.width, base.geometry.height,
           static_cast<long>(lattice.nx * lattice.ny), is_paper_specimen(base)};
