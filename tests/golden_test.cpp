@@ -208,12 +208,28 @@ TEST(Golden, ParameterChangeFailsNamingTheKey) {
   EXPECT_NE(p.golden.find("material.phi1_deg=5"), std::string::npos) << p.golden;
   EXPECT_NE(p.actual.find("material.phi1_deg=6"), std::string::npos) << p.actual;
   EXPECT_NE(format_comparison(c).find("material.phi1_deg"), std::string::npos);
-  // Integer and float spellings of one value are the same parameter; the seed is a parameter.
+  // 5 and 5.0 are the same parameter; the seed is a parameter; a key one side leaves out is its
+  // default; parameters that are none of the table's are refused naming the field.
   json r2 = small_result();
-  r2["parameters"]["numerics"]["steps"] = 900.0;
+  r2["parameters"]["material"]["phi1_deg"] = 5;
   EXPECT_TRUE(compare_to_golden(r2, g, tolerances()).pass);
   r2["parameters"]["heterogeneity"]["seed"] = 7;
   EXPECT_TRUE(moved(compare_to_golden(r2, g, tolerances()), "parameters"));
+  json r3 = small_result();
+  r3["parameters"]["loading"]["contact"] = "bilateral";  // the default, written out
+  EXPECT_TRUE(compare_to_golden(r3, g, tolerances()).pass);
+  r3["parameters"]["loading"]["contact"] = "unilateral";
+  const GoldenComparison u = compare_to_golden(r3, g, tolerances());
+  EXPECT_EQ(row(u, "parameters").golden, "loading.contact=bilateral");
+  EXPECT_EQ(row(u, "parameters").actual, "loading.contact=unilateral");
+  json r4 = small_result();
+  r4["parameters"]["numerics"]["steps"] = 900.5;
+  try {
+    compare_to_golden(r4, g, tolerances());
+    ADD_FAILURE() << "a fractional step count was compared";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field, "result.parameters.numerics.steps");
+  }
 }
 
 TEST(Golden, ProvenanceDifferenceIsInformational) {

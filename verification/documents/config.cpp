@@ -100,7 +100,9 @@ ParamValue from_json(const Parameter& e, const nlohmann::json& v) {
       if (!v.is_boolean()) throw InputError(field, "must be true or false");
       return v.get<bool>();
     case ParamKind::seed:
-      if (!v.is_number_unsigned()) throw InputError(field, "must be a non-negative integer");
+      // A document built in memory holds 2020 as a signed integer; parsed text, as an unsigned one.
+      if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<std::int64_t>() >= 0))
+        throw InputError(field, "must be a non-negative integer");
       return v.get<std::uint64_t>();
     case ParamKind::choice: return choice_of(e, v, field);
   }

@@ -16,6 +16,7 @@
 
 #include <rocksph/build_info.hpp>
 
+#include "solver/parameter_table.hpp"
 #include "solver/params.hpp"
 #include "verification/documents/atomic_file.hpp"
 #include "verification/documents/config.hpp"
@@ -305,17 +306,34 @@ void validate_inputs(const json& result, const json& golden, const json& toleran
   }
 }
 
-// A configuration change shows as its keys, then as the metrics it moved.
+// The parameters of one document, read through the parameter table (a key a file leaves out reads as
+// its default); InputError naming the field under `side` ("result.parameters.numerics.steps").
+RunParams document_params(const json& doc, const std::string& side) {
+  try {
+    return read_params(doc.at("parameters"));
+  } catch (const InputError& e) {
+    throw e.refiled(side + ".parameters." + e.field);
+  }
+}
+
+// A configuration change shows as its parameters (every entry of the table, both sides), then as the
+// metrics it moved.
 GoldenRow parameters_row(const json& result, const json& golden) {
-  KeyDiff d = diff_keys(golden["parameters"], result["parameters"]);
+  const std::vector<ParamChange> d = params_diff(document_params(golden, "golden"), document_params(result, "result"));
   GoldenRow row;
   row.metric = "parameters";
-  row.tolerance = "every key equal";
-  row.difference = static_cast<double>(d.keys.size());
-  row.pass = d.keys.empty();
-  row.golden = d.keys.empty() ? "same" : d.golden;
-  row.actual = d.keys.empty() ? "same" : d.actual;
-  row.note = d.keys.empty() ? "" : "differing: " + join(d.keys, ", ");
+  row.tolerance = "every parameter equal";
+  row.difference = static_cast<double>(d.size());
+  row.pass = d.empty();
+  std::vector<std::string> fields, golden_side, actual_side;
+  for (const auto& c : d) {
+    fields.push_back(c.parameter->field());
+    golden_side.push_back(c.parameter->field() + "=" + value_text(*c.parameter, c.from));
+    actual_side.push_back(c.parameter->field() + "=" + value_text(*c.parameter, c.to));
+  }
+  row.golden = d.empty() ? "same" : join(golden_side, ", ");
+  row.actual = d.empty() ? "same" : join(actual_side, ", ");
+  row.note = d.empty() ? "" : "differing: " + join(fields, ", ");
   return row;
 }
 
