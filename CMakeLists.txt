@@ -43,6 +43,7 @@ add_compile_options(${ROCKSPH_COMPILE_OPTIONS})
 
 include(cmake/dependencies.cmake)
 include(cmake/provenance.cmake)
+include(cmake/precompiled_headers.cmake)
 
 add_subdirectory(solver)
 add_subdirectory(verification)

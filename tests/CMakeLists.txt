@@ -3,6 +3,7 @@ file(GLOB ROCKSPH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_t
 add_executable(rocksph_tests ${ROCKSPH_TEST_SOURCES})
 target_link_libraries(rocksph_tests PRIVATE rocksph_verification rapidcheck rapidcheck_gtest GTest::gtest GTest::gtest_main)
 target_compile_definitions(rocksph_tests PRIVATE ROCKSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+rocksph_precompile_headers(rocksph_tests <nlohmann/json.hpp> <gtest/gtest.h>)
 include(GoogleTest)
 # A fixed RapidCheck seed in CI (docs/developing.md, Property tests: how to replay a counterexample);
 # overridable from the environment.

@@ -11,6 +11,7 @@ function(rocksph_layer name)
   add_library(rocksph_${name} STATIC ${sources})
   target_include_directories(rocksph_${name} PUBLIC ${root})
   target_link_libraries(rocksph_${name} PUBLIC ${ARGN})
+  rocksph_precompile_headers(rocksph_${name} <nlohmann/json.hpp>)
   # For tests/cli/layers.sh: every include root the layer compiles with.
   file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/layers/${name}.includes
        CONTENT "$<JOIN:$<TARGET_PROPERTY:rocksph_${name},INCLUDE_DIRECTORIES>,\n>\n")
@@ -43,6 +44,7 @@ file(GLOB ROCKSPH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/
 add_executable(rocksph ${ROCKSPH_CLI_SOURCES})
 target_include_directories(rocksph PRIVATE ${cli_root})
 target_link_libraries(rocksph PRIVATE rocksph_verification CLI11::CLI11)
+rocksph_precompile_headers(rocksph <nlohmann/json.hpp> <CLI/CLI.hpp>)
 if(ROCKSPH_MPI)
   target_compile_definitions(rocksph PRIVATE ROCKSPH_WITH_MPI=1)
   target_link_libraries(rocksph PRIVATE MPI::MPI_CXX)
