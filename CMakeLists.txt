@@ -40,6 +40,23 @@ if(ROCKSPH_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(${ROCKSPH_COMPILE_OPTIONS})
+# Under the sanitizers the solver keeps the build's optimisation (its runs are what the sanitized
+# tests spend their time in), while the harness, the command line and the tests, which are cold code
+# around nlohmann-json and GoogleTest, are compiled at -O0 (the libFuzzer build: -O1, libFuzzer's
+# usual level). ASan and UBSan check unoptimised code at least as closely, and it compiles about 3x
+# faster than at -O2 with the sanitizers. The one harness file kept at the build's level is
+# documents/provenance.cpp, so that the compiler macros every output records are the solver's.
+set(ROCKSPH_HARNESS_OPTIMIZATION "")
+if(ROCKSPH_FUZZ)
+  set(ROCKSPH_HARNESS_OPTIMIZATION -O1)
+elseif(ROCKSPH_SANITIZE)
+  set(ROCKSPH_HARNESS_OPTIMIZATION -O0)
+endif()
+function(rocksph_harness_target target)
+  if(ROCKSPH_HARNESS_OPTIMIZATION)
+    target_compile_options(${target} PRIVATE ${ROCKSPH_HARNESS_OPTIMIZATION})
+  endif()
+endfunction()
 
 include(cmake/dependencies.cmake)
 include(cmake/provenance.cmake)

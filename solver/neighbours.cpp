@@ -5,7 +5,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "solver/params.hpp"
+#include "solver/errors.hpp"
 
 namespace rocksph {
 

@@ -33,7 +33,7 @@
 #include <numbers>
 #include <string>
 
-#include "solver/params.hpp"
+#include "solver/errors.hpp"
 
 namespace rocksph {
 

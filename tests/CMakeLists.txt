@@ -1,9 +1,11 @@
-# Unit tests and RapidCheck properties: one *_test.cpp per source file, all in one GoogleTest binary.
+# Unit tests and RapidCheck properties: a namesake NAME_test.cpp per source unit, or a line in
+# covered_elsewhere.txt (checked by cli/namesakes.sh), all in one GoogleTest binary.
 file(GLOB ROCKSPH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(rocksph_tests ${ROCKSPH_TEST_SOURCES})
 target_link_libraries(rocksph_tests PRIVATE rocksph_verification rapidcheck rapidcheck_gtest GTest::gtest GTest::gtest_main)
 target_compile_definitions(rocksph_tests PRIVATE ROCKSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 rocksph_precompile_headers(rocksph_tests <nlohmann/json.hpp> <gtest/gtest.h>)
+rocksph_harness_target(rocksph_tests)
 include(GoogleTest)
 # A fixed RapidCheck seed in CI (docs/developing.md, Property tests: how to replay a counterexample);
 # overridable from the environment.
@@ -29,9 +31,15 @@ foreach(script ${ROCKSPH_CLI_TESTS})
   if(script MATCHES "\\.([a-z]+)\\.sh$")
     set(label ${CMAKE_MATCH_1})
   endif()
-  set_tests_properties(cli.${name} PROPERTIES LABELS ${label} TIMEOUT 1500
+  # Exit 77: a part the machine cannot run (no MPI, no gnuplot, no strace) was left out; CTest
+  # reports the test as skipped, not passed (tests/cli/common.bash, skip_part).
+  set_tests_properties(cli.${name} PROPERTIES LABELS ${label} TIMEOUT 1500 SKIP_RETURN_CODE 77
     ENVIRONMENT "ROCKSPH=$<TARGET_FILE:rocksph>;ROCKSPH_SOURCE_DIR=${CMAKE_SOURCE_DIR};ROCKSPH_BUILD_DIR=${CMAKE_BINARY_DIR}")
 endforeach()
+# The longest tests start first (COST: about their seconds on 2 cores), so that -j2 does not end on
+# one of them alone.
+set_tests_properties(cli.gate_golden cli.golden_gate PROPERTIES COST 150)
+set_tests_properties(cli.output_set PROPERTIES COST 25)
 # Mutation testing builds its own copy and runs the suite once per mutant: more than 25 minutes.
 set_tests_properties(cli.mutate PROPERTIES TIMEOUT 5400)
 # The full solution-verification study: 40 min idle, up to 90 on a loaded machine.

@@ -12,6 +12,7 @@ function(rocksph_layer name)
   target_include_directories(rocksph_${name} PUBLIC ${root})
   target_link_libraries(rocksph_${name} PUBLIC ${ARGN})
   rocksph_precompile_headers(rocksph_${name} <nlohmann/json.hpp>)
+  rocksph_harness_target(rocksph_${name})
   # For tests/cli/layers.sh: every include root the layer compiles with.
   file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/layers/${name}.includes
        CONTENT "$<JOIN:$<TARGET_PROPERTY:rocksph_${name},INCLUDE_DIRECTORIES>,\n>\n")
@@ -45,6 +46,13 @@ add_executable(rocksph ${ROCKSPH_CLI_SOURCES})
 target_include_directories(rocksph PRIVATE ${cli_root})
 target_link_libraries(rocksph PRIVATE rocksph_verification CLI11::CLI11)
 rocksph_precompile_headers(rocksph <nlohmann/json.hpp> <CLI/CLI.hpp>)
+rocksph_harness_target(rocksph)
+if(ROCKSPH_HARNESS_OPTIMIZATION)
+  # The compiler macros in every output's provenance are those of the build's level (CMakeLists.txt);
+  # no precompiled header for this file, whose level differs from its library's.
+  set_source_files_properties(documents/provenance.cpp PROPERTIES COMPILE_OPTIONS "${CMAKE_CXX_FLAGS_RELEASE}"
+                              SKIP_PRECOMPILE_HEADERS ON)
+endif()
 if(ROCKSPH_MPI)
   target_compile_definitions(rocksph PRIVATE ROCKSPH_WITH_MPI=1)
   target_link_libraries(rocksph PRIVATE MPI::MPI_CXX)

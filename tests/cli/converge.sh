@@ -9,7 +9,7 @@ fail=0
 die() { echo "FAIL $*"; fail=1; }
 
 echo '{"geometry": {"width": 0.02, "height": 0.04}, "numerics": {"steps": 3000}}' >small.json
-"$ROCKSPH" converge --config small.json --dx 2,1 --h-over-dx 1.2 --h-dx 2,1 --schemes 1 --seeds 2 --jobs 2 --threads 2 \
+"$ROCKSPH" converge --config small.json --dx 2,1 --h-over-dx 1.2 --other-h-spacings 2,1 --schemes 1 --seeds 2 --jobs 2 --threads 2 \
   --out study >out.txt 2>err.txt || die "converge: exit $? $(tail -3 err.txt)"
 for f in convergence.json convergence.md figures/convergence_elastic.png figures/convergence_failure.png \
   elastic/h1.2-plain/dx1.json elastic/h1.2-corrected/dx2.json failure/dx2/scheme1/seed2/result.json; do
@@ -25,10 +25,16 @@ grep -q '^scheme 1, peak_stress: ' out.txt || die "no summary on stdout"
 
 # Resumed: nothing re-run, the same elastic numbers.
 jq -S .elastic study/convergence.json >e1.json
-"$ROCKSPH" converge --config small.json --dx 2,1 --h-over-dx 1.2 --h-dx 2,1 --schemes 1 --seeds 2 --jobs 2 --threads 2 \
+"$ROCKSPH" converge --config small.json --dx 2,1 --h-over-dx 1.2 --other-h-spacings 2,1 --schemes 1 --seeds 2 --jobs 2 --threads 2 \
   --out study >out2.txt 2>err2.txt || die "resume: exit $?"
 [ "$(grep -c '2 runs, 2 complete, 0 to do' err2.txt)" -eq 2 ] || die "resume re-ran: $(head -5 err2.txt)"
 [ "$(jq -S .elastic study/convergence.json)" = "$(cat e1.json)" ] || die "elastic changed on resume"
+
+# The elastic series alone, from the cache: a document without failure schemes (this crashed once).
+"$ROCKSPH" converge --config small.json --dx 2,1 --h-over-dx 1.2 --other-h-spacings 2,1 --elastic-only --no-run --out study \
+  >out3.txt 2>err3.txt || die "--elastic-only --no-run: exit $? $(tail -2 err3.txt)"
+jq -e '(.elastic | length) == 2 and (.failure | length) == 0' study/convergence.json >/dev/null ||
+  die "--elastic-only: $(jq -c '{e: (.elastic | length), f: (.failure | length)}' study/convergence.json)"
 
 # The fixed 1 mm grid at dx = 1 mm is the ordinary field: the same fingerprint.
 fp() { jq -r .summary.fingerprint "$1"; }
@@ -56,4 +62,6 @@ bad --dx --dx 3,1.5
 bad --seeds --seeds 1
 bad --cell --cell -1
 bad --elastic-only --elastic-only --failure-only
+bad --other-h-spacings --h-dx 2,1   # the old name
+bad --other-h-spacings --other-h-spacings 2,1.5
 exit $fail

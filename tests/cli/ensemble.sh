@@ -4,11 +4,10 @@
 # result.json is redone; each run is repeatable alone with `rocksph run --config` of its parameters;
 # bad input gives one line on stderr and a non-zero exit.
 set -u
-ROCKSPH=${ROCKSPH:-${ROCKSPH_BUILD_DIR:-build}/rocksph}
-work=$(mktemp -d)
+. "$(dirname "$0")/common.bash"
 bg=
+# A killed run in the background is ended too (common.bash's trap removes the scratch folder).
 trap '[ -n "$bg" ] && kill -9 "$bg" 2>/dev/null; rm -rf "$work"' EXIT
-cd "$work"
 fail=0
 die() { echo "FAIL $*"; fail=1; }
 
@@ -57,7 +56,7 @@ if command -v "${ROCKSPH_GNUPLOT:-gnuplot}" >/dev/null 2>&1; then
   cmp -s j1/ensemble.json j2/ensemble.json || die "--report changed ensemble.json"
   echo "ok   --report wrote report.md with the ensemble section and its figures"
 else
-  echo "skip --report: no gnuplot"
+  skip_part "--report: no gnuplot"
 fi
 
 # One run alone, from its parameters block, gives the same fingerprint.
@@ -135,4 +134,4 @@ expect shapes_bad      --shapes     --config small.json --seeds 2 --shapes 2.5,0
 expect jobs_zero       --jobs       --config small.json --seeds 2 --jobs 0
 expect steps_negative  --steps      --config small.json --seeds 2 --steps -1
 expect missing_config  config       --config absent.json --seeds 2
-exit $fail
+finish $fail

@@ -1,16 +1,16 @@
 #!/usr/bin/env bash
 # rocksph ensemble under mpirun -np 2: the same ensemble.json bytes (and the same run results) as a
 # local run; resume under MPI; bad input and a failing rank end every rank with a non-zero exit
-# instead of hanging. Skips (exit 0) when the binary has no MPI or mpirun is missing.
+# instead of hanging. Skipped (exit 77) when the binary has no MPI or mpirun is missing.
 set -u
 ROCKSPH=${ROCKSPH:-${ROCKSPH_BUILD_DIR:-build}/rocksph}
 if ! "$ROCKSPH" ensemble --help 2>/dev/null | grep -q '^MPI: built in'; then
   echo "SKIP: $ROCKSPH was built without MPI (configure with -DROCKSPH_MPI=ON, e.g. scripts/build.sh)"
-  exit 0
+  exit 77
 fi
 if ! command -v mpirun >/dev/null 2>&1; then
   echo "SKIP: mpirun not found (install openmpi-bin)"
-  exit 0
+  exit 77
 fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

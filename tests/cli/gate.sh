@@ -93,7 +93,7 @@ if "$ROCKSPH" gate --help | grep -q '^MPI: built in' && command -v mpirun >/dev/
     die "mpirun gate: exit $?: $(tail -3 mpi.err)"
   [ "$(jq -c .cells phi/gate.json)" = "$(jq -c .cells mpi/gate.json)" ] || die "MPI cells differ from the local ones"
 else
-  echo "SKIP: the MPI part (no MPI build or no mpirun)"
+  skip_part "the MPI part (no MPI build or no mpirun)"
 fi
 
 # The calibration: null rates, power per change, chaos against heterogeneity.
@@ -103,4 +103,4 @@ jq -e '.null.per_size."8".trials == 40 and (.power.changes | length) == 5 and
        (.chaos_vs_heterogeneity.per_scheme.scheme4.peak_stress_MPa | has("chaos_sd") and has("field_sd"))' \
   pool/gate_calibration.json >/dev/null || die "gate_calibration.json lacks its rates"
 [ $fail -eq 0 ] && echo "PASS gate"
-exit $fail
+finish $fail

@@ -82,7 +82,7 @@ if command -v strace >/dev/null 2>&1 && [ -z "${ASAN_OPTIONS:-}" ]; then
     bad "kill loop: completed at $completed, old $seen_old, new $seen_new"
   fi
 else
-  echo "skip the rename-by-rename kill (no strace)"
+  skip_part "the rename-by-rename kill (no strace)"
 fi
 
 # --- SIGKILL at random times. --------------------------------------------------------------------
@@ -103,4 +103,4 @@ ok "random kills: each left a complete set"
 [ -z "$(find k -name '.vtk.tmp.*')" ] || bad "a .vtk.tmp folder left in k/"
 
 echo "$failures failed"
-[ "$failures" -eq 0 ]
+finish "$failures"

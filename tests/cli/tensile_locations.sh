@@ -4,7 +4,7 @@
 # before and after the peak in each place. Every count is known.
 set -u
 : "${ROCKSPH_SOURCE_DIR:?}"
-command -v jq >/dev/null || { echo "SKIP: no jq"; exit 0; }
+command -v jq >/dev/null || { echo "SKIP: no jq"; exit 77; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail=0

@@ -8,6 +8,7 @@ foreach(name ${ROCKSPH_FUZZ_TARGETS})
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE rocksph_verification)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  rocksph_harness_target(fuzz_${name})
   # The fixed documents some targets compare against (a small result, its golden, the tolerances).
   target_compile_definitions(fuzz_${name} PRIVATE ROCKSPH_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
                                                   ROCKSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

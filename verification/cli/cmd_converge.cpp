@@ -1,303 +1,33 @@
-// rocksph converge [--out DIR] [--dx 2,1,0.5,0.25] [--h-over-dx 1.2,1.5,2] [--h-dx 2,1,0.5]
+// rocksph converge [--out DIR] [--dx 2,1,0.5,0.25] [--h-over-dx 1.2,1.5,2] [--other-h-spacings 2,1,0.5]
 //                  [--schemes 1,4] [--seeds 3] [--cell 1] [--elastic-only | --failure-only]
 //                  [--jobs J] [--threads T] [--config FILE] [--no-run]
-// The solution-verification study (verification/convergence/convergence.hpp). Steps:
-//  1. the plan: elastic series (each h/dx with and without the gradient correction; the first
-//     h/dx over --dx, the others over --h-dx) and failure ensembles (--schemes x seeds 1..N at
-//     every --dx, the cohesion drawn on --cell mm cells so that the material stays the same);
-//  2. the elastic measurements, each kept in DIR/elastic/<series>/dx<mm>.json (resumable);
-//  3. the failure runs, one ensemble folder per dx, DIR/failure/dx<mm> (resumable);
-//  4. DIR/convergence.json, DIR/convergence.md and its figures.
-#include <chrono>
-#include <cmath>
-#include <cstdio>
-#include <filesystem>
+// The solution-verification study (verification/convergence/study.hpp): its options, the study in
+// one call, then DIR/convergence.json, DIR/convergence.md and its figures, and its headline lines.
 #include <iostream>
 #include <memory>
-#include <sstream>
+#include <optional>
 #include <string>
-#include <vector>
 
-#include "solver/params.hpp"
-#include "verification/documents/atomic_file.hpp"
 #include "verification/cli/command.hpp"
 #include "verification/cli/run_options.hpp"
-#include "verification/documents/config.hpp"
-#include "verification/convergence/convergence.hpp"
+#include "verification/convergence/study.hpp"
+#include "verification/documents/atomic_file.hpp"
 #include "verification/report/convergence_report.hpp"
-#include "verification/checks/elastic_checks.hpp"
-#include "verification/ensemble/ensemble.hpp"
-#include "solver/parameter_table.hpp"
-#include "verification/ensemble/golden_ensemble.hpp"
-#include "verification/documents/reference_dir.hpp"
-#include "verification/documents/provenance.hpp"
-#include "verification/documents/result_io.hpp"
 
 namespace rocksph::cli {
 namespace {
 
 namespace fs = std::filesystem;
-using clock_type = std::chrono::steady_clock;
 using ojson = nlohmann::ordered_json;
 
 struct ConvergeOpts {
-  std::string out = "out/convergence", dx = "2,1,0.5,0.25", h_over_dx = "1.2,1.5,2", h_dx = "2,1,0.5";
-  std::string schemes = "1,4", config;
-  long seeds = 3;
-  double cell_mm = 1.0;
-  bool elastic_only = false, failure_only = false, no_run = false;
-  int jobs = 2, threads = 0;
+  StudyRequest study;
+  std::optional<std::string> old_h_dx;
 };
 
 void say(const std::string& line) { std::cerr << "converge: " << line << "\n" << std::flush; }
 
-std::string mm(double dx) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", dx * 1e3);
-  return b;
-}
-
-std::vector<double> parse_numbers(const std::string& text, const char* option) {
-  std::vector<double> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (item.empty() || used != item.size() || !std::isfinite(v)) throw InputError(option, "'" + item + "' is not a number");
-    out.push_back(v);
-  }
-  if (out.empty()) throw InputError(option, "must list at least one value");
-  return out;
-}
-
-// "2,1,0.5" -> metres, coarse to fine, each half the previous (Richardson needs a constant ratio).
-std::vector<double> parse_dx_list(const std::string& text, const char* option) {
-  std::vector<double> out = parse_numbers(text, option);
-  for (double& v : out) {
-    if (!(v > 0)) throw InputError(option, "each spacing must be a positive number of mm");
-    v *= 1e-3;
-  }
-  for (std::size_t k = 1; k < out.size(); ++k)
-    if (std::abs(out[k - 1] / out[k] - 2.0) > 1e-9)
-      throw InputError(option, "must halve from each value to the next, coarse to fine (e.g. 2,1,0.5,0.25)");
-  return out;
-}
-
-// --- 2. one elastic level, cached in its own file -------------------------------------------------
-ElasticLevel elastic_level(const RunParams& p, const fs::path& file, bool run, int threads) {
-  ElasticLevel l;
-  l.dx = p.geometry.dx;
-  if (fs::exists(file)) {
-    const nlohmann::json j = read_json_file(file, "elastic level");
-    if (j.contains("parameters") && params_equal(params_from_json(j.at("parameters")), p)) {
-      l.p_wave = j.at("p_wave_speed").get<double>();
-      l.bar_wave = j.at("bar_wave_speed").get<double>();
-      l.modulus = j.at("modulus").get<double>();
-      l.seconds = j.at("seconds").get<double>();
-      return l;
-    }
-  }
-  if (!run) throw InputError("--no-run", file.string() + " is missing or from other parameters");
-  const auto start = clock_type::now();
-  l.p_wave = measured_p_wave_speed(p, threads);
-  l.bar_wave = measured_bar_wave_speed(p, threads);
-  l.modulus = measured_modulus(p, threads);
-  l.seconds = std::chrono::duration<double>(clock_type::now() - start).count();
-  ojson j = {{"parameters", params_to_json(p)}, {"p_wave_speed", l.p_wave}, {"bar_wave_speed", l.bar_wave},
-             {"modulus", l.modulus},            {"seconds", l.seconds}};
-  write_file_atomic(file, j.dump(1) + "\n");
-  return l;
-}
-
-// The headline lines of the study, from its document: the paper's resolution against the limit.
-std::vector<std::string> summary_lines(const ojson& elastic, const ojson& failure) {
-  std::vector<std::string> out;
-  for (const auto& s : elastic) {
-    if (s.at("h_over_dx").get<double>() != 1.2) continue;
-    for (const auto& q : s.at("quantities"))
-      for (const auto& l : q.at("levels"))
-        if (l.at("dx_mm").get<double>() == 1.0) {
-          char b[320];
-          std::snprintf(b, sizeof b, "elastic, h/dx 1.2 %s, %s at dx = 1 mm: %+.2f%% from the continuum, %+.2f%% from the "
-                        "discretisation's limit (%.4f x continuum)",
-                        s.at("gradient_correction").get<bool>() ? "corrected" : "plain", q.at("quantity").get<std::string>().c_str(),
-                        100 * l.at("error_vs_continuum").get<double>(), 100 * l.at("error_vs_limit").get<double>(),
-                        q.at("limit_factor").get<double>());
-          out.push_back(b);
-        }
-  }
-  for (const auto& s : failure)
-    for (const auto& q : s.at("quantities"))
-      out.push_back("scheme " + std::to_string(s.at("scheme").get<int>()) + ", " + q.at("quantity").get<std::string>() + ": " +
-                    q.at("statement").get<std::string>());
-  return out;
-}
-
-// --- 1. The plan: the elastic series (h/dx x corrected, over dx) and the failure ensembles per dx.
-struct ElasticPlan {
-  ElasticSeries s;
-  std::vector<RunParams> params;
-};
-struct StudyPlan {
-  RunParams base;
-  fs::path out;
-  std::vector<ElasticPlan> series;
-  std::size_t schemes = 0;                                // of the failure study
-  std::vector<std::pair<double, EnsemblePlan>> failure;  // dx, its runs
-};
-
-StudyPlan plan_study(const ConvergeOpts& o) {
-  StudyPlan plan;
-  plan.base = o.config.empty() ? RunParams{} : params_from_json(read_json_file(o.config, "--config"));
-  const std::vector<double> dxs = parse_dx_list(o.dx, "--dx"), h_dxs = parse_dx_list(o.h_dx, "--h-dx");
-  const std::vector<double> hs = parse_numbers(o.h_over_dx, "--h-over-dx");
-  if (o.elastic_only && o.failure_only) throw InputError("--elastic-only", "excludes --failure-only");
-  if (o.seeds < 2 || o.seeds > 64) throw InputError("--seeds", "must lie in 2..64 (a spread needs two)");
-  if (!(std::isfinite(o.cell_mm) && o.cell_mm > 0)) throw InputError("--cell", "must be a positive number of mm");
-  if (o.jobs < 1 || o.jobs > 256) throw InputError("--jobs", "must lie in 1..256");
-  plan.out = o.out;
-  try {  // the folder must take a file before hours of runs, not after them
-    fs::create_directories(plan.out);
-    write_file_atomic(plan.out / ".rocksph-write-probe", "");
-    fs::remove(plan.out / ".rocksph-write-probe");
-  } catch (const std::exception& e) {
-    throw InputError("--out", "cannot write into " + plan.out.string() + " (" + e.what() + ")");
-  }
-  if (!o.failure_only)
-    for (std::size_t k = 0; k < hs.size(); ++k)
-      for (bool corrected : {false, true}) {
-        ElasticPlan s;
-        s.s.h_over_dx = hs[k];
-        s.s.corrected = corrected;
-        for (double dx : k == 0 ? dxs : h_dxs) {
-          RunParams p = plan.base;
-          p.geometry.h_over_dx = hs[k];
-          p.numerics.gradient_correction = corrected;
-          s.params.push_back(at_resolution(p, dx));
-        }
-        plan.series.push_back(std::move(s));
-      }
-  const auto schemes = parse_scheme_list(o.schemes);
-  plan.schemes = schemes.size();
-  if (!o.elastic_only) {
-    RunParams cells = plan.base;
-    cells.heterogeneity.cell = o.cell_mm * 1e-3;
-    for (double dx : dxs) plan.failure.emplace_back(dx, plan_ensemble(at_resolution(cells, dx), schemes, seeds_up_to(o.seeds)));
-  }
-  return plan;
-}
-
-// --- 2. Elastic: each level measured (or read back from its file).
-void measure_elastic(StudyPlan& plan, const ConvergeOpts& o) {
-  for (auto& s : plan.series) {
-    const std::string name = "h" + mm(s.s.h_over_dx * 1e-3) + (s.s.corrected ? "-corrected" : "-plain");
-    for (const auto& p : s.params) {
-      const ElasticLevel l = elastic_level(p, plan.out / "elastic" / name / ("dx" + mm(p.geometry.dx) + ".json"), !o.no_run, o.threads);
-      char line[256];
-      std::snprintf(line, sizeof line, "elastic %s dx %s mm: c_p %.1f m/s, c_bar %.1f m/s, E' %.3f GPa (%.0f s)", name.c_str(),
-                    mm(p.geometry.dx).c_str(), l.p_wave, l.bar_wave, l.modulus / 1e9, l.seconds);
-      say(line);
-      s.s.levels.push_back(l);
-    }
-  }
-}
-
-// --- 3. Failure: the ensembles run (or resumed), each run's values per scheme and dx.
-std::vector<FailureScheme> run_failure(const StudyPlan& plan, const ConvergeOpts& o, const nlohmann::json& prov) {
-  std::vector<FailureScheme> failure(plan.schemes);
-  for (const auto& [dx, ensemble] : plan.failure) {
-    const fs::path dir = plan.out / "failure" / ("dx" + mm(dx));
-    if (!o.no_run) {
-      say("failure runs at dx = " + mm(dx) + " mm into " + dir.string());
-      run_local_ensemble(ensemble, dir, o.jobs, prov, say);
-    }
-    for (std::size_t s = 0; s < ensemble.schemes.size(); ++s) {
-      failure[s].scheme = ensemble.schemes[s].scheme;
-      failure[s].m = ensemble.schemes[s].m;
-      FailureLevel level;
-      level.dx = dx;
-      for (const auto& r : ensemble.runs) {
-        if (r.scheme_index != s) continue;
-        const ExistingRun e = check_existing_run(dir / r.dir / "result.json", r.params);
-        if (!e.keep) throw InputError("--out", (dir / r.dir).string() + ": " + e.reason);
-        level.seeds.push_back(r.seed);
-        level.runs.push_back(failure_values(e.result));
-      }
-      failure[s].levels.push_back(std::move(level));
-    }
-  }
-  return failure;
-}
-
-// The fixed grid at the paper's dx is the ordinary field (heterogeneity.cell = dx): those runs must be
-// the golden ensemble's, bit for bit, when the golden holds their parameters.
-ojson golden_fingerprint_check(const StudyPlan& plan) {
-  ojson golden_check = {{"compared", 0}, {"identical", 0}};
-  const fs::path golden_file = reference_dir().path / "golden" / "ensemble.json";
-  if (!fs::exists(golden_file)) return golden_check;
-  const GoldenEnsemble golden = golden_ensemble_from_json(read_json_file(golden_file, "golden"));
-  for (const auto& [dx, ensemble] : plan.failure) {
-    RunParams plain = ensemble.base;
-    plain.heterogeneity.cell = 0;
-    if (dx != golden.base.geometry.dx || !params_diff(golden.base, plain).empty()) continue;
-    for (const auto& r : ensemble.runs) {
-      const int scheme = ensemble.schemes[r.scheme_index].scheme;
-      for (std::size_t s = 0; s < golden.schemes.size(); ++s)
-        for (std::size_t i = 0; i < golden.seeds.size(); ++i)
-          if (golden.schemes[s] == scheme && golden.seeds[i] == r.seed) {
-            const ExistingRun e = check_existing_run(plan.out / "failure" / ("dx" + mm(dx)) / r.dir / "result.json", r.params);
-            golden_check["compared"] = golden_check["compared"].get<int>() + 1;
-            if (e.keep && e.result.at("summary").at("fingerprint").get<std::string>() == golden.members[s][i].fingerprint)
-              golden_check["identical"] = golden_check["identical"].get<int>() + 1;
-          }
-    }
-  }
-  say("the fixed-grid runs at the golden's dx against " + golden_file.string() + ": " +
-      std::to_string(golden_check["identical"].get<int>()) + " of " + std::to_string(golden_check["compared"].get<int>()) +
-      " bitwise identical");
-  return golden_check;
-}
-
-// --- 4. The document.
-ojson study_document(const StudyPlan& plan, const std::vector<FailureScheme>& failure, const ojson& golden_check,
-                     const ConvergeOpts& o, const nlohmann::json& prov, double invocation_seconds) {
-  std::vector<ElasticSeries> elastic;
-  double elastic_seconds = 0, failure_seconds = 0;
-  for (const auto& s : plan.series) {
-    elastic.push_back(s.s);
-    for (const auto& l : s.s.levels) elastic_seconds += l.seconds;
-  }
-  for (const auto& s : failure)
-    for (const auto& l : s.levels)
-      for (const auto& r : l.runs) failure_seconds += r.seconds;
-  ojson doc;
-  doc["schema"] = convergence_schema;
-  doc["settings"] = {{"dx_mm", o.dx}, {"h_over_dx", o.h_over_dx}, {"h_dx_mm", o.h_dx}, {"schemes", o.schemes},
-                     {"seeds", o.seeds}, {"cell_mm", o.cell_mm}, {"base_parameters", params_to_json(plan.base)}};
-  doc["elastic"] = elastic_study_json(plan.base, elastic);
-  doc["failure"] = failure_study_json(failure);
-  doc["failure_golden_check"] = golden_check;
-  doc["summary"] = summary_lines(doc["elastic"], doc["failure"]);
-  const double total = elastic_seconds + failure_seconds / std::max(1, o.jobs);
-  doc["cost"] = {{"elastic_seconds", elastic_seconds},
-                 {"failure_run_seconds", failure_seconds},
-                 {"jobs", o.jobs},
-                 {"total_seconds", total},
-                 {"note", "elastic measurements on " + std::string(o.threads > 0 ? std::to_string(o.threads) : "all") +
-                              " threads plus the failure runs' single-threaded wall time divided by " +
-                              std::to_string(o.jobs) + " jobs; this invocation took " +
-                              std::to_string(static_cast<long>(invocation_seconds)) + " s (resumed levels are not re-run)"}};
-  doc["provenance"] = prov;
-  return doc;
-}
-
-// --- 5. convergence.json, convergence.md and the figures.
+// convergence.json, convergence.md and the figures.
 void write_study(const fs::path& out, const ojson& doc) {
   write_file_atomic(out / "convergence.json", doc.dump(1) + "\n");
   const ReportSection sec = convergence_section(nlohmann::json::parse(doc.dump()), out / "figures");
@@ -309,26 +39,22 @@ void write_study(const fs::path& out, const ojson& doc) {
 }
 
 int converge_command(const ConvergeOpts& o) {
-  const auto start = clock_type::now();
-  StudyPlan plan = plan_study(o);
-  measure_elastic(plan, o);
-  const nlohmann::json prov = provenance(1, process_command_line());
-  const std::vector<FailureScheme> failure = run_failure(plan, o, prov);
-  const ojson golden_check = golden_fingerprint_check(plan);
-  const double seconds = std::chrono::duration<double>(clock_type::now() - start).count();
-  write_study(plan.out, study_document(plan, failure, golden_check, o, prov, seconds));
+  if (o.old_h_dx) throw InputError("--h-dx", "renamed: give --other-h-spacings (the spacings of the other h/dx)");
+  write_study(o.study.out, run_convergence_study(o.study, say));
   return 0;
 }
 
 const bool registered = register_command(
     "converge", "Refine the lattice: elastic and failure quantities against dx and h/dx (solution verification)",
     [](CLI::App& sub) {
-      auto o = std::make_shared<ConvergeOpts>();
+      auto opts = std::make_shared<ConvergeOpts>();
+      StudyRequest* o = &opts->study;
       add_out_option(sub, o->out, "Study folder, resumable (default out/convergence)");
       sub.add_option("--dx", o->dx, "Lattice spacings in mm, coarse to fine, halving (default 2,1,0.5,0.25)")->type_name("LIST");
       sub.add_option("--h-over-dx", o->h_over_dx, "h/dx of the elastic series; the first over --dx, the others over "
-                     "--h-dx (default 1.2,1.5,2)")->type_name("LIST");
-      sub.add_option("--h-dx", o->h_dx, "Spacings in mm for the other h/dx (default 2,1,0.5)")->type_name("LIST");
+                     "--other-h-spacings (default 1.2,1.5,2)")->type_name("LIST");
+      sub.add_option("--other-h-spacings", o->other_dx, "Spacings in mm for the other h/dx (default 2,1,0.5)")->type_name("LIST");
+      sub.add_option("--h-dx", opts->old_h_dx, "")->group("");  // the old name, refused with a pointer
       sub.add_option("--schemes", o->schemes, "Schemes of the failure study (default 1,4)")->type_name("LIST");
       add_seeds_option(sub, o->seeds, "Seeds 1..N per scheme and dx (default 3)");
       sub.add_option("--cell", o->cell_mm, "Side of the cohesion field's cells in mm (default 1: the paper's lattice)");
@@ -338,7 +64,7 @@ const bool registered = register_command(
       add_threads_option(sub, o->threads, "OpenMP threads of the elastic measurements (default all)");
       add_config_file_option(sub, o->config, "Base parameters over the defaults (the paper's)");
       add_no_run_flag(sub, o->no_run, "Use what DIR holds, run nothing");
-      return std::function<int()>([o] { return converge_command(*o); });
+      return std::function<int()>([opts] { return converge_command(*opts); });
     });
 
 }  // namespace

@@ -149,21 +149,15 @@ void say_trends(const nlohmann::json& doc) {
 // report when asked for.
 void write_documents(const EnsembleOpts& o, const EnsemblePlan& p, const std::vector<EnsembleTodo>& todo,
                      const nlohmann::json& prov, clock_type::time_point start, EnsembleRecord& rec) {
-  nlohmann::json hashes = nlohmann::json::object();
-  const std::string text = write_ensemble_json(p, o.out, &hashes);
-  rec.wall_seconds = std::chrono::duration<double>(clock_type::now() - start).count();
-  rec.runs = p.runs.size();
-  rec.done_now = todo.size();
-  for (const auto& t : todo) rec.work_done += t.work;
-  write_ensemble_provenance(o.out, prov, rec, text, hashes);
-  if (o.report) write_ensemble_report(p, o.out, nlohmann::json::parse(text), prov);
+  const nlohmann::json ensemble = finish_ensemble(p, todo, o.out, prov, start, rec);
+  if (o.report) write_ensemble_report(p, o.out, ensemble, prov);
   if (o.quiet) return;
   char line[512];
   std::snprintf(line, sizeof line, "%zu runs done in %.1f s (%.3g M particle-steps/s), %zu kept; wrote %s",
                 todo.size(), rec.wall_seconds, rec.wall_seconds > 0 ? rec.work_done / rec.wall_seconds * 1e-6 : 0.0,
                 p.runs.size() - todo.size(), (fs::path(o.out) / "ensemble.json").c_str());
   say(line);
-  say_trends(nlohmann::json::parse(text));
+  say_trends(ensemble);
 }
 
 int ensemble_command(const EnsembleOpts& o) {

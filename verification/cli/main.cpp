@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "solver/params.hpp"
+#include "solver/errors.hpp"
 #include "verification/cli/command.hpp"
 
 namespace rocksph::cli {

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "solver/params.hpp"
+#include "verification/documents/json.hpp"
 
 namespace rocksph {
 
@@ -24,28 +25,6 @@ RunParams read_params(const nlohmann::json& j, RunParams base = {});
 // parameters, a golden's base, a --base or --config file used as it is). Out-of-range values throw
 // InputError naming the field (from validate()).
 RunParams params_from_json(const nlohmann::json& j, RunParams base = {});
-
-// The limits of every JSON text rocksph reads (files and --batch lines): deeper nesting would make
-// the recursive parts of nlohmann::json (dump, ==) overflow the stack, so it is refused when parsed.
-constexpr int kMaxJsonDepth = 64;
-
-// Parses JSON text under the limits above. InputError(field, "...") when it does not parse, is nested
-// deeper than kMaxJsonDepth, holds a key twice in one object, or holds a NUL byte (nlohmann would stop
-// reading at it); `origin` (e.g. "in PATH") is appended to the message when not empty. The error's
-// field is `field`, or, when the problem lies under a key, `field_prefix` + the dotted key path
-// (e.g. "numerics.steps": a duplicated key or a value nested too deep).
-nlohmann::json parse_json(std::string_view text, const std::string& field, const std::string& origin = "",
-                          const std::string& field_prefix = "");
-
-// A JSON value for an error message: compact, invalid UTF-8 replaced, at most `max` bytes (longer
-// values are cut and end in "...").
-std::string json_echo(const nlohmann::json& v, std::size_t max = 80);
-
-// Parses a JSON file (read_file, then parse_json). InputError(field, "cannot read PATH") when
-// missing, unreadable or too large, InputError(field, "malformed JSON at byte N: ...") when it does not
-// parse; duplicated keys and nesting deeper than kMaxJsonDepth are refused naming the key.
-nlohmann::json read_json_file(const std::filesystem::path& path, const char* field = "config",
-                              const std::string& field_prefix = "");
 
 // read_json_file(path, "config") then params_from_json.
 RunParams load_config(const std::filesystem::path& path, RunParams base = {});

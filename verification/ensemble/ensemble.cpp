@@ -297,14 +297,21 @@ nlohmann::json run_local_ensemble(const EnsemblePlan& plan, const fs::path& out,
   exec.say = say;
   EnsembleRecord rec;
   rec.jobs = exec.jobs;
-  rec.runs = plan.runs.size();
-  rec.done_now = todo.size();
   rec.done = execute_ensemble(todo, out, exec);
-  for (const auto& t : todo) rec.work_done += t.work;
+  return finish_ensemble(plan, todo, out, provenance, start, rec);
+}
+
+nlohmann::json finish_ensemble(const EnsemblePlan& plan, const std::vector<EnsembleTodo>& todo, const fs::path& out,
+                               const nlohmann::json& provenance, std::chrono::steady_clock::time_point start,
+                               EnsembleRecord& record) {
   nlohmann::json hashes = nlohmann::json::object();
   const std::string text = write_ensemble_json(plan, out, &hashes);
-  rec.wall_seconds = std::chrono::duration<double>(clock_type::now() - start).count();
-  write_ensemble_provenance(out, provenance, rec, text, hashes);
+  record.runs = plan.runs.size();
+  record.done_now = todo.size();
+  record.work_done = 0;
+  for (const auto& t : todo) record.work_done += t.work;
+  record.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_ensemble_provenance(out, provenance, record, text, hashes);
   return nlohmann::json::parse(text);
 }
 

@@ -8,6 +8,7 @@
 // --config` of its parameters block; the runs go through the one runner (verification/ensemble/runner.hpp).
 // DIR/ensemble.json (verification/ensemble/ensemble_document.hpp) is a function of the result.json files
 // only, so it has the same bytes whatever the job count, MPI or local, fresh or resumed.
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -69,6 +70,13 @@ struct EnsembleRecord {
 void write_ensemble_provenance(const std::filesystem::path& out, const nlohmann::json& provenance,
                                const EnsembleRecord& record, const std::string& ensemble_text,
                                const nlohmann::json& hashes);
+
+// After the runs (rank 0): ensemble.json from the result.json files on disk, then provenance.json with
+// the record completed (runs, done_now, work_done and wall_seconds since `start`). Returns
+// ensemble.json's document. The one ending of every ensemble, local (run_local_ensemble) or MPI.
+nlohmann::json finish_ensemble(const EnsemblePlan& plan, const std::vector<EnsembleTodo>& todo,
+                               const std::filesystem::path& out, const nlohmann::json& provenance,
+                               std::chrono::steady_clock::time_point start, EnsembleRecord& record);
 
 // The local ensemble in one call (reproduce, bless --ensemble, converge, gate-calibrate): lock
 // `out` (OutputLock; `option` names it in errors), resume, run the rest on `jobs` threads, write

@@ -157,7 +157,7 @@ void validate_tolerances_json(const json& t) {
 }
 
 json load_json_file(const std::filesystem::path& path) {
-  // The one JSON file loader (verification/documents/config.cpp): size cap, depth limit, duplicated keys.
+  // The one JSON file loader (verification/documents/json.cpp): size cap, depth limit, duplicated keys.
   return read_json_file(path, path.string().c_str(), path.string() + ": ");
 }
 

@@ -1,0 +1,36 @@
+#pragma once
+// The one JSON reader of rocksph: every JSON text it reads (files, --batch lines, documents) is parsed
+// here, under limits that keep a hostile text from crashing or exhausting the process, and errors
+// name the field. Echoes of a value in an error line are bounded.
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+namespace rocksph {
+
+// The limits of every JSON text rocksph reads (files and --batch lines): deeper nesting would make
+// the recursive parts of nlohmann::json (dump, ==) overflow the stack, so it is refused when parsed.
+constexpr int kMaxJsonDepth = 64;
+
+// Parses JSON text under the limits above. InputError(field, "...") when it does not parse, is nested
+// deeper than kMaxJsonDepth, holds a key twice in one object, or holds a NUL byte (nlohmann would stop
+// reading at it); `origin` (e.g. "in PATH") is appended to the message when not empty. The error's
+// field is `field`, or, when the problem lies under a key, `field_prefix` + the dotted key path
+// (e.g. "numerics.steps": a duplicated key or a value nested too deep).
+nlohmann::json parse_json(std::string_view text, const std::string& field, const std::string& origin = "",
+                          const std::string& field_prefix = "");
+
+// A JSON value for an error message: compact, invalid UTF-8 replaced, at most `max` bytes (longer
+// values are cut and end in "...").
+std::string json_echo(const nlohmann::json& v, std::size_t max = 80);
+
+// Parses a JSON file (read_file, then parse_json). InputError(field, "cannot read PATH") when
+// missing, unreadable or too large, InputError(field, "malformed JSON at byte N: ...") when it does not
+// parse; duplicated keys and nesting deeper than kMaxJsonDepth are refused naming the key.
+nlohmann::json read_json_file(const std::filesystem::path& path, const char* field = "config",
+                              const std::string& field_prefix = "");
+
+}  // namespace rocksph
