@@ -4,5 +4,6 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/setup.sh"
-"$root/scripts/build.sh" "$root/build"
+# The command-line tool alone: the tests and the benchmark are built by scripts/test.sh.
+ROCKSPH_TARGETS=rocksph "$root/scripts/build.sh" "$root/build"
 exec "$root/build/rocksph" reproduce --out "${1:-$root/out/report}"
