@@ -67,6 +67,17 @@ TEST(GateReport, SectionFromACalibration) {
   EXPECT_NE(sec.markdown.find("material.phi1_deg = 6 |"), std::string::npos) << sec.markdown;
   EXPECT_NE(sec.markdown.find("100.0% [") , std::string::npos) << "a shift of 24 chaos SDs is always detected";
   EXPECT_NE(sec.markdown.find("took 4.0 min on 2 jobs"), std::string::npos) << sec.markdown;
+  // A margin on a metric the calibration has no numbers for shows as not calibrated, not as an error.
+  json more = margins;
+  more["margins"].push_back({{"metric", "ae_total"}, {"kind", "relative"}, {"value", 0.08}, {"why", "t"}});
+  json thin = doc;
+  for (auto& [scheme, metrics] : thin["chaos_vs_heterogeneity"]["per_scheme"].items()) metrics.erase("ae_total");
+  for (auto& [size, per_scheme] : thin["minimal_detectable_effect"]["per_size"].items())
+    for (auto& [scheme, metrics] : per_scheme.items()) metrics.erase("ae_total");
+  const ReportSection partial = gate_calibration_section(thin, more, dir);
+  EXPECT_NE(partial.markdown.find("| ae_total | not calibrated | not calibrated | not calibrated | not calibrated |"),
+            std::string::npos) << partial.markdown;
+  EXPECT_NE(partial.markdown.find("| ae_total | 8% | not calibrated |"), std::string::npos) << partial.markdown;
   ASSERT_EQ(sec.figures.size(), 1u);
   EXPECT_TRUE(fs::exists(sec.figures[0]));
   EXPECT_GT(fs::file_size(sec.figures[0]), 1000u);
@@ -74,9 +85,10 @@ TEST(GateReport, SectionFromACalibration) {
 }
 
 TEST(GateReport, AnIncompleteDocumentNamesWhatIsMissing) {
-  const json margins = json::parse(R"({"margins": []})");
+  const json margins = json::parse(R"({"schema": "rocksph.gate/1", "alpha": 0.05, "elastic": {"tolerance": 1e-4, "why": "t"},
+    "margins": [{"metric": "peak_stress_MPa", "kind": "relative", "value": 0.015, "why": "t"}]})");
   try {
-    gate_calibration_section(json::object(), margins, fs::temp_directory_path());
+    gate_calibration_section(json{{"schema", "rocksph.gate_calibration/1"}}, margins, fs::temp_directory_path());
     ADD_FAILURE() << "accepted an empty calibration";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field, "gate_calibration.pool");

@@ -6,24 +6,14 @@
 #include "verification/ensemble/ensemble.hpp"
 #include "verification/ensemble/golden_ensemble.hpp"
 #include "verification/documents/result_io.hpp"
+#include "small_specimen.hpp"
 
 namespace rocksph {
 namespace {
 
 using json = nlohmann::json;
 
-// A small specimen (12 x 24 particles) loaded ten times faster than the paper's, so that particles
-// fail within 300 steps.
-RunParams small(std::uint64_t seed, double m) {
-  RunParams p;
-  p.geometry.width = 0.012;
-  p.geometry.height = 0.024;
-  p.numerics.steps = 300;
-  p.loading.platen_velocity = 2.0;
-  p.heterogeneity.seed = seed;
-  p.heterogeneity.weibull_m = m;
-  return p;
-}
+RunParams small(std::uint64_t seed, double m) { return small_specimen(seed, m); }
 
 TEST(GoldenEnsemble, AMemberIsTheRunUpToItsFirstEvent) {
   const json r = result_to_json(run_specimen(small(3, 5), 1), json::object());

@@ -13,22 +13,14 @@
 #include "verification/ensemble/golden_ensemble.hpp"
 #include "verification/ensemble/metrics.hpp"
 #include "verification/gate/gate.hpp"
+#include "small_specimen.hpp"
 
 namespace rocksph {
 namespace {
 
 using json = nlohmann::json;
 
-// A small specimen loaded ten times faster than the paper's, so that particles fail within 300 steps.
-RunParams small(std::uint64_t seed) {
-  RunParams p;
-  p.geometry.width = 0.012;
-  p.geometry.height = 0.024;
-  p.numerics.steps = 300;
-  p.loading.platen_velocity = 2.0;
-  p.heterogeneity.seed = seed;
-  return p;
-}
+RunParams small(std::uint64_t seed) { return small_specimen(seed); }
 
 const json& result_of_seed(std::uint64_t seed) {
   static std::map<std::uint64_t, json> cache;

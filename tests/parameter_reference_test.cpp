@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -15,8 +16,8 @@ constexpr const char* kBegin = "<!-- parameter reference: begin";
 constexpr const char* kEnd = "<!-- parameter reference: end";
 
 // The lines of docs/parameters.md between the markers' lines.
-std::string readme_section() {
-  std::ifstream in(std::string(ROCKSPH_SOURCE_DIR) + "/docs/parameters.md");
+std::string docs_section() {
+  std::ifstream in(std::filesystem::path(ROCKSPH_SOURCE_DIR) / "docs" / "parameters.md");
   std::string line, section;
   bool inside = false;
   while (std::getline(in, line)) {
@@ -28,8 +29,8 @@ std::string readme_section() {
 }
 
 // docs/parameters.md cannot drift from the table: regenerate it with `rocksph params`.
-TEST(ParameterReference, ReadmeSectionIsTheGeneratedTable) {
-  EXPECT_EQ(readme_section(), parameter_reference_markdown())
+TEST(ParameterReference, DocsSectionIsTheGeneratedTable) {
+  EXPECT_EQ(docs_section(), parameter_reference_markdown())
       << "docs/parameters.md's parameter reference differs from the table: paste the output of `rocksph params` "
          "between its markers";
 }

@@ -30,8 +30,9 @@ rocksph_layer(ensemble rocksph_checks)
 rocksph_layer(convergence rocksph_ensemble)
 # gate: the statistical gate and its calibration.
 rocksph_layer(gate rocksph_ensemble)
-# report: the reproducibility report and every section of it, the figures (gnuplot).
-rocksph_layer(report rocksph_golden rocksph_ensemble)
+# report: the reproducibility report and every section of it, the figures (gnuplot); the gate's
+# section reads the committed calibration through the gate's typed reader.
+rocksph_layer(report rocksph_golden rocksph_ensemble rocksph_gate)
 
 add_library(rocksph_verification INTERFACE)
 target_link_libraries(rocksph_verification INTERFACE rocksph_report rocksph_gate rocksph_convergence)

@@ -23,7 +23,7 @@ declare -A sees=(
   [ensemble]="documents checks"
   [convergence]="documents checks ensemble"
   [gate]="documents checks ensemble"
-  [report]="documents checks golden ensemble"
+  [report]="documents checks golden ensemble gate"
 )
 layers=(documents checks golden ensemble convergence gate report)
 for layer in "${layers[@]}"; do

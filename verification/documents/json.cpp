@@ -109,6 +109,13 @@ nlohmann::json parse_json(std::string_view text, const std::string& field, const
   }
 }
 
+const nlohmann::json& json_member(const nlohmann::json& j, const char* key, const std::string& at) {
+  if (!j.is_object()) throw InputError(at, "not an object");
+  auto it = j.find(key);
+  if (it == j.end()) throw InputError(at + "." + key, "missing");
+  return *it;
+}
+
 nlohmann::json read_json_file(const std::filesystem::path& path, const char* field, const std::string& field_prefix) {
   const std::string text = read_file(path, field);
   return parse_json(text, field, "in " + path.string(), field_prefix);

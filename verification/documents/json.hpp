@@ -27,6 +27,10 @@ nlohmann::json parse_json(std::string_view text, const std::string& field, const
 // values are cut and end in "...").
 std::string json_echo(const nlohmann::json& v, std::size_t max = 80);
 
+// The member `key` of the object j, or InputError naming where: `at` when j is not an object,
+// "at.key" when the member is missing. The readers of documents check their fields through it.
+const nlohmann::json& json_member(const nlohmann::json& j, const char* key, const std::string& at);
+
 // Parses a JSON file (read_file, then parse_json). InputError(field, "cannot read PATH") when
 // missing, unreadable or too large, InputError(field, "malformed JSON at byte N: ...") when it does not
 // parse; duplicated keys and nesting deeper than kMaxJsonDepth are refused naming the key.

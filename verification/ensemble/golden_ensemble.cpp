@@ -13,12 +13,7 @@ namespace {
 using json = nlohmann::json;
 using ojson = nlohmann::ordered_json;
 
-const json& need(const json& j, const char* key, const std::string& at) {
-  if (!j.is_object()) throw InputError(at, "not an object");
-  auto it = j.find(key);
-  if (it == j.end()) throw InputError(at + "." + key, "missing");
-  return *it;
-}
+const json& need(const json& j, const char* key, const std::string& at) { return json_member(j, key, at); }
 
 double need_number(const json& j, const char* key, const std::string& at) {
   const json& v = need(j, key, at);
@@ -93,6 +88,58 @@ ojson golden_ensemble_json(const GoldenEnsemble& g) {
   return j;
 }
 
+namespace {
+
+// The metrics the document lists, each a name of metric_table() once.
+std::vector<bool> listed_metrics(const json& j, const std::string& at) {
+  std::vector<bool> has(metric_table().size(), false);
+  const json& names = need(j, "metrics", at);
+  if (!names.is_array() || names.empty()) throw InputError(at + ".metrics", "must be a non-empty array of metric names");
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string mat = at + ".metrics[" + std::to_string(i) + "]";
+    const Metric* m = names[i].is_string() ? find_metric(names[i].get<std::string>()) : nullptr;
+    if (!m) throw InputError(mat, "not a metric of this build (known: " + metric_names() + ")");
+    const std::size_t k = metric_index(m->name);
+    if (has[k]) throw InputError(mat, "\"" + std::string(m->name) + "\" is listed twice");
+    has[k] = true;
+  }
+  return has;
+}
+
+// Run i of a scheme's list: its seed (the golden's i-th), fingerprint, first AE step, the listed
+// metrics (NaN for the others) and the elastic curve.
+EnsembleMember member_from_json(const json& r, const std::string& rat, std::uint64_t seed, const std::vector<bool>& has) {
+  EnsembleMember m;
+  const json& s = need(r, "seed", rat);
+  if (!non_negative_integer(s) || s.get<std::uint64_t>() != seed)
+    throw InputError(rat + ".seed", "expected " + std::to_string(seed) + ", got " + s.dump());
+  m.seed = seed;
+  const json& fp = need(r, "fingerprint", rat);
+  if (!fp.is_string()) throw InputError(rat + ".fingerprint", "not a string");
+  m.fingerprint = fp.get<std::string>();
+  const json& first = need(r, "first_ae_step", rat);
+  if (!first.is_number_integer()) throw InputError(rat + ".first_ae_step", "not an integer");
+  m.first_ae_step = first.get<long>();
+  const json& values = need(r, "metrics", rat);
+  const auto& metrics = metric_table();
+  for (std::size_t k = 0; k < metrics.size(); ++k)
+    m.metrics.push_back(has[k] ? need_number(values, metrics[k].name, rat + ".metrics") : NAN);
+  const json& elastic = need(r, "elastic", rat);
+  const json& steps = need(elastic, "step", rat + ".elastic");
+  const json& stress = need(elastic, "stress_MPa", rat + ".elastic");
+  if (!steps.is_array() || !stress.is_array() || steps.size() != stress.size())
+    throw InputError(rat + ".elastic", "step and stress_MPa must be arrays of one length");
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    if (!steps[k].is_number_integer() || !stress[k].is_number() || !std::isfinite(stress[k].get<double>()))
+      throw InputError(rat + ".elastic[" + std::to_string(k) + "]", "not an integer step and a finite stress");
+    m.elastic_step.push_back(steps[k].get<long>());
+    m.elastic_stress_MPa.push_back(stress[k].get<double>());
+  }
+  return m;
+}
+
+}  // namespace
+
 GoldenEnsemble golden_ensemble_from_json(const json& j) {
   const std::string at = "golden";
   if (!j.is_object()) throw InputError(at, "not a JSON object");
@@ -126,18 +173,7 @@ GoldenEnsemble golden_ensemble_from_json(const json& j) {
     g.seeds.push_back(seeds[i].get<std::uint64_t>());
   }
 
-  const auto& metrics = metric_table();
-  g.has_metric.assign(metrics.size(), false);
-  const json& names = need(j, "metrics", at);
-  if (!names.is_array() || names.empty()) throw InputError(at + ".metrics", "must be a non-empty array of metric names");
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    const std::string mat = at + ".metrics[" + std::to_string(i) + "]";
-    const Metric* m = names[i].is_string() ? find_metric(names[i].get<std::string>()) : nullptr;
-    if (!m) throw InputError(mat, "not a metric of this build (known: " + metric_names() + ")");
-    const std::size_t k = metric_index(m->name);
-    if (g.has_metric[k]) throw InputError(mat, "\"" + std::string(m->name) + "\" is listed twice");
-    g.has_metric[k] = true;
-  }
+  g.has_metric = listed_metrics(j, at);
   const json& runs = need(j, "runs", at);
   for (int scheme : g.schemes) {
     const std::string key = "scheme" + std::to_string(scheme);
@@ -146,36 +182,8 @@ GoldenEnsemble golden_ensemble_from_json(const json& j) {
     if (!list.is_array() || list.size() != g.seeds.size())
       throw InputError(sat, "must hold one run per seed (" + std::to_string(g.seeds.size()) + ")");
     std::vector<EnsembleMember> members;
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string rat = sat + "[" + std::to_string(i) + "]";
-      const json& r = list[i];
-      EnsembleMember m;
-      const json& seed = need(r, "seed", rat);
-      if (!non_negative_integer(seed) || seed.get<std::uint64_t>() != g.seeds[i])
-        throw InputError(rat + ".seed", "expected " + std::to_string(g.seeds[i]) + ", got " + seed.dump());
-      m.seed = g.seeds[i];
-      const json& fp = need(r, "fingerprint", rat);
-      if (!fp.is_string()) throw InputError(rat + ".fingerprint", "not a string");
-      m.fingerprint = fp.get<std::string>();
-      const json& first = need(r, "first_ae_step", rat);
-      if (!first.is_number_integer()) throw InputError(rat + ".first_ae_step", "not an integer");
-      m.first_ae_step = first.get<long>();
-      const json& values = need(r, "metrics", rat);
-      for (std::size_t k = 0; k < metrics.size(); ++k)
-        m.metrics.push_back(g.has_metric[k] ? need_number(values, metrics[k].name, rat + ".metrics") : NAN);
-      const json& elastic = need(r, "elastic", rat);
-      const json& steps = need(elastic, "step", rat + ".elastic");
-      const json& stress = need(elastic, "stress_MPa", rat + ".elastic");
-      if (!steps.is_array() || !stress.is_array() || steps.size() != stress.size())
-        throw InputError(rat + ".elastic", "step and stress_MPa must be arrays of one length");
-      for (std::size_t k = 0; k < steps.size(); ++k) {
-        if (!steps[k].is_number_integer() || !stress[k].is_number() || !std::isfinite(stress[k].get<double>()))
-          throw InputError(rat + ".elastic[" + std::to_string(k) + "]", "not an integer step and a finite stress");
-        m.elastic_step.push_back(steps[k].get<long>());
-        m.elastic_stress_MPa.push_back(stress[k].get<double>());
-      }
-      members.push_back(std::move(m));
-    }
+    for (std::size_t i = 0; i < list.size(); ++i)
+      members.push_back(member_from_json(list[i], sat + "[" + std::to_string(i) + "]", g.seeds[i], g.has_metric));
     g.members.push_back(std::move(members));
   }
   return g;

@@ -87,10 +87,8 @@ GateSetup gate_setup(const GateRequest& r) {
   GateSetup s;
   s.golden_file = r.golden_file;
   s.margins_file = r.margins_file;
-  GateReference g = read_gate_reference(r.golden_file, r.margins_file, r.base_file);
-  s.settings = std::move(g.settings);
-  s.golden = std::move(g.golden);
-  const RunParams& reference = g.reference;
+  static_cast<GateReference&>(s) = read_gate_reference(r.golden_file, r.margins_file, r.base_file);
+  const RunParams& reference = s.reference;
   s.candidate = r.change_file.empty() ? reference : read_params(read_json_file(r.change_file, "--config"), reference);
   validate(s.candidate);  // the change over the reference: the parameters every run of the gate gets
   s.changed = params_diff(s.golden.base, s.candidate);

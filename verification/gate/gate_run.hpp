@@ -43,9 +43,8 @@ struct GateReference {
 GateReference read_gate_reference(const std::filesystem::path& golden_file, const std::filesystem::path& margins_file,
                                   const std::string& base_file);
 
-struct GateSetup {
-  GoldenEnsemble golden;
-  GateSettings settings;
+// The reference read (the margins, the golden, the reference parameters), and what the request adds.
+struct GateSetup : GateReference {
   RunParams candidate;
   std::vector<ParamChange> changed;       // the candidate against the golden's parameters
   std::vector<std::size_t> scheme_index;  // into golden.schemes, ascending
