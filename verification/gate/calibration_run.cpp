@@ -42,9 +42,7 @@ Found read_complete(const EnsemblePlan& plan, const fs::path& dir, bool require_
 
 CalibrationInputs calibration_inputs(const CalibrationRequest& o) {
   CalibrationInputs in;
-  in.golden_file = o.golden_file;
-  in.margins_file = o.margins_file;
-  static_cast<GateReference&>(in) = read_gate_reference(in.golden_file, in.margins_file, o.base_file);
+  static_cast<GateReference&>(in) = read_gate_reference(o.golden_file, o.margins_file, o.base_file);
   const GoldenEnsemble& golden = in.golden;
   if (o.perturbations < 1 || o.perturbations > 64) throw InputError("--perturbations", "must lie in 1..64");
   const long have = static_cast<long>(golden.seeds.size());

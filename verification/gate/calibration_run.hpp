@@ -36,7 +36,6 @@ using Say = std::function<void(const std::string&)>;
 
 // The reference read (verification/gate/gate_run.hpp), and the trials' settings.
 struct CalibrationInputs : GateReference {
-  std::filesystem::path golden_file, margins_file;
   CalibrationSettings cs;
   std::string scheme_list;  // the golden's schemes, "1,2,3,4"
 };

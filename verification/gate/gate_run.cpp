@@ -75,6 +75,8 @@ std::vector<std::size_t> planned_looks(const GateRequest& r, const GoldenEnsembl
 
 GateReference read_gate_reference(const fs::path& golden_file, const fs::path& margins_file, const std::string& base_file) {
   GateReference g;
+  g.golden_file = golden_file;
+  g.margins_file = margins_file;
   g.settings = gate_settings_from_json(read_json_file(margins_file, "--margins"));
   g.golden = golden_ensemble_from_json(read_json_file(golden_file, "--golden"));
   check_margins_against_golden(g.settings, g.golden);
@@ -85,8 +87,6 @@ GateReference read_gate_reference(const fs::path& golden_file, const fs::path& m
 
 GateSetup gate_setup(const GateRequest& r) {
   GateSetup s;
-  s.golden_file = r.golden_file;
-  s.margins_file = r.margins_file;
   static_cast<GateReference&>(s) = read_gate_reference(r.golden_file, r.margins_file, r.base_file);
   const RunParams& reference = s.reference;
   s.candidate = r.change_file.empty() ? reference : read_params(read_json_file(r.change_file, "--config"), reference);

@@ -35,6 +35,7 @@ struct GateRequest {
 // What every gate and its calibration judge against: the reviewed margins, the golden ensemble (each
 // margin's metric in it) and the reference parameters the golden must have been blessed with.
 struct GateReference {
+  std::filesystem::path golden_file, margins_file;
   GateSettings settings;
   GoldenEnsemble golden;
   RunParams reference;  // the defaults, or base_file over them
@@ -50,7 +51,6 @@ struct GateSetup : GateReference {
   std::vector<std::size_t> scheme_index;  // into golden.schemes, ascending
   std::vector<std::size_t> looks;         // seeds per look, ascending
   nlohmann::json golden_info;             // {file, sha256, seeds, blessed_utc, reason}
-  std::filesystem::path golden_file, margins_file;
 };
 
 // Reads and checks everything: InputError naming the option or the field. A golden blessed with
