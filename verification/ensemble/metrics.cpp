@@ -26,7 +26,8 @@ std::vector<Metric>& table() {
       {"capped_events", "applications of the edge cap", "", "%.1f", 1, [](const RunView& r) { return r.summary("capped_events"); }},
       {"capped_particles", "particles ever capped", "", "%.1f", 1, [](const RunView& r) { return r.summary("capped_particles"); }},
       {"ae_percent", "final AE as a share of the particles (%)", "", "%.1f", 1,
-       [](const RunView& r) { return 100.0 * ratio(r.summary("ae_total"), r.particles); }},
+       // 100 x AE / particles in this order: the documents written before the table hold these bits.
+       [](const RunView& r) { return r.particles > 0 ? 100.0 * r.summary("ae_total") / r.particles : 0.0; }},
       {"pre_peak_ae_share", "AE before the peak / final AE", "", "%.1f", 1,
        [](const RunView& r) { return ratio(r.summary("ae_before_peak"), r.summary("ae_total")); }},
       {"rate_max_after_peak_strain", "strain of the maximum AE rate minus the peak strain", " ×1e-3", "%.3f", 1e3,
