@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "solver/errors.hpp"
+#include "refused_field.hpp"
 
 namespace rocksph {
 namespace {
@@ -36,14 +36,7 @@ json small_calibration() {
   })");
 }
 
-std::string field_of(const json& doc) {
-  try {
-    calibration_from_json(doc);
-  } catch (const InputError& e) {
-    return e.field;
-  }
-  return "accepted";
-}
+std::string field_of(const json& doc) { return refused_field([&] { calibration_from_json(doc); }); }
 
 TEST(CalibrationReader, ReadsEveryPartBack) {
   const Calibration c = calibration_from_json(small_calibration());

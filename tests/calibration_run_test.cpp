@@ -15,6 +15,7 @@
 #include "solver/run.hpp"
 #include "verification/documents/config.hpp"
 #include "verification/documents/result_io.hpp"
+#include "refused_field.hpp"
 
 namespace rocksph {
 namespace {
@@ -59,14 +60,7 @@ class CalibrationRun : public ::testing::Test {
     request_.trials = 40;
   }
   void TearDown() override { fs::remove_all(dir_); }
-  std::string refused(const CalibrationRequest& r) const {
-    try {
-      calibration_inputs(r);
-    } catch (const InputError& e) {
-      return e.field;
-    }
-    return "";
-  }
+  static std::string refused(const CalibrationRequest& r) { return refused_field([&] { calibration_inputs(r); }); }
   fs::path dir_;
   CalibrationRequest request_;
 };

@@ -14,6 +14,7 @@
 #include "verification/documents/config.hpp"
 #include "verification/documents/result_io.hpp"
 #include "verification/gate/gate_run.hpp"
+#include "refused_field.hpp"
 
 namespace rocksph {
 namespace {
@@ -61,14 +62,7 @@ class GateRun : public ::testing::Test {
   }
   void write(const std::string& name, const std::string& text) const { std::ofstream(dir_ / name) << text; }
   // The field of the InputError gate_setup throws, "" when it accepts the request.
-  std::string refused(const GateRequest& r) const {
-    try {
-      gate_setup(r);
-    } catch (const InputError& e) {
-      return e.field;
-    }
-    return "";
-  }
+  static std::string refused(const GateRequest& r) { return refused_field([&] { gate_setup(r); }); }
   fs::path dir_;
   GateRequest request_;
 };

@@ -13,6 +13,7 @@
 #include "verification/ensemble/golden_ensemble.hpp"
 #include "verification/ensemble/metrics.hpp"
 #include "verification/gate/gate.hpp"
+#include "refused_field.hpp"
 #include "small_specimen.hpp"
 
 namespace rocksph {
@@ -128,14 +129,7 @@ TEST(MetricTable, ANewMetricIsOneTableEntry) {
 
 TEST(MetricTable, AGoldenListingAnUnknownOrRepeatedMetricIsRefusedByField) {
   json g = json::parse(golden_ensemble_json(golden_of_seeds({1, 2})).dump());
-  auto field_of = [](const json& doc) {
-    try {
-      golden_ensemble_from_json(doc);
-    } catch (const InputError& e) {
-      return e.field;
-    }
-    return std::string("accepted");
-  };
+  auto field_of = [](const json& doc) { return refused_field([&] { golden_ensemble_from_json(doc); }); };
   json unknown = g;
   unknown["metrics"][3] = "ae_totl";
   EXPECT_EQ(field_of(unknown), "golden.metrics[3]");

@@ -8,6 +8,8 @@
 
 #include <filesystem>
 
+#include "refused_field.hpp"
+
 namespace rocksph {
 namespace {
 
@@ -21,14 +23,7 @@ class Study : public ::testing::Test {
     request_.out = out_.string();
   }
   void TearDown() override { fs::remove_all(out_); }
-  std::string refused(const StudyRequest& r) const {
-    try {
-      plan_study(r);
-    } catch (const InputError& e) {
-      return e.field;
-    }
-    return "";
-  }
+  static std::string refused(const StudyRequest& r) { return refused_field([&] { plan_study(r); }); }
   fs::path out_;
   StudyRequest request_;
 };
