@@ -2,7 +2,8 @@
 # The study of why some of the paper's AE trends are not reproduced: the same Weibull-seed
 # ensemble (every scheme on seeds 1..N) under each alternative reading of what the paper leaves
 # open — platen friction, the x0 reading, the artificial viscosity, the kernel-gradient correction,
-# unilateral platens that push but never pull — against SPEC.md's defaults. Nothing here changes a default; each variant is a --config file.
+# unilateral platens that push but never pull, and every failure rule beyond the paper's — against
+# SPEC.md's defaults. Nothing here changes a default; each variant is a --config file.
 #   scripts/study_alternatives.sh [BUILD_DIR] [OUT_DIR] [SEEDS]
 #   VARIANTS="default unilateral_platens" scripts/study_alternatives.sh ...   (only those variants)
 # Writes OUT_DIR/<variant>/ensemble.json (resumable: an interrupted study keeps its finished runs)
@@ -28,6 +29,11 @@ variants=(
   'gradient_correction|{"numerics": {"gradient_correction": true}}|corrected kernel gradient (no 0.9452 lattice factor)'
   'unilateral_platens|{"loading": {"contact": "unilateral", "bottom_contact": "unilateral"}}|unilateral platens: the platen and the base push, never pull'
 )
+# One more variant per failure rule of the registry beyond the paper's (docs/failure-rules.md): a rule
+# added to the registry gets its row here with no edit.
+while IFS= read -r rule; do
+  variants+=("rule_$rule|{\"material\": {\"rule\": \"$rule\"}}|failure rule $rule (rocksph rules)")
+done < <("$rocksph" rules --names | tail -n +2)
 # The variants whose tensile failures are located (scripts/tensile_locations.sh).
 located=(default unilateral_platens)
 if [ -n "${VARIANTS:-}" ]; then  # a subset, in the order above

@@ -5,6 +5,9 @@
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+
+#include "solver/failure_rule.hpp"
 
 namespace rocksph {
 
@@ -24,7 +27,10 @@ using N = Numerics;
 // left out of every file while it holds its default (Written::unless_default, the default), so the
 // results and goldens written before it existed stay the same documents; the lines marked
 // Written::always are the keys every result.json has had since the first.
-const Parameter kTable[] = {
+// A function's static: the rule names come from the registry, so the table is built on first use,
+// never before another file's static initialiser might read it.
+std::span<const Parameter> table() {
+  static const Parameter kTable[] = {
     {"geometry", "width", field<&R::geometry, &G::width>, "m", {gt(0)}, "specimen width", {}, Written::always},
     {"geometry", "height", field<&R::geometry, &G::height>, "m", {gt(0)}, "specimen height", {}, Written::always},
     {"geometry", "dx", field<&R::geometry, &G::dx>, "m", {gt(0)}, "lattice spacing; width and height are whole numbers (>= 3) of it", {}, Written::always},
@@ -34,11 +40,12 @@ const Parameter kTable[] = {
     {"material", "density", field<&R::material, &M::density>, "kg/m^3", {gt(0)}, "density", {}, Written::always},
     {"material", "youngs", field<&R::material, &M::youngs>, "Pa", {gt(0)}, "Young's modulus", {}, Written::always},
     {"material", "poisson", field<&R::material, &M::poisson>, "", {gt(-1), lt(0.5)}, "Poisson's ratio", {}, Written::always},
-    {"material", "phi0_deg", field<&R::material, &M::phi0_deg>, "degrees", {gt(0), lt(90)}, "initial friction angle", {}, Written::always},
-    {"material", "phi1_deg", field<&R::material, &M::phi1_deg>, "degrees", {gt(0), lt(90)}, "residual friction angle, at most phi0_deg", {}, Written::always},
+    {"material", "phi0_deg", field<&R::material, &M::phi0_deg>, "degrees", {gt(0), lt(90)}, "initial friction angle", {}, Written::always, {}, "phi0"},
+    {"material", "phi1_deg", field<&R::material, &M::phi1_deg>, "degrees", {gt(0), lt(90)}, "residual friction angle, at most phi0_deg", {}, Written::always, {}, "phi1"},
     {"material", "k1", field<&R::material, &M::k1>, "", {gt(0), le(1)}, "actual over theoretical tensile strength Rt0/Rt", {}, Written::always},
     {"material", "k2", field<&R::material, &M::k2>, "", {gt(0), le(1)}, "residual over actual tensile strength Rt1/Rt0", {}, Written::always},
     {"material", "failure", field<&R::material, &M::failure>, "", {}, "the stress-drop map on; off: purely elastic", {}, Written::always},
+    {"material", "rule", field<&R::material, &M::rule>, "", {}, "the failure rule: what a failed particle's stress does (rocksph rules)", failure_rule_names(), Written::unless_default},
     {"heterogeneity", "weibull_m", field<&R::heterogeneity, &H::weibull_m>, "", {gt(0), le(100)}, "Weibull shape (homogeneity degree) of the cohesion", {}, Written::always},
     {"heterogeneity", "weibull_x0", field<&R::heterogeneity, &H::weibull_x0>, "Pa", {gt(0)}, "Weibull scale of the cohesion (Eq. 12)", {}, Written::always},
     {"heterogeneity", "mean_matched", field<&R::heterogeneity, &H::mean_matched>, "", {}, "scale x0 / Gamma(1 + 1/m), so that the mean is x0", {}, Written::always},
@@ -58,7 +65,9 @@ const Parameter kTable[] = {
     {"numerics", "jaumann", field<&R::numerics, &N::jaumann>, "", {}, "Jaumann stress rate", {}, Written::always},
     {"numerics", "curve_every", field<&R::numerics, &N::curve_every>, "", {ge(1)}, "stress-strain curve sample interval, steps", {}, Written::always},
     {"numerics", "ae_bin", field<&R::numerics, &N::ae_bin>, "", {ge(1)}, "AE rate bin, steps", {}, Written::always},
-};
+  };
+  return kTable;
+}
 
 constexpr std::string_view kGroups[] = {"geometry", "material", "heterogeneity", "loading", "numerics"};
 
@@ -85,11 +94,11 @@ std::string range_message(const Parameter& e) {
 
 std::string Parameter::field() const { return std::string(group) + "." + std::string(key); }
 
-std::span<const Parameter> parameter_table() { return kTable; }
+std::span<const Parameter> parameter_table() { return table(); }
 std::span<const std::string_view> parameter_groups() { return kGroups; }
 
 const Parameter* find_parameter(std::string_view field) {
-  for (const Parameter& e : kTable)
+  for (const Parameter& e : table())
     if (field.size() == e.group.size() + 1 + e.key.size() && field.starts_with(e.group) &&
         field[e.group.size()] == '.' && field.ends_with(e.key))
       return &e;
@@ -97,8 +106,14 @@ const Parameter* find_parameter(std::string_view field) {
 }
 
 void check_range(const Parameter& e, const RunParams& p) {
-  if (e.range.any()) return;
   const ParamValue v = e.value(p);
+  if (e.kind() == ParamKind::choice) {  // an enumerator set in code rather than read by its name
+    const int index = std::get<Choice>(v).index;
+    if (index < 0 || static_cast<std::size_t>(index) >= e.names.size())
+      throw InputError(e.field(), "must be one of its names (index " + std::to_string(index) + ")");
+    return;
+  }
+  if (e.range.any()) return;
   bool ok = true;
   if (e.kind() == ParamKind::number) ok = std::isfinite(std::get<double>(v)) && inside(e.range, std::get<double>(v));
   else if (e.kind() == ParamKind::integer) ok = inside(e.range, std::get<int>(v));
@@ -117,7 +132,7 @@ std::size_t check_ranges(const RunParams& p, std::size_t from, std::string_view 
 
 std::vector<ParamChange> params_diff(const RunParams& a, const RunParams& b) {
   std::vector<ParamChange> out;
-  for (const Parameter& e : kTable) {
+  for (const Parameter& e : table()) {
     const ParamValue from = e.value(a), to = e.value(b);
     if (!(from == to)) out.push_back({&e, from, to});
   }

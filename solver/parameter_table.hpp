@@ -103,9 +103,13 @@ struct Parameter {
   std::span<const std::string_view> names = {};  // kind choice: the names, by enumerator value
   Written written = Written::unless_default;  // a new parameter never changes a file at its default
   std::string_view range_note = {};  // said with the range, e.g. "0 = Weibull"
+  // The short name rocksph drop gives it ("phi0" for phi0_deg: drop's names before the table
+  // drove it); empty: the key.
+  std::string_view alias = {};
 
   ParamKind kind() const { return access.kind; }
   std::string field() const;           // "geometry.dx"
+  std::string_view short_name() const { return alias.empty() ? key : alias; }
   ParamValue value(const RunParams& p) const { return access.get(p); }
   ParamValue default_value() const { return access.get(RunParams{}); }
 };

@@ -28,6 +28,10 @@ struct Geometry {
   bool lateral_roller = false; // mirror walls on the lateral faces (the confined p_wave_speed column)
 };
 
+// The failure rule of material.rule, as its index in the registry (solver/failure_rule.hpp): the
+// names live in the registry, so a new rule adds no enumerator here. 0: the paper's.
+enum class FailureRuleIndex : int {};
+
 struct Material {
   double density = 2700.0; // kg/m^3
   double youngs = 25.0e9;  // Pa
@@ -37,6 +41,7 @@ struct Material {
   double k1 = 1.0 / 1.8;   // actual / theoretical tensile strength
   double k2 = 0.5;         // residual / actual tensile strength
   bool failure = true;     // off: purely elastic (the elastic_modulus check)
+  FailureRuleIndex rule{};  // what a failed particle's stress does; 0: the paper's (SPEC.md §5)
 };
 
 struct Heterogeneity {

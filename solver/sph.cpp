@@ -7,7 +7,6 @@
 #include <numbers>
 #include <sstream>
 
-#include "solver/angles.hpp"
 #include "solver/stress_drop.hpp"
 
 namespace rocksph {
@@ -293,8 +292,8 @@ SphSolver::SphSolver(const RunParams& params, Particles particles, BoundaryConfi
       boundaries_(boundaries),
       kernel_(params.geometry.h_over_dx * params.geometry.dx),
       threads_(threads > 0 ? threads : omp_get_max_threads()),
-      strength_(1.0, radians(params.material.phi0_deg), radians(params.material.phi1_deg), params.material.k1,
-                params.material.k2) {
+      strength_(particle_strength(params.material, 1.0)),
+      rule_(make_failure_rule(params)) {
   const Elastic e(params.material);
   dt_ = params.numerics.dt;
   lambda_ = e.lambda;
@@ -383,7 +382,7 @@ void SphSolver::update_stress() {
     unsigned char flag = 0;
     if (failure) {
       const DropResult r =
-          stress_drop_unchecked(Stress2{sxx, syy, sxy}, strength_.with_cohesion(p_.cohesion[i]), p_.state[i]);
+          rule_->drop(Stress2{sxx, syy, sxy}, strength_.with_cohesion(p_.cohesion[i]), p_.state[i]);
       sxx = r.stress.sx, syy = r.stress.sy, sxy = r.stress.txy;
       p_.state[i] = r.state;
       if (r.event == FailureEvent::tensile) flag |= flag_ae_tensile;

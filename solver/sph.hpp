@@ -5,10 +5,12 @@
 // neighbours in the list's fixed order and writes only its own fields, so the result does not
 // depend on the thread count.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "solver/boundary.hpp"
+#include "solver/failure_rule.hpp"
 #include "solver/kernel.hpp"
 #include "solver/neighbours.hpp"
 #include "solver/params.hpp"
@@ -87,6 +89,7 @@ class SphSolver {
   // The material's friction and tensile ratios; its cohesion (1 Pa) only holds the place of each
   // particle's own, which update_stress() puts in (with_cohesion).
   Strength strength_;
+  std::shared_ptr<const FailureRule> rule_;  // material.rule (solver/failure_rule.hpp)
   // The stability bounds (step()): speed^2, stress magnitude, density interval, list candidates.
   double v2_limit_, stress_limit_, rho_lo_, rho_hi_;
   int max_candidates_;

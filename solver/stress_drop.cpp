@@ -142,6 +142,12 @@ double yield_radius(FailureState state, double centre, const Strength& m) {
   return radius(state, centre, derive(m));
 }
 
+Onset failure_onset(const Mohr& before, const Strength& m, FailureState state) {
+  Onset out{state, FailureEvent::none};
+  transition(before.centre, before.radius, derive(m), out.state, out.event);
+  return out;
+}
+
 void check_stress(const Stress2& s) {
   const std::string bound = "must be finite with magnitude <= 1e100";
   require(finite_bounded(s.sx), "sx", bound);

@@ -80,4 +80,14 @@ struct Mohr {
 };
 Mohr mohr_of(const Stress2& s);
 
+// Steps 1 and 2 of SPEC.md §5 alone: the state after the paper's onset criteria (the tension
+// cut-off and the initial Mohr-Coulomb line, Eqs. 5 and 10) and its event, judged on the stress
+// before any drop. The paper's map runs exactly this; the other failure rules share the onset and
+// differ in the drop (solver/failure_rule.hpp).
+struct Onset {
+  FailureState state;
+  FailureEvent event;
+};
+Onset failure_onset(const Mohr& before, const Strength& m, FailureState state);
+
 }  // namespace rocksph

@@ -60,6 +60,7 @@ RunParams unusual() {
   p.numerics.jaumann = true;
   p.numerics.curve_every = 7;
   p.numerics.ae_bin = 11;
+  p.material.rule = static_cast<FailureRuleIndex>(1);
   return p;
 }
 
@@ -89,10 +90,12 @@ TEST(Config, RoundTripIsExact) {
   EXPECT_EQ(params_to_json(q).dump(), j.dump());
   EXPECT_EQ(q.heterogeneity.seed, std::numeric_limits<std::uint64_t>::max());
   EXPECT_EQ(q.geometry.skin_over_dx, 0.1 + 0.2);
-  // Defaults, too, and into a different base: every key but the three that the default leaves out
-  // (loading.contact, loading.bottom_contact, heterogeneity.cell), which keep the base's value.
+  // Defaults, too, and into a different base: every key but the four that the default leaves out
+  // (loading.contact, loading.bottom_contact, heterogeneity.cell, material.rule), which keep the
+  // base's value.
   RunParams expected;
   expected.heterogeneity.cell = p.heterogeneity.cell;
+  expected.material.rule = p.material.rule;
   expected.loading.contact = p.loading.contact;
   expected.loading.bottom_contact = p.loading.bottom_contact;
   EXPECT_TRUE(params_equal(params_from_json(params_to_json(RunParams{}), p), expected));
@@ -290,6 +293,22 @@ TEST(Config, DuplicatedKeyInAConfigFileNamesIt) {
   EXPECT_EQ(got.rfind("material.phi0_deg | ", 0), 0u) << got;
   EXPECT_NE(got.find("duplicated key"), std::string::npos) << got;
   fs::remove(f);
+}
+
+// A 10 MB key or choice is named by its first 40 bytes: the message stays a line (issue 24: the whole
+// string was echoed, 10 MB on stderr).
+TEST(Config, AHugeKeyOrValueIsShownCutShort) {
+  const std::string huge(10'000'000, 'x');
+  for (const nlohmann::json& j : {nlohmann::json{{"geometry", {{huge, 1}}}}, nlohmann::json{{huge, nlohmann::json::object()}},
+                                  nlohmann::json{{"loading", {{"platen", huge}}}}}) {
+    try {
+      params_from_json(j);
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_LT(std::string(e.what()).size(), 400u);
+      EXPECT_NE(std::string(e.what()).find("..."), std::string::npos) << std::string(e.what()).substr(0, 200);
+    }
+  }
 }
 
 }  // namespace

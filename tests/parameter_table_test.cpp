@@ -153,6 +153,18 @@ TEST(ParameterTable, EveryEntryRoundTripsThroughJsonExactly) {
 // The keys every result.json has had since the first: the only entries written at their default. A
 // new entry is left out at its default (the table's default policy), so no golden changes; one added
 // to this list changes every result.json written from then on.
+// A choice set in code rather than read by name (a RunParams built by a caller) is checked too: an
+// index beyond the names would index past them when the result is written.
+TEST(ParameterTable, AChoiceIndexBeyondItsNamesIsRefused) {
+  RunParams p;
+  p.material.rule = static_cast<FailureRuleIndex>(find_parameter("material.rule")->names.size());
+  EXPECT_EQ(refused_field(p), "material.rule");
+  p.material.rule = static_cast<FailureRuleIndex>(-1);
+  EXPECT_EQ(refused_field(p), "material.rule");
+  p.material.rule = static_cast<FailureRuleIndex>(1);
+  EXPECT_EQ(refused_field(p), "");
+}
+
 TEST(ParameterTable, OnlyTheFirstKeysAreWrittenAtTheirDefault) {
   const std::set<std::string> first = {
       "geometry.width", "geometry.height", "geometry.dx", "geometry.h_over_dx", "geometry.skin_over_dx",

@@ -1,202 +1,43 @@
-// RapidCheck properties of the stress-drop map (SPEC.md §5.6, §8 Eq. 13). ctest runs each with
-// RC_PARAMS="seed=20200077 max_success=1000" (>= 1000 cases). Doubles come from integer grids
-// (gen::inRange is integer-only) so that every case is constructive: no gen::suchThat, no discards.
-//
-// Tolerances are relative to the stress scale S = max(|sx|, |sy|, |txy|, Rt): the map's arithmetic
-// (mean ± k half-difference) rounds at eps·S, so a radius or centre after a drop is exact to a few
-// ulps of S, not of itself. Idempotency is "unchanged to 1e-12 S" (see solver/stress_drop.cpp).
+// RapidCheck properties of the paper's stress-drop map alone (SPEC.md §5.6, §8 Eq. 13): what the
+// family's suite (failure_rule_suite.hpp: purity, idempotence, frame invariance, admissibility,
+// dissipation, ... and the held mean stress, shu2020's own invariant) does not say about this map.
+// ctest runs each with RC_PARAMS="seed=20200077 max_success=1000" (>= 1000 cases). Generators and
+// tolerances: rule_generators.hpp.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <bit>
 #include <cmath>
-#include <cstdint>
-#include <numbers>
-#include <ostream>
 
+#include "rule_generators.hpp"
 #include "solver/stress_drop.hpp"
 #include "verification/checks/analytic_checks.hpp"
 
 namespace rocksph {
 namespace {
 
-constexpr double deg = std::numbers::pi / 180.0;
+using namespace rule_gen;
 
-}  // namespace
-
-// RapidCheck prints counterexamples through showValue, found by argument-dependent lookup.
-void showValue(FailureState s, std::ostream& os) { os << to_string(s); }
-void showValue(FailureEvent e, std::ostream& os) { os << to_string(e); }
-
-namespace {
-
-// A double on the grid {lo, lo + 1, ..., hi} * step.
-double grid(int lo, int hi, double step) { return *rc::gen::inRange(lo, hi + 1) * step; }
-
-// c 5..100 MPa, φ0 10..60°, φ1 1..φ0 (tenths of a degree), k1, k2 in (0, 1] (steps of 0.001).
-Strength any_strength() {
-  const int phi0_tenths = *rc::gen::inRange(100, 601);
-  const int phi1_tenths = *rc::gen::inRange(10, phi0_tenths + 1);
-  return Strength{grid(5000, 100000, 1e-3), phi0_tenths * 0.1 * deg, phi1_tenths * 0.1 * deg,
-                  grid(1, 1000, 1e-3), grid(1, 1000, 1e-3)};
-}
-
-// σx, σy in [-300, 100] MPa, τ in [-150, 150] MPa, steps of 1 kPa. One case in four is drawn from
-// the tensile corner (σx, σy in [-30, 100], |τ| <= 50), so that tensile failures and the edge cap
-// are not rare.
-Stress2 any_stress() {
-  if (*rc::gen::inRange(0, 4) == 0)
-    return Stress2{grid(-30000, 100000, 1e-3), grid(-30000, 100000, 1e-3), grid(-50000, 50000, 1e-3)};
-  return Stress2{grid(-300000, 100000, 1e-3), grid(-300000, 100000, 1e-3), grid(-150000, 150000, 1e-3)};
-}
-
-FailureState any_state() {
-  return *rc::gen::element(FailureState::intact, FailureState::tensile, FailureState::shear);
-}
-
-double rt_of(const Strength& m) { return m.cohesion() / m.tan_phi0(); }
-
-double scale(const Stress2& s, const Strength& m) {
-  return std::max({std::abs(s.sx), std::abs(s.sy), std::abs(s.txy), rt_of(m)});
-}
-
-bool bit_equal(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
-bool bit_equal(const Stress2& a, const Stress2& b) {
-  return bit_equal(a.sx, b.sx) && bit_equal(a.sy, b.sy) && bit_equal(a.txy, b.txy);
-}
-double max_diff(const Stress2& a, const Stress2& b) {
-  return std::max({std::abs(a.sx - b.sx), std::abs(a.sy - b.sy), std::abs(a.txy - b.txy)});
-}
-
-// The tensor in axes turned by theta.
-Stress2 rotate(const Stress2& s, double theta) {
-  const double c2 = std::cos(2 * theta), s2 = std::sin(2 * theta);
-  const double mean = 0.5 * (s.sx + s.sy), half = 0.5 * (s.sx - s.sy);
-  return Stress2{mean + half * c2 + s.txy * s2, mean - half * c2 - s.txy * s2, -half * s2 + s.txy * c2};
-}
-
-void classify(const DropResult& r) {
-  RC_CLASSIFY(r.capped, "capped");
-  RC_CLASSIFY(!r.capped && r.k < 1.0, "dropped");
-  RC_CLASSIFY(r.event == FailureEvent::none && r.k == 1.0, "untouched");
-  RC_CLASSIFY(r.event == FailureEvent::tensile, "tensile event");
-  RC_CLASSIFY(r.event == FailureEvent::shear, "shear event");
-  RC_CLASSIFY(r.event == FailureEvent::mode_change, "mode change");
-}
-
-RC_GTEST_PROP(StressDropProperties, PureAndDeterministic, ()) {
+RC_GTEST_PROP(StressDropProperties, CheckedAndUncheckedAreOneMap, ()) {
   const Stress2 s = any_stress();
   const Strength m = any_strength();
   const FailureState st = any_state();
-  const DropResult a = stress_drop(s, m, st), b = stress_drop(s, m, st);
-  RC_ASSERT(bit_equal(a.stress, b.stress));
-  RC_ASSERT(a.state == b.state);
-  RC_ASSERT(a.event == b.event);
-  RC_ASSERT(bit_equal(a.k, b.k));
-  RC_ASSERT(bit_equal(a.r0, b.r0));
-  RC_ASSERT(bit_equal(a.r1, b.r1));
-  RC_ASSERT(a.capped == b.capped);
-  // The unchecked hot path is the same map.
-  const DropResult u = stress_drop_unchecked(s, m, st);
+  const DropResult a = stress_drop(s, m, st), u = stress_drop_unchecked(s, m, st);
   RC_ASSERT(bit_equal(u.stress, a.stress));
-  RC_ASSERT(u.state == a.state && u.event == a.event);
+  RC_ASSERT(u.state == a.state && u.event == a.event && u.capped == a.capped);
+  RC_ASSERT(bit_equal(u.k, a.k) && bit_equal(u.r1, a.r1));
 }
 
-RC_GTEST_PROP(StressDropProperties, Idempotent, ()) {
-  const Stress2 s = any_stress();
-  const Strength m = any_strength();
-  const DropResult first = stress_drop(s, m, any_state());
-  classify(first);
-  const DropResult second = stress_drop(first.stress, m, first.state);
-  RC_ASSERT(max_diff(second.stress, first.stress) <= 1e-12 * scale(s, m));
-  RC_ASSERT(second.state == first.state);
-  RC_ASSERT(second.event == FailureEvent::none);
-}
-
-RC_GTEST_PROP(StressDropProperties, FrameInvariant, ()) {
-  const Stress2 s = any_stress();
-  const Strength m = any_strength();
-  const FailureState st = any_state();
-  const double theta = grid(0, 3599, 0.1) * deg;
-  const DropResult direct = stress_drop(s, m, st);
-  const DropResult turned = stress_drop(rotate(s, theta), m, st);
-  RC_ASSERT(turned.event == direct.event);
-  RC_ASSERT(turned.state == direct.state);
-  RC_ASSERT(turned.capped == direct.capped);
-  RC_ASSERT(max_diff(rotate(turned.stress, -theta), direct.stress) <= 1e-9 * scale(s, m));
-}
-
-RC_GTEST_PROP(StressDropProperties, CentrePreservedUnlessCapped, ()) {
+RC_GTEST_PROP(StressDropProperties, DeviatorScaledByK, ()) {
   const Stress2 s = any_stress();
   const Strength m = any_strength();
   const DropResult r = stress_drop(s, m, any_state());
-  RC_CLASSIFY(r.capped, "capped");
-  if (r.capped) return;  // capped: C moves to -Rt1 by design
-  RC_ASSERT(std::abs(mohr_of(r.stress).centre - mohr_of(s).centre) <= 1e-12 * scale(s, m));
-}
-
-RC_GTEST_PROP(StressDropProperties, PrincipalAxesPreserved, ()) {
-  const Stress2 s = any_stress();
-  const Strength m = any_strength();
-  const DropResult r = stress_drop(s, m, any_state());
-  if (r.capped || r.r0 == 0.0 || r.r1 == 0.0) return;  // no direction to keep
+  if (r.capped) return;  // the cap sets the stress, it does not scale it
   const double S = scale(s, m);
-  // The deviator is scaled by k >= 0, hence keeps its direction ...
+  // Eqs. 7-9: the deviator is scaled by k >= 0, hence keeps its direction.
   RC_ASSERT(std::abs(0.5 * (r.stress.sx - r.stress.sy) - r.k * 0.5 * (s.sx - s.sy)) <= 1e-12 * S);
   RC_ASSERT(std::abs(r.stress.txy - r.k * s.txy) <= 1e-12 * S);
-  // ... and the principal angle is unchanged (where the output deviator is not lost in rounding).
-  if (r.r1 > 1e-3 * S) {
-    const double before = 0.5 * std::atan2(2 * s.txy, s.sx - s.sy);
-    const double after = 0.5 * std::atan2(2 * r.stress.txy, r.stress.sx - r.stress.sy);
-    const double d = std::remainder(after - before, std::numbers::pi);  // axes are modulo pi
-    RC_ASSERT(std::abs(d) <= 1e-9);
-  }
-}
-
-RC_GTEST_PROP(StressDropProperties, RadiusNeverIncreasesAndKInUnitInterval, ()) {
-  const Stress2 s = any_stress();
-  const Strength m = any_strength();
-  const DropResult r = stress_drop(s, m, any_state());
-  classify(r);
-  RC_ASSERT(r.k >= 0.0 && r.k <= 1.0);
-  RC_ASSERT(r.r1 <= r.r0);
-  RC_ASSERT(mohr_of(r.stress).radius <= r.r0 + 1e-12 * scale(s, m));
-  RC_ASSERT(std::isfinite(r.stress.sx) && std::isfinite(r.stress.sy) && std::isfinite(r.stress.txy));
-  RC_ASSERT(std::isfinite(r.k) && std::isfinite(r.r0) && std::isfinite(r.r1));
-}
-
-RC_GTEST_PROP(StressDropProperties, InsideYieldRadiusIsBitUntouched, ()) {
-  const Strength m = any_strength();
-  const FailureState st = any_state();
-  const double rt = rt_of(m), rt1 = m.k2() * m.k1() * rt;
-  // A circle at a fraction f < 1 of R(C), with C > -Rt1 so that R(C) > 0 for every state.
-  const double centre = -rt1 + grid(1, 400000, 1e-3);
-  const double f = grid(0, 999, 1e-3), theta = grid(0, 1799, 0.1) * deg;
-  const double r = f * yield_radius(st, centre, m);
-  const Stress2 s{-centre + r * std::cos(2 * theta), -centre - r * std::cos(2 * theta), r * std::sin(2 * theta)};
-  const DropResult out = stress_drop(s, m, st);
-  RC_ASSERT(bit_equal(out.stress, s));
-  RC_ASSERT(out.state == st);
-  RC_ASSERT(out.event == FailureEvent::none);
-  RC_ASSERT(out.k == 1.0 && !out.capped);
-  RC_ASSERT(bit_equal(out.r1, out.r0));
-}
-
-RC_GTEST_PROP(StressDropProperties, UnfailedIntactIsBitUntouched, ()) {
-  // Over random stresses: whenever an intact particle does not fail, nothing moves.
-  const Stress2 s = any_stress();
-  const Strength m = any_strength();
-  const DropResult r = stress_drop(s, m, FailureState::intact);
-  RC_CLASSIFY(r.event == FailureEvent::none, "not failed");
-  if (r.event == FailureEvent::none) {
-    RC_ASSERT(r.state == FailureState::intact);
-    RC_ASSERT(bit_equal(r.stress, s));
-    RC_ASSERT(mohr_of(s).radius <= yield_radius(FailureState::intact, mohr_of(s).centre, m));
-  } else {
-    RC_ASSERT(r.state != FailureState::intact);
-  }
 }
 
 RC_GTEST_PROP(StressDropProperties, DroppedStateLiesOnNewYieldRadius, ()) {

@@ -116,4 +116,30 @@ expect_error "k2" --sx 0 --sy -10 --txy 0 --c 30 --k2 0
 expect_error "txy" --sx 0 --sy -10 --c 30
 expect_error "sx" --sx nan --sy -10 --txy 0 --c 30
 expect_error "batch" --batch --sx 0 < /dev/null
+expect_error "rule" --sx 0 --sy -10 --txy 0 --c 30 --rule mohr
+# A 50,000-digit number is refused in one line (it overflowed the stack of the regex check, exit 139).
+set +e
+"$ROCKSPH" drop --sx "$(head -c 50000 /dev/zero | tr '\0' 1)" --sy -10 --txy 0 --c 30 > err.out 2> err.err
+rc=$?
+set -e
+[ "$rc" -eq 2 ] && [ "$(wc -l < err.err)" -eq 1 ] && grep -q "sx" err.err && [ ! -s err.out ] ||
+  { head -c 300 err.err; fail "a 50,000-digit --sx: exit $rc"; }
+ok "a 50,000-digit --sx -> exit 2: $(cut -c1-80 err.err)"
+
+# --- rules: --rule and a line's "rule" pick the failure rule (docs/failure-rules.md) -------------
+# Uniaxial shear failure (the worked case): hold_sigma3 keeps sigma3 = 0 and drops sigma1 to
+# 2 Rt sin(5)/(1 - sin(5)) = 9.9223 MPa; cohesionless keeps the centre 51.96 with radius C sin(5).
+"$ROCKSPH" drop --sx 0 --sy -103.9230484541327 --txy 0 --c 30 --rule hold_sigma3 > sigma3.json
+check "hold_sigma3: sigma3 held at 0" '.sx == 0 and .event == "shear"' sigma3.json
+check "hold_sigma3: sigma1 on the residual line" '(-.sy - 9.92227360216 | fabs) < 1e-9' sigma3.json
+printf '%s\n' '{"sx": 0, "sy": -103.9230484541327, "txy": 0, "c": 30, "rule": "cohesionless"}' \
+  '{"sx": 0, "sy": -103.9230484541327, "txy": 0, "c": 30, "rule": "hold_sigma3"}' \
+  '{"sx": 0, "sy": -103.9230484541327, "txy": 0, "c": 30, "rule": "mohr"}' > rules.jsonl
+set +e; "$ROCKSPH" drop --batch < rules.jsonl > rules.out; rc=$?; set -e
+[ "$rc" -eq 1 ] || fail "a batch with an unknown rule exited $rc, expected 1"
+sed -n 1p rules.out > r1.json; sed -n 2p rules.out > r2.json; sed -n 3p rules.out > r3.json
+check "cohesionless: centre held, radius C sin5" '(-(.sx + .sy) / 2 - 51.96152422706632 | fabs) < 1e-9 and (.r1 - 51.96152422706632 * 0.08715574274765817 | fabs) < 1e-9' r1.json
+jq -e --slurpfile s sigma3.json '. == $s[0]' r2.json >/dev/null || fail "the batch's rule hold_sigma3 differs from --rule hold_sigma3"
+check "unknown rule named" '.field == "rule" and (.error | test("shu2020, hold_sigma3, cohesionless"))' r3.json
+ok "--rule and per-line rule (hold_sigma3, cohesionless; an unknown one refused on its line)"
 echo "drop.sh: all passed"

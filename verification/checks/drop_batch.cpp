@@ -1,11 +1,12 @@
 #include "verification/checks/drop_batch.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
 
-#include "solver/angles.hpp"
 #include "solver/params.hpp"
+#include "solver/failure_rule.hpp"
 #include "solver/stress_drop.hpp"
 #include "verification/documents/config.hpp"
 
@@ -27,13 +28,29 @@ double number_field(const nlohmann::json& obj, const char* key, std::optional<do
 
 }  // namespace
 
+std::vector<const Parameter*> drop_parameters() {
+  std::vector<const Parameter*> out;
+  for (const Parameter& e : parameter_table()) {
+    bool read = false;
+    for (const FailureRuleInfo& rule : failure_rules())
+      for (std::string_view field : rule.reads) read = read || field == e.field();
+    if (!read) continue;
+    if (e.kind() != ParamKind::number)
+      throw std::logic_error("drop_parameters: " + e.field() + " is read by a rule but is not a number");
+    out.push_back(&e);
+  }
+  return out;
+}
+
 ordered_json drop_answer(const DropRecord& r) {
   const FailureState state = parse_failure_state(r.state);
-  for (auto [value, field] : {std::pair{r.phi0, "phi0"}, {r.phi1, "phi1"}})
-    if (!std::isfinite(value)) throw InputError(field, "must be a finite angle in degrees");
+  for (const Parameter* e : drop_parameters())
+    if (!std::isfinite(std::get<double>(e->value(r.params))))
+      throw InputError(std::string(e->short_name()), "must be finite (" + std::string(e->unit.empty() ? "a ratio" : e->unit) + ")");
   const Stress2 stress{r.sx, r.sy, r.txy};
   check_stress(stress);  // a bad stress is named before a bad strength, whatever else is wrong
-  const DropResult d = stress_drop_unchecked(stress, Strength(r.c, radians(r.phi0), radians(r.phi1), r.k1, r.k2), state);
+  const Strength strength = particle_strength(r.params.material, r.c);  // names c, phi0, phi1, k1, k2
+  const DropResult d = make_failure_rule(r.params)->drop(stress, strength, state);
   ordered_json out;
   out["state"] = std::string(to_string(d.state));
   out["event"] = d.event == FailureEvent::none ? ordered_json(nullptr) : ordered_json(std::string(to_string(d.event)));
@@ -51,24 +68,31 @@ DropRecord parse_drop_record(const std::string& line, const DropRecord& defaults
   // The shared JSON layer: depth limit, duplicated keys, NUL bytes, 1e400 (field: the key, or none).
   const nlohmann::json obj = parse_json(line, "");
   if (!obj.is_object()) throw std::invalid_argument("expected a JSON object");
-  for (const auto& [key, value] : obj.items()) {
-    static const char* known[] = {"sx", "sy", "txy", "c", "state", "phi0", "phi1", "k1", "k2"};
-    bool ok = false;
-    for (const char* k : known) ok = ok || key == k;
-    if (!ok) throw InputError(key, "unknown key (expected sx, sy, txy, c, state, phi0, phi1, k1, k2)");
-  }
+  const std::vector<const Parameter*> parameters = drop_parameters();
+  std::vector<std::string> known = {"sx", "sy", "txy", "c", "state", "rule"};
+  for (const Parameter* e : parameters) known.emplace_back(e->short_name());
+  for (const auto& [key, value] : obj.items())
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw InputError(key, "unknown key (expected " + list + ")");
+    }
   DropRecord r = defaults;
   r.sx = number_field(obj, "sx", std::nullopt);
   r.sy = number_field(obj, "sy", std::nullopt);
   r.txy = number_field(obj, "txy", std::nullopt);
   r.c = number_field(obj, "c", std::nullopt);
-  r.phi0 = number_field(obj, "phi0", defaults.phi0);
-  r.phi1 = number_field(obj, "phi1", defaults.phi1);
-  r.k1 = number_field(obj, "k1", defaults.k1);
-  r.k2 = number_field(obj, "k2", defaults.k2);
+  for (const Parameter* e : parameters) {
+    const std::string name(e->short_name());
+    e->access.set(r.params, number_field(obj, name.c_str(), std::get<double>(e->value(defaults.params))));
+  }
   if (const auto it = obj.find("state"); it != obj.end()) {
     if (!it->is_string()) throw InputError("state", "must be a string (intact, tensile, shear)");
     r.state = it->get<std::string>();
+  }
+  if (const auto it = obj.find("rule"); it != obj.end()) {
+    if (!it->is_string()) throw InputError("rule", "must be a string (" + failure_rule_list() + ")");
+    r.params.material.rule = parse_failure_rule(it->get<std::string>());
   }
   return r;
 }

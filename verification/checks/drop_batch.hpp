@@ -4,10 +4,12 @@
 // tests call exactly what the command calls).
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "verification/checks/paper.hpp"
+#include "solver/parameter_table.hpp"
+#include "solver/params.hpp"
 
 namespace rocksph {
 
@@ -15,18 +17,22 @@ namespace rocksph {
 struct DropRecord {
   double sx = 0, sy = 0, txy = 0, c = 0;
   std::string state = "intact";
-  // The paper's strength (SPEC.md §2), degrees for the angles.
-  double phi0 = paper_material().phi0_deg, phi1 = paper_material().phi1_deg;
-  double k1 = paper_material().k1, k2 = paper_material().k2;
+  // material.rule and the parameters the rules read (drop_parameters()), at the table's defaults
+  // (the paper's strength, SPEC.md §2) unless a record or option sets them.
+  RunParams params;
 };
 
-// Validates (InputError names the field) and applies the map: {"state", "event", "sx", "sy", "txy",
-// "k", "r0", "r1", "capped"}.
+// The parameter-table entries drop takes, by their short names (--phi0, "k1"): every field a
+// registered rule reads, in table order. Numbers only (a rule reading another kind is a logic_error).
+std::vector<const Parameter*> drop_parameters();
+
+// Validates (InputError names the field) and applies the record's rule: {"state", "event", "sx",
+// "sy", "txy", "k", "r0", "r1", "capped"}.
 nlohmann::ordered_json drop_answer(const DropRecord& r);
 
-// One JSON Lines record: an object with keys sx, sy, txy, c (required) and state, phi0, phi1, k1, k2
-// (optional, taken from `defaults`). Throws InputError (the key, or an empty field for text that is
-// not JSON) or std::invalid_argument (not an object).
+// One JSON Lines record: an object with keys sx, sy, txy, c (required) and state, rule and the short
+// names of drop_parameters() (optional, taken from `defaults`). Throws InputError (the key, or an
+// empty field for text that is not JSON) or std::invalid_argument (not an object).
 DropRecord parse_drop_record(const std::string& line, const DropRecord& defaults);
 
 // {"error": what, "field": field or null, "line": line}.

@@ -6,8 +6,11 @@
 //    "capped"}
 // whose numbers round-trip to the same doubles.
 //
+// --rule NAME picks the failure rule (rocksph rules; default the paper's). The rules' parameters
+// (--phi0, --phi1, --k1, --k2) are the parameter table's entries the rules read, by their short names.
+//
 // --batch reads JSON Lines from stdin, one object per line with keys sx, sy, txy, c (required) and
-// state, phi0, phi1, k1, k2 (optional; the command-line values are their defaults). It writes one
+// state, rule, phi0, phi1, k1, k2 (optional; the command-line values are their defaults). It writes one
 // output line per input line, in order, flushed as it goes (nothing accumulates). A bad line gets
 // {"error": "FIELD: why", "field": FIELD or null, "line": N}; the other lines are still answered and
 // the exit status is 1. Line numbers count every physical line of stdin. Blank (whitespace-only)
@@ -20,7 +23,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <regex>
+#include <string_view>
 #include <unistd.h>
 #include <iostream>
 #include <memory>
@@ -29,9 +32,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "solver/failure_rule.hpp"
+#include "solver/parameter_table.hpp"
 #include "solver/params.hpp"
 #include "verification/cli/command.hpp"
 #include "verification/documents/config.hpp"
+#include "verification/documents/format.hpp"
 #include "verification/checks/drop_batch.hpp"
 
 namespace {
@@ -43,6 +49,7 @@ using rocksph::drop_answer;
 
 struct Opts {
   Record defaults;  // sx, sy, txy, c are set from the options in single mode only
+  std::string rule = std::string(rocksph::failure_rules().front().name);
   CLI::Option* stress_opts[4] = {};
   bool batch = false;
 };
@@ -139,10 +146,7 @@ int run_batch(const Record& defaults) {
 
 // The numbers of the command line are read as --batch reads them: decimal only (no 0x10, inf, nan).
 const CLI::Validator decimal_number(
-    [](std::string& s) {
-      static const std::regex re(R"([-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?)");
-      return std::regex_match(s, re) ? std::string() : "\"" + s.substr(0, 40) + "\" is not a decimal number";
-    },
+    [](std::string& s) { return rocksph::decimal_number_text(s) ? std::string() : "\"" + s.substr(0, 40) + "\" is not a decimal number"; },
     "NUMBER");
 
 int run_single(const Opts& o) {
@@ -164,15 +168,26 @@ const bool registered = rocksph::cli::register_command(
       o->stress_opts[3] = sub.add_option("--c", d.c, "cohesion, MPa (> 0)")->check(decimal_number);
       sub.add_option("--state", d.state, "failure state before the map: intact, tensile or shear")
           ->capture_default_str();
-      sub.add_option("--phi0", d.phi0, "initial friction angle, degrees")->check(decimal_number)->capture_default_str();
-      sub.add_option("--phi1", d.phi1, "residual friction angle, degrees")->check(decimal_number)->capture_default_str();
-      sub.add_option("--k1", d.k1, "actual/theoretical tensile strength Rt0/Rt (default 1/1.8)")->check(decimal_number);
-      sub.add_option("--k2", d.k2, "residual/actual tensile strength Rt1/Rt0")->check(decimal_number)->capture_default_str();
+      sub.add_option("--rule", o->rule, "failure rule (rocksph rules): " + rocksph::failure_rule_list())
+          ->capture_default_str();
+      // The rules' parameters, from the parameter table: a new one reaches drop with no edit here.
+      for (const rocksph::Parameter* e : rocksph::drop_parameters()) {
+        const std::string unit = e->unit.empty() ? "" : ", " + std::string(e->unit);
+        sub.add_option_function<double>(
+               "--" + std::string(e->short_name()),
+               [o, e](double v) { e->access.set(o->defaults.params, v); },
+               std::string(e->doc) + unit + " (" + e->field() + ")")
+            ->check(decimal_number)
+            ->default_str(rocksph::value_text(*e, e->default_value()));
+      }
       CLI::Option* batch = sub.add_flag("--batch", o->batch,
-                                        "Read JSON Lines from stdin (keys sx, sy, txy, c; optional state, "
-                                        "phi0, phi1, k1, k2 default to the options); one line out per line in");
+                                        "Read JSON Lines from stdin (keys sx, sy, txy, c; optional state, rule "
+                                        "and the rule parameters default to the options); one line out per line in");
       for (CLI::Option* s : o->stress_opts) batch->excludes(s);
-      return std::function<int()>([o] { return o->batch ? run_batch(o->defaults) : run_single(*o); });
+      return std::function<int()>([o] {
+        o->defaults.params.material.rule = rocksph::parse_failure_rule(o->rule);
+        return o->batch ? run_batch(o->defaults) : run_single(*o);
+      });
     });
 
 }  // namespace

@@ -32,6 +32,10 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
+// A name from the file as a message shows it: at most 40 bytes (a 10 MB key or value was echoed
+// whole, 10 MB on stderr, issue 24).
+std::string shown(const std::string& s) { return s.size() <= 40 ? s : s.substr(0, 40) + "..."; }
+
 [[noreturn]] void unknown_key(const std::string& field, const std::string& key,
                               const std::vector<std::string>& known) {
   std::string msg = "unknown key";
@@ -85,7 +89,7 @@ Choice choice_of(const Parameter& e, const nlohmann::json& v, const std::string&
   const auto& s = v.get_ref<const std::string&>();
   for (std::size_t i = 0; i < e.names.size(); ++i)
     if (s == e.names[i]) return Choice{static_cast<int>(i)};
-  throw InputError(field, msg + ", not \"" + s + "\"");
+  throw InputError(field, msg + ", not \"" + shown(s) + "\"");
 }
 
 // An entry's value from its JSON, or InputError naming the field and the kind it must be.
@@ -122,7 +126,7 @@ void read_group(std::string_view group, const nlohmann::json& obj, RunParams& p)
     if (const auto it = obj.find(known.back()); it != obj.end()) e.access.set(p, from_json(e, *it));
   }
   for (const auto& [k, v] : obj.items())
-    if (std::find(known.begin(), known.end(), k) == known.end()) unknown_key(std::string(group) + "." + k, k, known);
+    if (std::find(known.begin(), known.end(), k) == known.end()) unknown_key(std::string(group) + "." + shown(k), k, known);
 }
 
 }  // namespace
@@ -142,7 +146,7 @@ RunParams read_params(const nlohmann::json& j, RunParams p) {
   if (!j.is_object()) throw InputError("config", "must be a JSON object");
   const std::vector<std::string> groups = names(parameter_groups());
   for (const auto& [k, v] : j.items())
-    if (std::find(groups.begin(), groups.end(), k) == groups.end()) unknown_key(k, k, groups);
+    if (std::find(groups.begin(), groups.end(), k) == groups.end()) unknown_key(shown(k), k, groups);
   for (const std::string& group : groups)
     if (auto it = j.find(group); it != j.end()) read_group(group, *it, p);
   return p;

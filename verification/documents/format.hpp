@@ -6,6 +6,11 @@
 
 namespace rocksph {
 
+// Whether text is a decimal number as the command line reads one: [-+]? (digits [. digits*] | .
+// digits) [(e|E) [-+]? digits]; no hexadecimal, inf, nan or blanks. A scan, not std::regex, which
+// recurses per character (a 50,000-digit argument overflowed the stack, issue 24).
+bool decimal_number_text(std::string_view s);
+
 // snprintf(pattern, ...) into a string of whatever length it needs. Compiled once in format.cpp,
 // so the compiler checks each call's arguments against its pattern (the format attribute) but does
 // not guess at the length of a text the function sizes for itself (g++ 12 warned of truncations
