@@ -59,6 +59,14 @@ mutants=(
   'verification/golden/golden.cpp|rule.value * std::max(std::abs(gv), rule.floor);|rule.value * std::min(std::abs(gv), rule.floor);|killed'
   'verification/golden/golden.cpp|(std::isfinite(row.difference) && row.difference <= rule.value);|(std::isfinite(row.difference) && row.difference >= rule.value);|killed'
   'verification/golden/golden.cpp|    bool equal = ints ? (*g == *a) : (av == gv);|    bool equal = ints ? (*g != *a) : (av == gv);|killed'
+  'verification/golden/golden.cpp|  if (gx.size() != ax.size())|  if (false && gx.size() != ax.size())|killed'
+  'verification/golden/golden.cpp|    if (!ax[i].is_number() \|\| ax[i].get<double>() != gx[i].get<double>())|    if (!ax[i].is_number())|killed'
+  'verification/gate/gate_run.cpp|    if (std::none_of(settings.margins.begin()|    if (false && std::none_of(settings.margins.begin()|killed'
+  'verification/ensemble/runner.cpp|  if (total <= static_cast<double>(limit)) return;|  return;|killed'
+  'verification/cli/main.cpp|      if ((type == "INT" \|\| type == "UINT") && !decimal_integer(value))|      if ((type == "INT" \|\| type == "UINT") && !decimal_integer(value) && false)|killed'
+  'solver/parameter_table.cpp|    if (index < 0 \|\| static_cast<std::size_t>(index) >= e.names.size())|    if (index < 0)|killed'
+  'solver/rule_hold_sigma3.cpp|    if (out.capped \|\| out.k == 1.0 \|\| sigma3 < 0.0) return out;|    if (out.capped \|\| out.k == 1.0 \|\| sigma3 < -1e300) return out;|killed'
+  'solver/rule_cohesionless.cpp|      case FailureState::shear: return std::min(centre * m.sin_phi1(), centre);|      case FailureState::shear: return std::min((m.cohesion() / m.tan_phi0() + centre) * m.sin_phi1(), centre);|killed'
   'solver/kernel.hpp|const double inner = 3.0 * q * q - 6.0, outer = -3.0 * t * t;|const double inner = 3.0 * q * q - 6.0, outer = -1.0 * t * t;|killed'
 )
 

@@ -129,6 +129,11 @@ TEST_F(CalibrationRun, BadOptionsAreRefusedByName) {
   r = request_;
   r.sizes = "2,5";
   EXPECT_EQ(refused(r), "--sizes");
+  r.sizes = "2,3,2";  // computed twice into one key before
+  EXPECT_EQ(refused(r), "--sizes");
+  r = request_;
+  r.trials = 100001;  // 1e11 ran for days before
+  EXPECT_EQ(refused(r), "--trials");
   r = request_;
   r.base_file.clear();  // the golden was blessed with the small specimen, not the defaults
   EXPECT_EQ(refused(r).rfind("golden.base_parameters", 0), 0u);

@@ -84,6 +84,19 @@ class SyntheticPool : public ::testing::Test {
   json doc;
 };
 
+// A size beyond the pool's seeds is refused, not left out (issue 24: --sizes 2,3,4 gave 2 and 3).
+TEST_F(SyntheticPool, ASizeBeyondThePoolsSeedsIsRefused) {
+  build(2.0);
+  CalibrationSettings more = cs;
+  more.sizes.push_back(golden.seeds.size() + 1);
+  try {
+    calibrate_gate(pool, settings, more);
+    ADD_FAILURE() << "size " << more.sizes.back() << " accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field, "--sizes");
+  }
+}
+
 TEST_F(SyntheticPool, NullTrialsFalseAlarmAtMostAlpha) {
   build(2.0);
   for (const char* n : {"8", "16", "sequential"}) {

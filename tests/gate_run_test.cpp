@@ -176,6 +176,23 @@ TEST_F(GateRun, AMarginOnAMetricTheGoldenLacksIsRefused) {
   EXPECT_EQ(refused(request_), "margins[1].metric");
 }
 
+// A margins file of one's own that lacks a metric of the reviewed margins would judge 24 cells
+// instead of 28 without a word (issue 24): refused, naming the option. One that judges more is fine.
+TEST_F(GateRun, MarginsLackingAReviewedMetricAreRefused) {
+  write("reviewed.json", R"({"schema": "rocksph.gate/1", "alpha": 0.05, "elastic": {"tolerance": 1e-4, "why": "t"},
+    "margins": [{"metric": "peak_stress_MPa", "kind": "relative", "value": 0.02, "why": "t"},
+                {"metric": "ae_total", "kind": "relative", "value": 0.1, "why": "t"}]})");
+  write("fewer.json", R"({"schema": "rocksph.gate/1", "alpha": 0.05, "elastic": {"tolerance": 1e-4, "why": "t"},
+    "margins": [{"metric": "peak_stress_MPa", "kind": "relative", "value": 0.02, "why": "t"}]})");
+  GateRequest r = request_;
+  r.reviewed_margins_file = dir_ / "reviewed.json";
+  EXPECT_EQ(refused(r), "");  // margins.json judges both
+  r.margins_file = dir_ / "fewer.json";
+  EXPECT_EQ(refused(r), "--margins");
+  r.margins_file = r.reviewed_margins_file;  // the reviewed file itself
+  EXPECT_EQ(refused(r), "");
+}
+
 TEST_F(GateRun, TheGoldenAgainstItselfIsIdenticalAndTheRecordSaysSo) {
   const GateSetup s = gate_setup(request_);
   const EnsemblePlan plan = gate_look_plan(s, 0);

@@ -1,5 +1,5 @@
 // Golden comparison: identical results pass bit for bit, moved metrics fail by name, curves are
-// compared on step (interpolated where the samplings differ), parameters are compared key by key, and
+// compared sample by sample on the golden's steps (any other sampling fails first), parameters are compared key by key, and
 // each tolerance kind does what reference/tolerances.json says.
 #include <gtest/gtest.h>
 
@@ -163,35 +163,34 @@ TEST(Golden, CurveChangeShowsInWorstPoints) {
   EXPECT_NE(text.find("720"), std::string::npos) << text;
 }
 
-TEST(Golden, CurvesOnDifferentSamplingsAreInterpolatedOnStep) {
-  json g = make_golden(small_result(), 4, "x");
-  // The actual curve sampled every 10 steps, linear between the golden samples, and shorter.
-  json r = small_result();
-  json c10 = {{"step", json::array()}, {"strain", json::array()}, {"stress_MPa", json::array()}};
-  const json& gc = g["curve"];
-  for (std::size_t i = 0; i + 1 < gc["step"].size() - 5; ++i) {
-    for (int half = 0; half < 2; ++half) {
-      double s0 = gc["stress_MPa"][i].get<double>(), s1 = gc["stress_MPa"][i + 1].get<double>();
-      int step = gc["step"][i].get<int>() + 10 * half;
-      c10["step"].push_back(step);
-      c10["strain"].push_back(step * 3e-6);
-      c10["stress_MPa"].push_back(half ? 0.5 * (s0 + s1) : s0);
-    }
-  }
-  r["curve"] = c10;
-  GoldenComparison c = compare_to_golden(r, g, tolerances());
-  EXPECT_TRUE(row(c, "curve.stress_MPa").pass) << format_comparison(c);
-  EXPECT_LT(c.curve_samples, static_cast<int>(gc["step"].size()));
-  // Golden sampled finer than the actual: interpolated points are counted.
-  json g2 = g;
-  g2["curve"] = c10;
-  GoldenComparison c2 = compare_to_golden(small_result(), g2, tolerances());
-  EXPECT_NE(row(c2, "curve.stress_MPa").note.find("interpolated"), std::string::npos);
-  EXPECT_EQ(row(c2, "curve.stress_MPa").note.find(" 0 interpolated"), std::string::npos) << row(c2, "curve.stress_MPa").note;
-  // No overlap at all fails.
-  json r3 = small_result();
-  for (auto& s : r3["curve"]["step"]) s = s.get<int>() + 10000;
-  EXPECT_FALSE(row(compare_to_golden(r3, g, tolerances()), "curve.stress_MPa").pass);
+// A curve or AE series cut short, with samples missing, added or on other steps fails before any value
+// is compared (issue 24: a curve cut to 3 of 11 samples passed on the 3 it had).
+TEST(Golden, SeriesNotOnTheGoldensStepsFailBeforeValues) {
+  const json g = make_golden(small_result(), 4, "x");
+  const auto fails = [&](const json& r, const char* metric, const char* says) {
+    const GoldenComparison c = compare_to_golden(r, g, tolerances());
+    const GoldenRow& x = row(c, metric);
+    EXPECT_FALSE(x.pass) << metric << ": " << says;
+    EXPECT_NE(x.note.find("not the golden's samples"), std::string::npos) << x.note;
+    EXPECT_NE(x.note.find(says), std::string::npos) << x.note;
+  };
+  json cut = small_result();
+  for (const char* k : {"step", "strain", "stress_MPa"})
+    while (cut["curve"][k].size() > 3) cut["curve"][k].erase(cut["curve"][k].size() - 1);
+  fails(cut, "curve.stress_MPa", "has 3 samples");
+  json extra = small_result();
+  extra["curve"]["step"].push_back(extra["curve"]["step"].back().get<int>() + 20);
+  extra["curve"]["strain"].push_back(0.01);
+  extra["curve"]["stress_MPa"].push_back(1.0);
+  fails(extra, "curve.stress_MPa", "samples, the golden");
+  json shifted = small_result();
+  shifted["curve"]["step"][2] = shifted["curve"]["step"][2].get<int>() + 1;
+  fails(shifted, "curve.stress_MPa", "curve.step[2]");
+  json ae = small_result();
+  for (const char* k : {"step_end", "strain", "events", "cumulative"}) ae["ae"][k].erase(ae["ae"][k].size() - 1);
+  fails(ae, "ae.cumulative", "ae.step_end has");
+  // The same samples with the same values still pass, bit for bit.
+  EXPECT_TRUE(row(compare_to_golden(small_result(), g, tolerances()), "curve.stress_MPa").pass);
 }
 
 TEST(Golden, ParameterChangeFailsNamingTheKey) {

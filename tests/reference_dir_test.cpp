@@ -66,6 +66,30 @@ TEST(ReferenceDir, OptionThenEnvironmentThenSourceTree) {
   set_reference_option("");
 }
 
+// A folder whose name is not UTF-8 cannot be written into a provenance block: refused by its name,
+// not as nlohmann's [json.exception.type_error.316] (issue 24), even when the folder exists.
+TEST(ReferenceDir, ANameThatIsNotUtf8NamesTheOptionOrVariable) {
+  TempDir t;
+  const fs::path odd = t.path / "R\xe9f";
+  fs::create_directories(odd);
+  Env env("ROCKSPH_REFERENCE_DIR", odd.c_str());
+  try {
+    reference_dir();
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field, "ROCKSPH_REFERENCE_DIR");
+    EXPECT_NE(e.reason.find("UTF-8"), std::string::npos) << e.reason;
+  }
+  set_reference_option(odd.string());
+  try {
+    reference_dir();
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field, "--reference");
+  }
+  set_reference_option("");
+}
+
 TEST(ReferenceDir, AFolderThatIsNotThereNamesTheOptionOrVariable) {
   TempDir t;
   set_reference_option((t.path / "missing").string());

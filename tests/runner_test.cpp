@@ -86,6 +86,24 @@ TEST(Runner, OnlyTheGivenEntries) {
   EXPECT_EQ(*k, 2u);
 }
 
+// The runs at a time must fit together: each run alone passed validate(), two of them did not fit
+// (issue 24: two 16.4 GB runs started on a 25 GB machine, also under --max-memory 20G).
+TEST(Runner, JobsThatDoNotFitInMemoryTogetherAreRefusedBeforeAnyStarts) {
+  std::vector<PlannedRun> plan = small_plan();  // 72 particles each: 73,728 bytes
+  set_memory_limit(3 * 72 * kBytesPerParticle - 1);
+  EXPECT_NO_THROW(check_memory_of_jobs(plan, {0, 1, 2}, 2));
+  try {
+    check_memory_of_jobs(plan, {0, 1, 2}, 3);
+    ADD_FAILURE() << "three runs beyond the limit accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field, "--jobs");
+    EXPECT_NE(e.reason.find("--max-memory"), std::string::npos) << e.reason;
+  }
+  EXPECT_THROW(Runner(plan, {0, 1, 2}, RunnerOptions{3, 1, {}, {}}), InputError);
+  EXPECT_NO_THROW(check_memory_of_jobs(plan, {0, 1, 2}, 1));  // one at a time fits
+  set_memory_limit(0);
+}
+
 TEST(Runner, ReferenceRunsAreTheSchemesOnTheDefaultSeed) {
   const auto runs = reference_runs({3, 1});
   ASSERT_EQ(runs.size(), 2u);

@@ -26,6 +26,12 @@ grep -q -- "--reason" <<<"$out" || fail "empty reason: message does not name --r
 out=$(env -u CI "$ROCKSPH" bless --reason "   " --out-dir "$tmp/golden" 2>&1); rc=$?
 [ $rc -eq 2 ] || fail "blank reason: exit $rc, expected 2: $out"
 
+# The ensemble's options without --ensemble were ignored (bless --config FILE blessed the default schemes).
+for opt in "--config $tmp/none.json" "--seeds 3" "--jobs 1" "--work $tmp/w"; do
+  out=$(env -u CI "$ROCKSPH" bless --reason x $opt --out-dir "$tmp/golden" 2>&1); rc=$?
+  [ $rc -eq 2 ] && grep -q -- "--ensemble" <<<"$out" || fail "bless $opt without --ensemble: exit $rc: $out"
+done
+
 out=$(env -u CI "$ROCKSPH" bless --out-dir "$tmp/golden" 2>&1); rc=$?
 [ $rc -eq 2 ] || fail "no --reason: exit $rc, expected 2: $out"
 

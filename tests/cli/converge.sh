@@ -36,6 +36,19 @@ jq -S .elastic study/convergence.json >e1.json
 jq -e '(.elastic | length) == 2 and (.failure | length) == 0' study/convergence.json >/dev/null ||
   die "--elastic-only: $(jq -c '{e: (.elastic | length), f: (.failure | length)}' study/convergence.json)"
 
+# A tampered cache is named by file and field, exit 2: not a raw [json.exception] (issue 24).
+cp -r study tampered
+jq '.p_wave_speed = "fast"' study/elastic/h1.2-plain/dx2.json >tampered/elastic/h1.2-plain/dx2.json
+"$ROCKSPH" converge --config small.json --dx 2,1 --h-over-dx 1.2 --other-h-spacings 2,1 --elastic-only --no-run --out tampered \
+  >out4.txt 2>err4.txt; rc=$?
+[ $rc -eq 2 ] && grep -q 'dx2.json.p_wave_speed: must be a number' err4.txt && ! grep -q 'json.exception' err4.txt ||
+  die "tampered cache: exit $rc: $(cat err4.txt)"
+# The same for a pool or ensemble run's result.json: a tampered run is named, not a type_error.
+jq '.performance.threads = "one"' study/failure/dx2/scheme1/seed2/result.json >tampered/failure/dx2/scheme1/seed2/result.json
+"$ROCKSPH" converge --config small.json --dx 2,1 --h-over-dx 1.2 --other-h-spacings 2,1 --schemes 1 --seeds 2 --no-run \
+  --out tampered >out5.txt 2>err5.txt; rc=$?
+! grep -q 'json.exception' err5.txt || die "tampered run result: a raw exception: $(cat err5.txt)"
+
 # The fixed 1 mm grid at dx = 1 mm is the ordinary field: the same fingerprint.
 fp() { jq -r .summary.fingerprint "$1"; }
 echo '{"geometry": {"width": 0.02, "height": 0.04}, "numerics": {"steps": 600}}' >a.json
@@ -58,6 +71,8 @@ bad() {
 }
 bad --dx --dx 2,1,0.3
 bad --dx --dx 2,x
+bad --dx --dx 2,      # an empty last item (was read as 2)
+bad --dx --dx 0x2     # not decimal (was read as 2)
 bad --dx --dx 3,1.5
 bad --seeds --seeds 1
 bad --cell --cell -1

@@ -51,6 +51,10 @@ expect no_shape         scheme
 expect m_zero           heterogeneity.weibull_m --m 0
 expect seed_negative    seed              --scheme 1 --seed -3
 expect threads_negative threads           --scheme 1 --threads -2
+# One number syntax everywhere: CLI11 alone read 0x10 as 16 and took "+5" and " 5".
+expect steps_hex        "not a decimal integer" --scheme 1 --steps 0x10
+expect steps_plus       "not a decimal integer" --scheme 1 --steps +5
+expect threads_blank    "not a decimal integer" --scheme 1 --threads " 2"
 # Validated once, with the options over the file: a config's steps that --steps replaces are not judged.
 echo '{"numerics": {"steps": -5}, "geometry": {"width": 0.006, "height": 0.012}}' > replaced.json
 if "$ROCKSPH" run --scheme 1 --config replaced.json --steps 2 --quiet --out "$work/replaced" 2>"$work/replaced.stderr" &&

@@ -153,11 +153,15 @@ const bool registered = register_command(
       sub.add_option("--schemes", o->schemes, "schemes to bless, comma-separated (default 1,2,3,4)")->delimiter(',');
       add_threads_option(sub, o->threads, "OpenMP threads (0: default; results are identical for any count)");
       sub.add_option("--out-dir", o->out_dir, "where scheme<N>.json go (default: golden/ of the reference folder, see --reference)");
-      sub.add_flag("--ensemble", o->ensemble, "bless the golden ensemble (ensemble.json) for rocksph gate instead");
-      add_seeds_option(sub, o->seeds, "with --ensemble: seeds 1..N0 (default 24)");
-      add_config_file_option(sub, o->config, "with --ensemble: reference parameters over the defaults (gate --base)");
-      add_jobs_option(sub, o->jobs, "with --ensemble: runs at a time (default 2)");
-      sub.add_option("--work", o->work, "with --ensemble: where the runs go, resumable (default out/bless-ensemble)");
+      CLI::Option* ensemble =
+          sub.add_flag("--ensemble", o->ensemble, "bless the golden ensemble (ensemble.json) for rocksph gate instead");
+      // Without --ensemble these were ignored: `bless --config FILE` blessed the default schemes (issue 24).
+      add_seeds_option(sub, o->seeds, "with --ensemble: seeds 1..N0 (default 24)")->needs(ensemble);
+      add_config_file_option(sub, o->config, "with --ensemble: reference parameters over the defaults (gate --base)")
+          ->needs(ensemble);
+      add_jobs_option(sub, o->jobs, "with --ensemble: runs at a time (default 2)")->needs(ensemble);
+      sub.add_option("--work", o->work, "with --ensemble: where the runs go, resumable (default out/bless-ensemble)")
+          ->needs(ensemble);
       return [o]() { return bless(*o); };
     });
 

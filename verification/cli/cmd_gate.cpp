@@ -54,7 +54,8 @@ GateRequest request_of(const GateOpts& o) {
   if (o.jobs && *o.jobs < 1) throw InputError("--jobs", "must be >= 1");
   GateRequest r;
   r.golden_file = o.golden.empty() ? reference_dir().path / "golden" / "ensemble.json" : fs::path(o.golden);
-  r.margins_file = o.margins.empty() ? reference_dir().path / "gate.json" : fs::path(o.margins);
+  r.reviewed_margins_file = reference_dir().path / "gate.json";
+  r.margins_file = o.margins.empty() ? r.reviewed_margins_file : fs::path(o.margins);
   r.base_file = o.base;
   r.change_file = o.config;
   r.schemes = o.schemes;
@@ -158,7 +159,9 @@ const bool registered = register_command(
       sub.add_option("--base", o->base, "The reference parameters over the defaults, as the golden was blessed (default none)");
       auto* seeds = add_seeds_option(sub, o->seeds, "Seeds 1..N of the golden ensemble, one look (default 16)");
       sub.add_option("--max-seeds", o->max_seeds, "Sequential: add --seeds-per-look seeds per look up to N")->excludes(seeds);
-      sub.add_option("--seeds-per-look", o->seeds_per_look, "Seeds added per look with --max-seeds (default 8)");
+      // Without --max-seeds it was ignored (issue 24).
+      sub.add_option("--seeds-per-look", o->seeds_per_look, "Seeds added per look with --max-seeds (default 8)")
+          ->needs("--max-seeds");
       sub.add_option("--batch", o->old_batch, "")->group("");  // the old name, refused with a pointer
       sub.add_option("--schemes", o->schemes, "The schemes to judge, e.g. 1,4 (default: all of the golden's)")
           ->type_name("LIST");

@@ -30,7 +30,8 @@ void say(const std::string& line) { std::cerr << "gate-calibrate: " << line << "
 int calibrate_command(const CalibrateOpts& o) {
   CalibrationRequest r = o.request;
   r.golden_file = o.golden.empty() ? reference_dir().path / "golden" / "ensemble.json" : fs::path(o.golden);
-  r.margins_file = o.margins.empty() ? reference_dir().path / "gate.json" : fs::path(o.margins);
+  r.reviewed_margins_file = reference_dir().path / "gate.json";
+  r.margins_file = o.margins.empty() ? r.reviewed_margins_file : fs::path(o.margins);
   r.pool = o.pool;
   const nlohmann::ordered_json doc = run_calibration(r, say);
   const fs::path out = o.out.empty() ? fs::path(o.pool) / "gate_calibration.json" : fs::path(o.out);

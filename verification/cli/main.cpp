@@ -41,6 +41,11 @@ void print_error(const char* what) {
   std::fwrite(line.data(), 1, line.size(), stderr);
   std::fflush(stderr);
 }
+bool decimal_integer(const std::string& v) {
+  const std::size_t digits = v.size() - (v.starts_with('-') ? 1 : 0);
+  return digits > 0 && v.find_first_not_of("0123456789", v.size() - digits) == std::string::npos;
+}
+
 // Checks every option given on the command line, for every command at once: an empty value
 // (--sx '', --steps '', --out '') is an error naming the option, not "unset" or 0; --threads and
 // --jobs are bounded (2147483647 threads would exhaust memory in the OpenMP runtime, not fail).
@@ -58,6 +63,11 @@ void check_option_values(const CLI::App& sub) {
       } catch (const nlohmann::json::type_error&) {
         throw rocksph::InputError(name, "not valid UTF-8");
       }
+      // One number syntax everywhere: an integer option is decimal digits with an optional minus, as
+      // --seed, the config file and drop read them (CLI11 alone took --steps 0x10 as 16, " 5" and "+5").
+      const std::string type = opt->get_type_name();
+      if ((type == "INT" || type == "UINT") && !decimal_integer(value))
+        throw rocksph::InputError(name, "\"" + value.substr(0, 40) + "\" is not a decimal integer");
       if (name == "--threads" || name == "--jobs") {
         errno = 0;
         char* end = nullptr;

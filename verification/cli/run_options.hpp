@@ -26,8 +26,8 @@ struct RunOptions {
 
 // --config FILE: a JSON parameters file over the defaults (config_params reads it).
 template <class App>
-void add_config_file_option(App& sub, std::string& file, const std::string& help) {
-  sub.add_option("--config", file, help);
+auto* add_config_file_option(App& sub, std::string& file, const std::string& help) {
+  return sub.add_option("--config", file, help);
 }
 
 // --config and --steps (every command that makes runs).

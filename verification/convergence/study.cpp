@@ -9,6 +9,8 @@
 #include "verification/checks/elastic_checks.hpp"
 #include "verification/documents/atomic_file.hpp"
 #include "verification/documents/config.hpp"
+#include "verification/documents/format.hpp"
+#include "verification/documents/json.hpp"
 #include "verification/documents/provenance.hpp"
 #include "verification/documents/reference_dir.hpp"
 #include "verification/documents/result_io.hpp"
@@ -33,23 +35,20 @@ void tell(const Say& say, const std::string& line) {
   if (say) say(line);
 }
 
+// Every comma-separated item a decimal number: "2," has an empty last item, "0x2" is not decimal.
 std::vector<double> parse_numbers(const std::string& text, const char* option) {
   std::vector<double> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (item.empty() || used != item.size() || !std::isfinite(v)) throw InputError(option, "'" + item + "' is not a number");
+  std::size_t from = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', from);
+    const std::string item = text.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
+    const double v = decimal_number_text(item) ? std::strtod(item.c_str(), nullptr) : 0.0;
+    if (!decimal_number_text(item) || !std::isfinite(v))
+      throw InputError(option, "'" + item.substr(0, 40) + "' is not a decimal number");
     out.push_back(v);
+    if (comma == std::string::npos) return out;
+    from = comma + 1;
   }
-  if (out.empty()) throw InputError(option, "must list at least one value");
-  return out;
 }
 
 // "2,1,0.5" -> metres, coarse to fine, each half the previous (Richardson needs a constant ratio).
@@ -66,16 +65,33 @@ std::vector<double> parse_dx_list(const std::string& text, const char* option) {
 }
 
 // --- 2. one elastic level, cached in its own file -------------------------------------------------
+// The cache is rocksph's own file, but a tampered or cut one gave a raw [json.exception] naming
+// neither file nor field (issue 24): every field is checked, and an error names FILE.field.
+double cached_number(const nlohmann::json& j, const char* key, const fs::path& file) {
+  const nlohmann::json& v = json_member(j, key, file.string());
+  if (!v.is_number()) throw InputError(file.string() + "." + key, "must be a number (got " + json_echo(v) + ")");
+  return v.get<double>();
+}
+
+RunParams cached_parameters(const nlohmann::json& j, const fs::path& file) {
+  try {
+    return params_from_json(json_member(j, "parameters", file.string()));
+  } catch (const InputError& e) {
+    if (e.field.rfind(file.string(), 0) == 0) throw;
+    throw InputError(file.string() + ".parameters." + e.field, e.reason);
+  }
+}
+
 ElasticLevel elastic_level(const RunParams& p, const fs::path& file, bool run, int threads) {
   ElasticLevel l;
   l.dx = p.geometry.dx;
   if (fs::exists(file)) {
     const nlohmann::json j = read_json_file(file, "elastic level");
-    if (j.contains("parameters") && params_equal(params_from_json(j.at("parameters")), p)) {
-      l.p_wave = j.at("p_wave_speed").get<double>();
-      l.bar_wave = j.at("bar_wave_speed").get<double>();
-      l.modulus = j.at("modulus").get<double>();
-      l.seconds = j.at("seconds").get<double>();
+    if (params_equal(cached_parameters(j, file), p)) {
+      l.p_wave = cached_number(j, "p_wave_speed", file);
+      l.bar_wave = cached_number(j, "bar_wave_speed", file);
+      l.modulus = cached_number(j, "modulus", file);
+      l.seconds = cached_number(j, "seconds", file);
       return l;
     }
   }

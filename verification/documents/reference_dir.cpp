@@ -37,8 +37,21 @@ fs::path absolute_dir(const fs::path& p) {
   return ec ? fs::absolute(p, ec) : c;
 }
 
-// A folder named by the user: it must be one.
+// Whether the text is UTF-8: the JSON documents hold it as a string, and nlohmann::json refuses to
+// write one that is not (a raw [json.exception.type_error.316] naming nothing, issue 24).
+bool valid_utf8(const std::string& text) {
+  try {
+    (void)nlohmann::json(text).dump();
+    return true;
+  } catch (const nlohmann::json::type_error&) {
+    return false;
+  }
+}
+
+// A folder named by the user: it must be one, with a name every output's provenance can hold.
 fs::path checked(const std::string& value, const char* field) {
+  if (!valid_utf8(value))
+    throw InputError(field, "is not valid UTF-8 (the folder's path is written into every output's provenance)");
   std::error_code ec;
   if (!fs::is_directory(value, ec))
     throw InputError(field, value + " is not a folder" + (fs::exists(value, ec) ? "" : " (it does not exist)"));

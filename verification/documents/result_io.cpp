@@ -94,6 +94,15 @@ const nlohmann::json& need(const std::filesystem::path& path, const nlohmann::js
   return *it;
 }
 
+// A number: the readers take these with get<double>, which threw a raw type_error on a tampered
+// file ("threads": "one" in a pool run, issue 24).
+const nlohmann::json& need_number(const std::filesystem::path& path, const nlohmann::json& obj, const std::string& prefix,
+                                  const char* key) {
+  const auto& v = need(path, obj, prefix, key);
+  if (!v.is_number()) bad(path, "\"" + prefix + key + "\" must be a number (got " + json_echo(v) + ")");
+  return v;
+}
+
 const nlohmann::json& need_object(const std::filesystem::path& path, const nlohmann::json& obj, const char* key) {
   const auto& v = need(path, obj, "", key);
   if (!v.is_object()) bad(path, "\"" + std::string(key) + "\" must be an object");
@@ -248,14 +257,15 @@ nlohmann::json parse_result(std::string_view text, const std::filesystem::path& 
   const auto& summary = need_object(path, j, "summary");
   for (const char* k : {"peak_stress_MPa", "peak_strain", "peak_step", "ae_before_peak", "ae_total", "ae_rate_max",
                         "ae_rate_max_strain", "failed_shear", "failed_tensile", "mode_changes", "capped_events",
-                        "capped_particles", "final_strain", "fingerprint"})
-    need(path, summary, "summary.", k);
+                        "capped_particles", "final_strain"})
+    need_number(path, summary, "summary.", k);
+  need(path, summary, "summary.", "fingerprint");
   const auto& fp = summary["fingerprint"];
   if (!fp.is_string() || fp.get<std::string>().size() != 16 ||
       fp.get<std::string>().find_first_not_of("0123456789abcdef") != std::string::npos)
     bad(path, "\"summary.fingerprint\" must be 16 lowercase hex digits");
   const auto& perf = need_object(path, j, "performance");
-  for (const char* k : {"wall_seconds", "particle_steps_per_second", "threads"}) need(path, perf, "performance.", k);
+  for (const char* k : {"wall_seconds", "particle_steps_per_second", "threads"}) need_number(path, perf, "performance.", k);
   need_columns(path, need_object(path, j, "curve"), "curve.", {"step", "strain", "stress_MPa"}, -1);
   const auto& ae = need_object(path, j, "ae");
   need(path, ae, "ae.", "bin_steps");

@@ -1,6 +1,8 @@
 #include "verification/ensemble/runner.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <functional>
 #include <atomic>
 #include <cmath>
 #include <condition_variable>
@@ -81,8 +83,29 @@ struct Runner::State {
   std::vector<std::thread> workers;  // last: started once everything above exists
 };
 
+void check_memory_of_jobs(const std::vector<PlannedRun>& plan, const std::vector<std::size_t>& order, int jobs) {
+  // The largest `jobs` runs of the plan may be in memory at once; validate() checked each alone, so
+  // two 16 GB runs passed on a 25 GB machine (issue 24).
+  std::vector<double> bytes;
+  for (std::size_t k : order) bytes.push_back(static_cast<double>(particle_count(plan.at(k).params)) * kBytesPerParticle);
+  const std::size_t at_once = std::min(bytes.size(), static_cast<std::size_t>(std::max(jobs, 1)));
+  if (at_once < 2) return;
+  std::partial_sort(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(at_once), bytes.end(), std::greater<>());
+  double total = 0;
+  for (std::size_t i = 0; i < at_once; ++i) total += bytes[i];
+  const std::uint64_t limit = memory_limit();
+  if (total <= static_cast<double>(limit)) return;
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "%zu runs at a time need about %.3g GB (%llu bytes per particle), more than the memory limit of %.3g GB "
+                "(%s): run fewer at a time",
+                at_once, total / 1e9, static_cast<unsigned long long>(kBytesPerParticle), static_cast<double>(limit) / 1e9,
+                memory_limit_is_set() ? "--max-memory" : "the machine's memory");
+  throw InputError("--jobs", text);
+}
+
 Runner::Runner(const std::vector<PlannedRun>& plan, std::vector<std::size_t> order, RunnerOptions options)
-    : state_(std::make_unique<State>(plan, std::move(order), std::move(options))) {
+    : state_((check_memory_of_jobs(plan, order, options.jobs), std::make_unique<State>(plan, std::move(order), std::move(options)))) {
   const std::size_t n = std::min(state_->progress.size(), state_->order.size());
   for (std::size_t w = 0; w < n; ++w) state_->workers.emplace_back([s = state_.get(), w] { s->work(w); });
 }

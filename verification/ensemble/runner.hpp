@@ -39,11 +39,16 @@ struct RunnerOptions {
   std::function<void(std::size_t k, RunResult& result)> finished;
 };
 
+// Throws InputError("--jobs") when the largest options.jobs runs of the plan, at kBytesPerParticle
+// each particle, exceed memory_limit() together: validate() judges each run alone.
+void check_memory_of_jobs(const std::vector<PlannedRun>& plan, const std::vector<std::size_t>& order, int jobs);
+
 // Runs the entries `order` of `plan` (indices into it), each on the first free worker, in that order.
 // The calling thread collects them with next(). The first error stops the workers: runs not started
 // are not started, runs in progress are cancelled at their next progress step.
 class Runner {
  public:
+  // check_memory_of_jobs first: nothing starts when the jobs do not fit.
   Runner(const std::vector<PlannedRun>& plan, std::vector<std::size_t> order, RunnerOptions options);
   ~Runner();
   Runner(const Runner&) = delete;

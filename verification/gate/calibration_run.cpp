@@ -42,19 +42,22 @@ Found read_complete(const EnsemblePlan& plan, const fs::path& dir, bool require_
 
 CalibrationInputs calibration_inputs(const CalibrationRequest& o) {
   CalibrationInputs in;
-  static_cast<GateReference&>(in) = read_gate_reference(o.golden_file, o.margins_file, o.base_file);
+  static_cast<GateReference&>(in) = read_gate_reference(o.golden_file, o.margins_file, o.base_file, o.reviewed_margins_file);
   const GoldenEnsemble& golden = in.golden;
   if (o.perturbations < 1 || o.perturbations > 64) throw InputError("--perturbations", "must lie in 1..64");
   const long have = static_cast<long>(golden.seeds.size());
   if (o.change_seeds && (*o.change_seeds < 2 || *o.change_seeds > have))
     throw InputError("--change-seeds", "must lie in 2.." + std::to_string(have));
   if (o.null_seeds < 2 || o.null_seeds > have) throw InputError("--null-seeds", "must lie in 2.." + std::to_string(have));
-  if (o.trials < 40) throw InputError("--trials", "must be >= 40");
+  // 400 trials take seconds; 1e11 took days before anything said so (issue 24).
+  if (o.trials < 40 || o.trials > 100000) throw InputError("--trials", "must lie in 40..100000");
   in.cs.trials = static_cast<std::size_t>(o.trials);
   in.cs.trial_seed = o.trial_seed;
   in.cs.sizes.clear();
   for (auto s : parse_seed_list(o.sizes)) {
     if (s < 2 || s > golden.seeds.size()) throw InputError("--sizes", "each size must lie in 2.." + std::to_string(golden.seeds.size()));
+    if (std::find(in.cs.sizes.begin(), in.cs.sizes.end(), static_cast<std::size_t>(s)) != in.cs.sizes.end())
+      throw InputError("--sizes", "size " + std::to_string(s) + " is listed twice (it was computed twice into one key)");
     in.cs.sizes.push_back(static_cast<std::size_t>(s));
   }
   for (int s : golden.schemes) in.scheme_list += (in.scheme_list.empty() ? "" : ",") + std::to_string(s);

@@ -22,6 +22,7 @@ namespace rocksph {
 
 struct CalibrationRequest {
   std::filesystem::path golden_file, margins_file;
+  std::filesystem::path reviewed_margins_file;  // as GateRequest's
   std::string base_file;              // the reference parameters over the defaults ("" none)
   std::filesystem::path pool = "out/calibration";
   std::string sizes = "8,16";         // gate sizes (seeds) to calibrate

@@ -353,6 +353,11 @@ ojson change_power(const Trials& trials, std::size_t c, std::size_t largest, Rng
 ojson calibrate_gate(const CalibrationPool& pool, const GateSettings& settings, const CalibrationSettings& cs) {
   const std::vector<std::size_t> eligible = perturbed_seeds(pool);
   if (eligible.size() < 2) throw std::invalid_argument("calibrate_gate: fewer than two seeds with harmless realisations");
+  // A size beyond the pool's seeds was left out without a word (--sizes 2,3,4 gave 2 and 3, exit 0).
+  for (std::size_t n : cs.sizes)
+    if (n > eligible.size())
+      throw InputError("--sizes", "size " + std::to_string(n) + " exceeds the " + std::to_string(eligible.size()) +
+                                      " seeds of the pool with harmless realisations (--null-seeds)");
   ojson j;
   j["schema"] = gate_calibration_schema;
   j["pool"] = pool_json(pool, eligible.size());

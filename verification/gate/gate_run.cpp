@@ -73,11 +73,25 @@ std::vector<std::size_t> planned_looks(const GateRequest& r, const GoldenEnsembl
 
 }  // namespace
 
-GateReference read_gate_reference(const fs::path& golden_file, const fs::path& margins_file, const std::string& base_file) {
+// A margins file of one's own judges at least every metric the reviewed margins judge: a file without one stopped judging it, 24 cells instead of 28, and said
+// nothing (issue 24). It may judge more.
+void check_margins_cover_the_reviewed(const GateSettings& settings, const fs::path& margins_file, const fs::path& reviewed) {
+  std::error_code ec;
+  if (reviewed.empty() || !fs::exists(reviewed, ec) || fs::equivalent(reviewed, margins_file, ec)) return;
+  const GateSettings r = gate_settings_from_json(read_json_file(reviewed, "the reviewed margins"));
+  for (const GateMargin& m : r.margins)
+    if (std::none_of(settings.margins.begin(), settings.margins.end(), [&](const GateMargin& g) { return g.metric == m.metric; }))
+      throw InputError("--margins", margins_file.string() + " has no margin for \"" + m.metric + "\", which the reviewed margins (" +
+                                        reviewed.string() + ") judge: a gate judges every reviewed metric");
+}
+
+GateReference read_gate_reference(const fs::path& golden_file, const fs::path& margins_file, const std::string& base_file,
+                                  const fs::path& reviewed_margins_file) {
   GateReference g;
   g.golden_file = golden_file;
   g.margins_file = margins_file;
   g.settings = gate_settings_from_json(read_json_file(margins_file, "--margins"));
+  check_margins_cover_the_reviewed(g.settings, margins_file, reviewed_margins_file);
   g.golden = golden_ensemble_from_json(read_json_file(golden_file, "--golden"));
   check_margins_against_golden(g.settings, g.golden);
   g.reference = base_file.empty() ? RunParams{} : params_from_json(read_json_file(base_file, "--base"));
@@ -87,7 +101,7 @@ GateReference read_gate_reference(const fs::path& golden_file, const fs::path& m
 
 GateSetup gate_setup(const GateRequest& r) {
   GateSetup s;
-  static_cast<GateReference&>(s) = read_gate_reference(r.golden_file, r.margins_file, r.base_file);
+  static_cast<GateReference&>(s) = read_gate_reference(r.golden_file, r.margins_file, r.base_file, r.reviewed_margins_file);
   const RunParams& reference = s.reference;
   s.candidate = r.change_file.empty() ? reference : read_params(read_json_file(r.change_file, "--config"), reference);
   validate(s.candidate);  // the change over the reference: the parameters every run of the gate gets

@@ -22,7 +22,10 @@
 namespace rocksph {
 
 struct GateRequest {
-  std::filesystem::path golden_file, margins_file;  // the golden ensemble and the reviewed margins
+  std::filesystem::path golden_file, margins_file;  // the golden ensemble and the margins it judges by
+  // The reviewed margins (gate.json of the reference folder; empty: none): margins_file judges at
+  // least each of their metrics.
+  std::filesystem::path reviewed_margins_file;
   std::string base_file;    // the reference parameters over the defaults, as the golden was blessed ("" none)
   std::string change_file;  // the change under test over the reference ("" none: the build itself)
   std::string schemes;      // "1,4"; "" all of the golden's
@@ -41,8 +44,10 @@ struct GateReference {
   RunParams reference;  // the defaults, or base_file over them
 };
 // InputError naming the option or the field; a golden of other parameters than the reference is stale.
+// A margins file other than the reviewed one (when given) that lacks a metric the reviewed margins
+// judge is refused ("--margins"): it would stop judging that metric without a word.
 GateReference read_gate_reference(const std::filesystem::path& golden_file, const std::filesystem::path& margins_file,
-                                  const std::string& base_file);
+                                  const std::string& base_file, const std::filesystem::path& reviewed_margins_file = {});
 
 // The reference read (the margins, the golden, the reference parameters), and what the request adds.
 struct GateSetup : GateReference {

@@ -21,6 +21,7 @@
 #include "verification/documents/atomic_file.hpp"
 #include "verification/documents/config.hpp"
 #include "verification/documents/format.hpp"
+#include "verification/documents/json.hpp"
 #include "verification/checks/paper.hpp"
 
 namespace rocksph {
@@ -113,37 +114,20 @@ GoldenRow compare_scalar(const Rule& rule, const json* g, const json* a) {
   return row;
 }
 
-// Sampled series y(step): golden samples inside the overlap of both step ranges, actual interpolated
-// linearly on step where it has no sample at that step.
+// Sampled series y(step), compared sample by sample on the golden's steps.
 struct SeriesDiff {
-  int compared = 0, interpolated = 0;
+  int compared = 0;
   double max_abs = 0;
   int max_step = 0;
   std::vector<CurvePointDiff> points;
 };
 
-SeriesDiff diff_series(const json& gx, const json& gy, const json* gstrain, const json& ax, const json& ay) {
+// The result's series against the golden's, sample by sample: the caller has checked that both are
+// sampled on the same steps (same_steps), so there is nothing to interpolate and nothing to skip.
+SeriesDiff diff_series(const json& gx, const json& gy, const json* gstrain, const json& ay) {
   SeriesDiff d;
-  std::vector<double> axs, ays;
-  for (std::size_t i = 0; i < ax.size(); ++i) {
-    axs.push_back(ax[i].get<double>());
-    ays.push_back(ay[i].get<double>());
-  }
-  if (axs.empty()) return d;
   for (std::size_t i = 0; i < gx.size(); ++i) {
-    double s = gx[i].get<double>();
-    if (s < axs.front() || s > axs.back()) continue;
-    auto it = std::lower_bound(axs.begin(), axs.end(), s);
-    std::size_t k = static_cast<std::size_t>(it - axs.begin());
-    double av;
-    if (axs[k] == s) {
-      av = ays[k];
-    } else {
-      double x0 = axs[k - 1], x1 = axs[k];
-      av = ays[k - 1] + (ays[k] - ays[k - 1]) * (s - x0) / (x1 - x0);
-      ++d.interpolated;
-    }
-    double gv = gy[i].get<double>();
+    const double s = gx[i].get<double>(), gv = gy[i].get<double>(), av = ay[i].get<double>();
     double diff = av - gv;
     if (!std::isfinite(diff)) diff = std::numeric_limits<double>::infinity();
     ++d.compared;
@@ -162,6 +146,18 @@ SeriesDiff diff_series(const json& gx, const json& gy, const json* gstrain, cons
     }
   }
   return d;
+}
+
+// Empty when the two step series are the same samples; else what differs, for the row's note. A
+// result cut short, with samples missing or added, or sampled on other steps is a different run
+// (issue 24: a curve cut to 3 of 11 samples passed when only the common samples were compared).
+std::string structural_difference(const json& gx, const json& ax, const std::string& xkey) {
+  if (gx.size() != ax.size())
+    return xkey + " has " + std::to_string(ax.size()) + " samples, the golden " + std::to_string(gx.size());
+  for (std::size_t i = 0; i < gx.size(); ++i)
+    if (!ax[i].is_number() || ax[i].get<double>() != gx[i].get<double>())
+      return xkey + "[" + std::to_string(i) + "] is " + json_echo(ax[i]) + ", the golden's " + json_echo(gx[i]);
+  return {};
 }
 
 GoldenRow compare_curve(const Rule& rule, const json& result, const json& golden, GoldenComparison* out) {
@@ -189,6 +185,14 @@ GoldenRow compare_curve(const Rule& rule, const json& result, const json& golden
     for (std::size_t i = 0; i < arr->size(); ++i)
       if (!(*arr)[i].is_number())
         throw InputError(rule.metric + "[" + std::to_string(i) + "]", "not a number");
+  if (const std::string different = structural_difference(*gx, *ax, xkey); !different.empty()) {
+    row.pass = false;
+    row.golden = std::to_string(gy->size()) + " samples";
+    row.actual = std::to_string(ay->size()) + " samples";
+    row.difference = std::numeric_limits<double>::quiet_NaN();
+    row.note = "not the golden's samples (" + different + "): compared no values";
+    return row;
+  }
   // Scale: the golden peak stress for the stress curve, the golden final AE for AE series.
   double scale = 0;
   std::string scale_name;
@@ -201,20 +205,20 @@ GoldenRow compare_curve(const Rule& rule, const json& result, const json& golden
   scale_name = group == "ae" ? "final AE " + format_number(scale, "%g") : "peak " + format_number(scale, "%.6g") + " MPa";
   const json* gstrain = lookup(golden, group == "ae" ? "ae.strain" : "curve.strain");
   if (gstrain && (!gstrain->is_array() || gstrain->size() != gx->size())) gstrain = nullptr;
-  SeriesDiff d = diff_series(*gx, *gy, gstrain, *ax, *ay);
+  SeriesDiff d = diff_series(*gx, *gy, gstrain, *ay);
   double denom = std::max(scale, rule.floor);
   row.golden = std::to_string(gy->size()) + " samples, " + scale_name;
   row.actual = std::to_string(ay->size()) + " samples, max |d| " + format_number(d.max_abs, "%.4g") +
                (d.max_abs > 0 ? " at step " + std::to_string(d.max_step) : "");
-  if (d.compared == 0) {
+  if (d.compared == 0) {  // both series empty: nothing was sampled, which no run does
     row.pass = false;
     row.difference = std::numeric_limits<double>::quiet_NaN();
-    row.note = "the step ranges do not overlap";
+    row.note = "no samples";
     return row;
   }
   row.difference = d.max_abs == 0 ? 0.0 : (denom > 0 ? d.max_abs / denom : std::numeric_limits<double>::infinity());
   row.pass = d.max_abs == 0 || (std::isfinite(row.difference) && row.difference <= rule.value);
-  row.note = std::to_string(d.compared) + " samples compared, " + std::to_string(d.interpolated) + " interpolated";
+  row.note = std::to_string(d.compared) + " samples compared";
   if (rule.metric == "curve.stress_MPa" && out) {
     out->curve_samples = d.compared;
     std::stable_sort(d.points.begin(), d.points.end(), [](const CurvePointDiff& a, const CurvePointDiff& b) {

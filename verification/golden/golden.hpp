@@ -23,7 +23,7 @@ struct GoldenRow {
   std::string tolerance;       // the rule in words: "relative 1e-09 (floor 1)"
   bool pass = false;
   bool informational = false;  // reported, never fails the comparison (the fingerprint, provenance)
-  std::string note;            // e.g. "450 samples compared, 0 interpolated"
+  std::string note;            // e.g. "450 samples compared"
 };
 
 // One sample of the σ_a-ε_a curve where actual and golden differ.
@@ -31,7 +31,7 @@ struct CurvePointDiff {
   int step = 0;
   double strain = 0;      // ε_a of the golden sample
   double golden = 0;      // σ_a, MPa
-  double actual = 0;      // σ_a, MPa (interpolated on step if the samplings differ)
+  double actual = 0;      // σ_a, MPa
   double difference = 0;  // actual - golden, MPa
 };
 
