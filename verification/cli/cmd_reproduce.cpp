@@ -22,6 +22,8 @@
 #include "verification/report/alternatives_section.hpp"
 #include "verification/checks/analytic_checks.hpp"
 #include "verification/cli/command.hpp"
+#include "verification/documents/config.hpp"
+#include "verification/cli/run_options.hpp"
 #include "verification/checks/elastic_checks.hpp"
 #include "verification/golden/golden.hpp"
 #include "verification/documents/output_set.hpp"
@@ -46,6 +48,7 @@ struct Opts {
   std::string golden_dir;  // default: golden/ of the reference folder
   int ensemble_seeds = 8;
   bool quiet = false;
+  std::string config;  // parameters over the defaults: the report of another rule or reading
 };
 
 class Stage {
@@ -65,8 +68,8 @@ class Stage {
 };
 
 // The four schemes on the reference seed: an ensemble of one seed, one thread per run.
-std::vector<RunResult> run_schemes(int jobs, Stage& stage) {
-  const std::vector<PlannedRun> plan = reference_runs({1, 2, 3, 4});
+std::vector<RunResult> run_schemes(int jobs, const RunParams& base, Stage& stage) {
+  const std::vector<PlannedRun> plan = reference_runs({1, 2, 3, 4}, base);
   RunnerOptions options;
   options.jobs = jobs;
   options.threads = 1;
@@ -108,6 +111,7 @@ int verdict(const ReportInputs& in, const fs::path& out) {
 int reproduce(const Opts& o) {
   if (o.jobs < 1) throw InputError("--jobs", "must be >= 1");
   if (o.ensemble_seeds < 0) throw InputError("--ensemble-seeds", "must be >= 0");
+  const RunParams base = o.config.empty() ? RunParams{} : load_config(o.config);
   Stage stage(o.quiet);
   const fs::path out(o.out);
   // A second reproduce into the same folder is refused before anything is computed; each run's
@@ -129,7 +133,7 @@ int reproduce(const Opts& o) {
 
   // 3. the four schemes
   stage.say("step 3/6: the four schemes, " + std::to_string(std::min(o.jobs, 4)) + " at a time");
-  std::vector<RunResult> runs = run_schemes(o.jobs, stage);
+  std::vector<RunResult> runs = run_schemes(o.jobs, base, stage);
   for (int k = 0; k < 4; ++k) {
     const fs::path dir = out / "runs" / ("scheme" + std::to_string(k + 1));
     write_result(dir, runs[k], provenance(runs[k].threads, process_command_line()));
@@ -163,7 +167,7 @@ int reproduce(const Opts& o) {
   }
 
   // Extra sections: determinism, the ensemble (when asked for), the run performance.
-  for (auto& s : reproduce_extra_sections(in, runs, out, o.ensemble_seeds, o.jobs,
+  for (auto& s : reproduce_extra_sections(in, runs, out, o.ensemble_seeds, o.jobs, base,
                                           [&](const std::string& m) { stage.say(m); }))
     in.extra.push_back(std::move(s));
   in.extra.push_back(alternatives_report_section());  // the committed alternatives study (reference/alternatives)
@@ -186,6 +190,9 @@ const bool registered = register_command(
       sub.add_option("--ensemble-seeds", o->ensemble_seeds, "Seeds of the ensemble section (0: none)")
           ->capture_default_str();
       add_quiet_flag(sub, o->quiet, "No progress lines");
+      // The paper's schemes under another configuration, e.g. {"material": {"rule": "hold_sigma3"}}:
+      // the golden comparison then shows what moved (exit 1 when anything did).
+      add_config_file_option(sub, o->config, "JSON parameters over the defaults for every run (default: none)");
       return std::function<int()>([o] { return reproduce(*o); });
     });
 

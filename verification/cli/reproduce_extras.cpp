@@ -64,14 +64,15 @@ ReportSection performance(const std::vector<RunResult>& runs) {
 
 std::vector<ReportSection> reproduce_extra_sections(const ReportInputs& in, const std::vector<RunResult>& runs,
                                                     const std::filesystem::path& out_dir, int ensemble_seeds,
-                                                    int jobs, const std::function<void(const std::string&)>& say) {
+                                                    int jobs, const RunParams& base,
+                                                    const std::function<void(const std::string&)>& say) {
   std::vector<ReportSection> sections;
   sections.push_back(determinism(in, runs));
   sections.push_back(performance(runs));
   if (ensemble_seeds > 0) {
     // Seeds 1..N of the four schemes, each run single-threaded on `jobs` workers; an interrupted
     // reproduce resumes from the runs already in out_dir/ensemble.
-    const auto plan = plan_ensemble(RunParams{}, parse_scheme_list("1,2,3,4"), seeds_up_to(ensemble_seeds));
+    const auto plan = plan_ensemble(base, parse_scheme_list("1,2,3,4"), seeds_up_to(ensemble_seeds));
     const std::filesystem::path dir = out_dir / "ensemble";
     say("ensemble: " + std::to_string(ensemble_seeds) + " seeds x 4 schemes in " + dir.string() +
         " (a larger one: rocksph ensemble --seeds N --jobs J --out DIR)");

@@ -12,8 +12,10 @@
 
 namespace rocksph {
 
+// The ensemble runs the schemes over `base` (the defaults, or reproduce --config).
 std::vector<ReportSection> reproduce_extra_sections(const ReportInputs& in, const std::vector<RunResult>& runs,
                                                     const std::filesystem::path& out_dir, int ensemble_seeds,
-                                                    int jobs, const std::function<void(const std::string&)>& say);
+                                                    int jobs, const RunParams& base,
+                                                    const std::function<void(const std::string&)>& say);
 
 }  // namespace rocksph

@@ -16,9 +16,9 @@
 
 namespace rocksph {
 
-std::vector<PlannedRun> reference_runs(const std::vector<int>& schemes) {
+std::vector<PlannedRun> reference_runs(const std::vector<int>& schemes, const RunParams& base) {
   std::vector<PlannedRun> out;
-  for (int n : schemes) out.push_back({"scheme" + std::to_string(n), scheme_params(n)});
+  for (int n : schemes) out.push_back({"scheme" + std::to_string(n), scheme_params(n, base)});
   return out;
 }
 

@@ -23,8 +23,8 @@ struct PlannedRun {
 };
 
 // The paper's schemes (1..4, in the order given) on the reference cohesion field: the default
-// parameters, whose seed is the one the goldens were blessed with.
-std::vector<PlannedRun> reference_runs(const std::vector<int>& schemes);
+// parameters (or `base`: reproduce --config), whose seed is the one the goldens were blessed with.
+std::vector<PlannedRun> reference_runs(const std::vector<int>& schemes, const RunParams& base = {});
 
 // Particles of the specimen (the lattice of width x height at dx).
 long particle_count(const RunParams& p);
