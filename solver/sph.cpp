@@ -338,6 +338,10 @@ void SphSolver::update_stress() {
   const auto n = static_cast<std::int32_t>(p_.size());
   const bool jaumann = params_.numerics.jaumann;
   const bool failure = params_.material.failure;
+  // The paper's rule is called directly (the same map as through rule_, bit for bit): through the
+  // virtual call the bench's step was slower, best of 4 runs 7.3 against 8.0 M particle-steps/s
+  // (docs/measurements.md, 2026-12-17).
+  const bool paper_rule = params_.material.rule == FailureRuleIndex{};
   const bool correct = params_.numerics.gradient_correction;
   const double* volume = volume_.data();
   const double slim = stress_limit_, rho_lo = rho_lo_, rho_hi = rho_hi_;
@@ -381,8 +385,10 @@ void SphSolver::update_stress() {
     double sxy = p_.sxy[i] + dt_ * dsxy;
     unsigned char flag = 0;
     if (failure) {
-      const DropResult r =
-          rule_->drop(Stress2{sxx, syy, sxy}, strength_.with_cohesion(p_.cohesion[i]), p_.state[i]);
+      const Stress2 trial{sxx, syy, sxy};
+      const Strength strength = strength_.with_cohesion(p_.cohesion[i]);
+      const DropResult r = paper_rule ? stress_drop_unchecked(trial, strength, p_.state[i])
+                                      : rule_->drop(trial, strength, p_.state[i]);
       sxx = r.stress.sx, syy = r.stress.sy, sxy = r.stress.txy;
       p_.state[i] = r.state;
       if (r.event == FailureEvent::tensile) flag |= flag_ae_tensile;
