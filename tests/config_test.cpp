@@ -295,10 +295,10 @@ TEST(Config, DuplicatedKeyInAConfigFileNamesIt) {
   fs::remove(f);
 }
 
-// A 10 MB key or choice is named by its first 40 bytes: the message stays a line (issue 24: the whole
-// string was echoed, 10 MB on stderr).
+// A huge key or choice is named by its first 40 bytes: the message stays a line (issue 24: a 10 MB
+// string was echoed whole on stderr). 1 MB here: under the sanitizers 10 MB took 105 s.
 TEST(Config, AHugeKeyOrValueIsShownCutShort) {
-  const std::string huge(10'000'000, 'x');
+  const std::string huge(1'000'000, 'x');
   for (const nlohmann::json& j : {nlohmann::json{{"geometry", {{huge, 1}}}}, nlohmann::json{{huge, nlohmann::json::object()}},
                                   nlohmann::json{{"loading", {{"platen", huge}}}}}) {
     try {
