@@ -60,6 +60,14 @@ std::string failure_rule_list();  // "shu2020, hold_sigma3, cohesionless"
 // The rule material.rule names, built for these parameters.
 std::unique_ptr<const FailureRule> make_failure_rule(const RunParams& p);
 
+// The stress of tension-positive mean (sx + sy)/2 = `mean` whose deviator is that of s scaled by k
+// (Eqs. 7-9 with the mean given). The drops of the family that keep the principal axes build their
+// stress with it.
+inline Stress2 scaled_deviator(const Stress2& s, double mean, double k) {
+  const double half_diff = 0.5 * (s.sx - s.sy);
+  return Stress2{mean + k * half_diff, mean - k * half_diff, k * s.txy};
+}
+
 // The strength of one particle of cohesion c (Pa) from the material's angles (degrees) and ratios:
 // the solver and rocksph drop build it the same way.
 Strength particle_strength(const Material& m, double cohesion);

@@ -20,9 +20,7 @@ class Cohesionless final : public FailureRule {
       out.capped = true;
     } else if (before.radius > target) {  // r0 > target >= 0
       const double k = std::clamp(target / before.radius, 0.0, 1.0);
-      const double mean = 0.5 * (s.sx + s.sy);
-      const double half_diff = 0.5 * (s.sx - s.sy);
-      out.stress = Stress2{mean + k * half_diff, mean - k * half_diff, k * s.txy};
+      out.stress = scaled_deviator(s, 0.5 * (s.sx + s.sy), k);  // the mean held
       out.k = k;
       out.r1 = target;
     }

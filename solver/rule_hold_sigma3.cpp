@@ -19,9 +19,7 @@ class HoldSigma3 final : public FailureRule {
     const double rt = m.cohesion() / m.tan_phi0();
     const double radius = (rt + sigma3) * m.sin_phi1() / (1.0 - m.sin_phi1());
     const double k = std::clamp(radius / before.radius, 0.0, 1.0);  // radius < r0: the circle was outside
-    const double mean = -(sigma3 + radius);  // tension-positive (σx + σy)/2 after
-    const double half_diff = 0.5 * (s.sx - s.sy);
-    out.stress = Stress2{mean + k * half_diff, mean - k * half_diff, k * s.txy};
+    out.stress = scaled_deviator(s, -(sigma3 + radius), k);  // the mean after, tension-positive: -C'
     out.k = k;
     out.r1 = radius;
     return out;

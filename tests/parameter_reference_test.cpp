@@ -7,26 +7,13 @@
 #include <sstream>
 #include <string>
 
+#include "docs_section.hpp"
 #include "solver/parameter_table.hpp"
 
 namespace rocksph {
 namespace {
 
-constexpr const char* kBegin = "<!-- parameter reference: begin";
-constexpr const char* kEnd = "<!-- parameter reference: end";
-
-// The lines of docs/parameters.md between the markers' lines.
-std::string docs_section() {
-  std::ifstream in(std::filesystem::path(ROCKSPH_SOURCE_DIR) / "docs" / "parameters.md");
-  std::string line, section;
-  bool inside = false;
-  while (std::getline(in, line)) {
-    if (line.rfind(kEnd, 0) == 0) return section;
-    if (inside) section += line + "\n";
-    if (line.rfind(kBegin, 0) == 0) inside = true;
-  }
-  return "(no section between \"" + std::string(kBegin) + "\" and \"" + kEnd + "\")";
-}
+std::string docs_section() { return rocksph::docs_section("parameters.md", "<!-- parameter reference: begin", "<!-- parameter reference: end"); }
 
 // docs/parameters.md cannot drift from the table: regenerate it with `rocksph params`.
 TEST(ParameterReference, DocsSectionIsTheGeneratedTable) {

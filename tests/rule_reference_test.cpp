@@ -6,25 +6,13 @@
 #include <fstream>
 #include <string>
 
+#include "docs_section.hpp"
 #include "solver/failure_rule.hpp"
 
 namespace rocksph {
 namespace {
 
-constexpr const char* kBegin = "<!-- rule reference: begin";
-constexpr const char* kEnd = "<!-- rule reference: end";
-
-std::string docs_section() {
-  std::ifstream in(std::filesystem::path(ROCKSPH_SOURCE_DIR) / "docs" / "failure-rules.md");
-  std::string line, section;
-  bool inside = false;
-  while (std::getline(in, line)) {
-    if (line.rfind(kEnd, 0) == 0) return section;
-    if (inside) section += line + "\n";
-    if (line.rfind(kBegin, 0) == 0) inside = true;
-  }
-  return "(no section between \"" + std::string(kBegin) + "\" and \"" + kEnd + "\")";
-}
+std::string docs_section() { return rocksph::docs_section("failure-rules.md", "<!-- rule reference: begin", "<!-- rule reference: end"); }
 
 // docs/failure-rules.md cannot drift from the registry: regenerate it with `rocksph rules`.
 TEST(RuleReference, DocsSectionIsTheGeneratedText) {
