@@ -68,6 +68,14 @@ mutants=(
   'solver/rule_hold_sigma3.cpp|    if (out.capped \|\| out.k == 1.0 \|\| sigma3 < 0.0) return out;|    if (out.capped \|\| out.k == 1.0 \|\| sigma3 < -1e300) return out;|killed'
   'solver/rule_cohesionless.cpp|      case FailureState::shear: return std::min(centre * m.sin_phi1(), centre);|      case FailureState::shear: return std::min((m.cohesion() / m.tan_phi0() + centre) * m.sin_phi1(), centre);|killed'
   'solver/kernel.hpp|const double inner = 3.0 * q * q - 6.0, outer = -3.0 * t * t;|const double inner = 3.0 * q * q - 6.0, outer = -1.0 * t * t;|killed'
+  'solver/sph.cpp|    energy_.drops += drop_energy_[i];|    energy_.drops += 0.0 * drop_energy_[i];|killed'
+  'solver/sph.cpp|    energy_.drop_lag += drop_lag_[i];|    energy_.drop_lag += 0.0;|killed'
+  'solver/sph.cpp|      viscous_work_[i] = -w * (vis_x * mean_vx + vis_y * mean_vy);|      viscous_work_[i] = 0.0;|killed'
+  'solver/b_value.cpp|  if (n < needed \|\| !(mean_excess > 0)) return out;|  if (!(mean_excess > 0)) return out;|killed'
+  'solver/ae_catalogue.cpp|failures[f].time - failures[oldest].time > window.duration) ++oldest;|failures[f].time - failures[oldest].time > 1e300) ++oldest;|killed'
+  'verification/documents/ae_catalogue_json.cpp|    if (!(m[i].is_number() \|\| m[i].is_null())) bad(|    if (false) bad(|killed'
+  'verification/documents/result_io.cpp|    if (summary.contains(k)) need_number(path, summary, "summary.", k);|    (void)k;|killed'
+  'verification/report/ae_report.cpp|  if (d < -2 * s) return|  if (d < 0) return|killed'
 )
 
 # Replaces the one occurrence of $2 in file $1 by $3; 1 if absent, 2 if not unique.

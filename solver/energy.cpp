@@ -12,4 +12,8 @@ double elastic_energy_density(const Stress2& s, double youngs, double poisson) {
   return sum * sum * (1.0 - nu_plane) / (4.0 * e_plane) + r * r / (2.0 * shear);
 }
 
+double released_energy(const Stress2& before, const Stress2& after, double youngs, double poisson, double volume) {
+  return (elastic_energy_density(before, youngs, poisson) - elastic_energy_density(after, youngs, poisson)) * volume;
+}
+
 }  // namespace rocksph

@@ -11,4 +11,9 @@ namespace rocksph {
 // plane-strain compliance (σz = ν(σx + σy) does no work: εz = 0). E > 0, −1 < ν < 0.5.
 double elastic_energy_density(const Stress2& s, double youngs, double poisson);
 
+// The energy a drop from `before` to `after` releases in a particle of area `volume` (m^2, i.e. per
+// metre of thickness: J/m): (w(before) − w(after)) V (SPEC.md §11). An instantaneous drop does no
+// work (the strain is unchanged), so what w loses is released; every failure rule keeps it >= 0.
+double released_energy(const Stress2& before, const Stress2& after, double youngs, double poisson, double volume);
+
 }  // namespace rocksph

@@ -22,6 +22,7 @@ using M = Material;
 using H = Heterogeneity;
 using L = Loading;
 using N = Numerics;
+using A = AeClustering;
 
 // One line per parameter. Defaults are the members' initialisers (solver/params.hpp). A new line is
 // left out of every file while it holds its default (Written::unless_default, the default), so the
@@ -65,11 +66,13 @@ std::span<const Parameter> table() {
     {"numerics", "jaumann", field<&R::numerics, &N::jaumann>, "", {}, "Jaumann stress rate", {}, Written::always},
     {"numerics", "curve_every", field<&R::numerics, &N::curve_every>, "", {ge(1)}, "stress-strain curve sample interval, steps", {}, Written::always},
     {"numerics", "ae_bin", field<&R::numerics, &N::ae_bin>, "", {ge(1)}, "AE rate bin, steps", {}, Written::always},
+    {"ae", "cluster_radius", field<&R::ae, &A::cluster_radius>, "m", {ge(0), le(1)}, "failures closer than this (and within cluster_duration) form one AE event; 0: one event per failure", {}, Written::unless_default},
+    {"ae", "cluster_duration", field<&R::ae, &A::cluster_duration>, "s", {ge(0), le(1)}, "failures within this time (and within cluster_radius) form one AE event", {}, Written::unless_default},
   };
   return kTable;
 }
 
-constexpr std::string_view kGroups[] = {"geometry", "material", "heterogeneity", "loading", "numerics"};
+constexpr std::string_view kGroups[] = {"geometry", "material", "heterogeneity", "loading", "numerics", "ae"};
 
 bool inside(const Range& r, double v) {
   if (r.lower && !(r.lower->closed ? v >= r.lower->value : v > r.lower->value)) return false;

@@ -77,12 +77,24 @@ struct Numerics {
   int ae_bin = 20;               // AE rate bin, steps (the paper: 20)
 };
 
+// How failures are grouped into AE events (solver/ae_catalogue.hpp): failures within cluster_radius
+// of each other and within cluster_duration form one event. Physical units, so that an event means
+// the same under refinement (a window of "5 particle radii", Yade's, would shrink with dx). The
+// defaults freeze Hazzard & Young's (2000) and Yade's (Caulk 2018) window at the paper's 1 mm
+// lattice: 5 particle radii = 2.5 mm, and 1.5 µs, about the time a P wave (3530 m/s) needs to cross
+// the window's 5 mm diameter (Yade: λ D / v_p) and 10 of the paper's time steps.
+struct AeClustering {
+  double cluster_radius = 2.5e-3;    // m
+  double cluster_duration = 1.5e-6;  // s
+};
+
 struct RunParams {
   Geometry geometry;
   Material material;
   Heterogeneity heterogeneity;
   Loading loading;
   Numerics numerics;
+  AeClustering ae;
 };
 
 // Derived elastic constants (plane strain).

@@ -36,8 +36,11 @@ RunResult run_specimen(const RunParams& params, int threads, const RunObserver& 
   const auto n = solver.particles().size();
 
   StepEvents ev;
+  double wall_work = 0, drops = 0, drop_lag = 0, viscous = 0;  // summed over the steps, J/m
+  out.energy.push_back({0, 0.0, solver.kinetic_energy(), solver.elastic_energy(), 0.0, 0.0, 0.0});
   std::vector<unsigned char> capped(n, 0);
   int ae_total = 0, bin_events = 0;
+  double bin_energy = 0;
   auto& s = out.summary;
   s.peak_stress = axial_stress(solver.particles());
   out.curve.push_back({0, 0.0, s.peak_stress});
@@ -47,8 +50,12 @@ RunResult run_specimen(const RunParams& params, int threads, const RunObserver& 
     const double sigma = axial_stress(solver.particles());
     for (std::size_t k = 0; k < ev.ae_particles.size(); ++k) {
       const std::int32_t i = ev.ae_particles[k];
-      out.events.push_back({i, step, strain, ev.ae_modes[k], solver.particles().cohesion[i]});
+      const Particles& p = solver.particles();
+      out.events.push_back({i, step, strain, ev.ae_modes[k], p.cohesion[i], ev.ae_energies[k], p.x[i], p.y[i], sigma});
     }
+    const StepEnergy& se = solver.step_energy();
+    wall_work += se.wall_work, drops += se.drops, drop_lag += se.drop_lag, viscous += se.viscous;
+    for (double e : ev.ae_energies) bin_energy += e;
     ae_total += static_cast<int>(ev.ae_particles.size());
     bin_events += static_cast<int>(ev.ae_particles.size());
     s.mode_changes += ev.mode_changes;
@@ -59,14 +66,18 @@ RunResult run_specimen(const RunParams& params, int threads, const RunObserver& 
       s.peak_strain = strain;
       s.peak_step = step;
     }
-    if (step % nm.curve_every == 0 || step == nm.steps) out.curve.push_back({step, strain, sigma});
+    if (step % nm.curve_every == 0 || step == nm.steps) {
+      out.curve.push_back({step, strain, sigma});
+      out.energy.push_back({step, wall_work, solver.kinetic_energy(), solver.elastic_energy(), drops, drop_lag, viscous});
+    }
     if (step % nm.ae_bin == 0 || step == nm.steps) {
-      out.ae.push_back({step, strain, bin_events, ae_total});
+      out.ae.push_back({step, strain, bin_events, ae_total, bin_energy});
       if (bin_events > s.ae_rate_max) {
         s.ae_rate_max = bin_events;
         s.ae_rate_max_strain = strain;
       }
       bin_events = 0;
+      bin_energy = 0;
     }
     if (observer.progress && (step % std::max(1, observer.progress_every) == 0 || step == nm.steps)) {
       const double elapsed = std::chrono::duration<double>(clock::now() - start).count();
@@ -86,6 +97,12 @@ RunResult run_specimen(const RunParams& params, int threads, const RunObserver& 
   s.capped_particles = static_cast<int>(std::count(capped.begin(), capped.end(), 1));
   s.final_strain = solver.time() * strain_rate;
   s.fingerprint = fingerprint(out.final_state);
+  for (const AeRecord& e : out.events) s.ae_energy += e.energy;
+  s.drop_energy = drops;
+  s.wall_work = wall_work;
+  s.energy_residual = wall_work > 0 ? out.energy.back().residual() / wall_work : 0.0;
+  out.catalogue = ae_catalogue(out.events, params, s.peak_step, s.peak_stress);
+  s.ae_clusters = static_cast<int>(out.catalogue.clusters.size());
   out.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
   out.particle_steps_per_second =
       out.wall_seconds > 0 ? static_cast<double>(n) * nm.steps / out.wall_seconds : 0.0;

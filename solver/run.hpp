@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/ae_statistics.hpp"
 #include "solver/params.hpp"
 #include "solver/particles.hpp"
 
@@ -22,6 +23,7 @@ struct AeBin {
   double strain;     // ε_a at step_end
   int events;        // AE events in the bin (the paper's AE rate)
   int cumulative;    // AE events up to step_end
+  double energy;     // J/m released by the bin's AE events (AeRecord::energy)
 };
 
 struct AeRecord {
@@ -30,6 +32,22 @@ struct AeRecord {
   double strain;
   FailureState mode;  // tensile or shear: the mode of the AE event
   double cohesion;    // Pa
+  double energy;      // J/m: the elastic energy its drop released, (w before − w after) m/ρ (SPEC.md §11)
+  double x, y;        // m, the particle's position at the failure
+  double stress;      // σ_a at the step, Pa (compression-positive)
+};
+
+// The energy balance of the run up to a step, J/m (StepEnergy in solver/sph.hpp):
+// wall_work = kinetic + elastic + drops + drop_lag + viscous + residual.
+struct EnergySample {
+  int step;
+  double wall_work;  // done on the specimen through the mirror walls (platen and roller)
+  double kinetic;    // ½ Σ m v² at n + 1/2
+  double elastic;    // Σ V w(σ)
+  double drops;      // released by the failure rule, every application
+  double drop_lag;   // the leap-frog's share of the drops (StepEnergy::drop_lag), <= 0 mostly
+  double viscous;    // dissipated by the artificial viscosity
+  double residual() const { return wall_work - kinetic - elastic - drops - drop_lag - viscous; }
 };
 
 struct Summary {
@@ -47,6 +65,12 @@ struct Summary {
   int capped_particles = 0;
   double final_strain = 0;
   std::uint64_t fingerprint = 0;  // hash of the final state (fingerprint.hpp)
+  // Energy (J per metre of thickness) and the AE catalogue (solver/ae_statistics.hpp).
+  double ae_energy = 0;        // released by the AE events' drops
+  double drop_energy = 0;      // released by every drop (events, later returns, caps)
+  double wall_work = 0;        // done through the walls over the run
+  double energy_residual = 0;  // the balance's residual at the last step over the wall work
+  int ae_clusters = 0;         // clustered AE events
 };
 
 struct RunResult {
@@ -55,6 +79,8 @@ struct RunResult {
   std::vector<CurvePoint> curve;
   std::vector<AeBin> ae;
   std::vector<AeRecord> events;
+  std::vector<EnergySample> energy;  // at the curve's steps
+  AeCatalogue catalogue;             // clustered events, magnitudes, b-values
   Summary summary;
   int threads = 1;
   double wall_seconds = 0;

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "solver/energy.hpp"
 #include "solver/stress_drop.hpp"
 
 namespace rocksph {
@@ -15,6 +16,8 @@ namespace {
 // Per-particle outcome of one step's failure check; the AE mode comes from the event, not the
 // state (a particle failing in tension and shear in one call is shear-failed with a tensile event).
 constexpr unsigned char flag_ae_tensile = 1, flag_ae_shear = 2, flag_mode_change = 4, flag_capped = 8;
+// The map changed the stress: the particle's drop_energy_ and drop_lag_ are this step's (else stale).
+constexpr unsigned char flag_dropped = 16;
 }  // namespace
 
 // The per-pair lambdas run inside OpenMP-outlined loops; inlined, their captures stay in registers.
@@ -102,6 +105,7 @@ ROCKSPH_SIMD_CLONES void SphSolver::pair_forces() {
     const double txy = (sxy[i] + sign * sxy[j]) * inv;
     g.tx[k] = txx * g.gx[k] + txy * g.gy[k];
     g.ty[k] = txy * g.gx[k] + tyy * g.gy[k];
+    g.txy[k] = visc;  // free until the rates: the viscosity's share, for the energy bookkeeping
   };
   const PairView pv(pairs_), gv(ghosts_);
   const auto np = static_cast<std::int32_t>(pairs_.i.size());
@@ -189,18 +193,31 @@ void SphSolver::kick_and_drift(double kick, double& d2max, long& releases) {
 #pragma omp for schedule(static) nowait
   for (std::int32_t i = 0; i < n; ++i) {
     double ax = 0, ay = 0;
-    for (std::int32_t k = first_[i]; k < first_[i + 1]; ++k) ax += pv.tx[k], ay += pv.ty[k];
+    double vis_x = 0, vis_y = 0;  // the viscosity's share of the real pairs' terms (energy only)
+    for (std::int32_t k = first_[i]; k < first_[i + 1]; ++k) {
+      ax += pv.tx[k], ay += pv.ty[k];
+      vis_x -= pv.txy[k] * pv.gx[k], vis_y -= pv.txy[k] * pv.gy[k];
+    }
     for (std::int32_t s = second_[i]; s < second_[i + 1]; ++s) {
       const std::int32_t k = second_ref_[s];
       ax -= pv.tx[k], ay -= pv.ty[k];
+      vis_x += pv.txy[k] * pv.gx[k], vis_y += pv.txy[k] * pv.gy[k];
     }
+    const double ax_pairs = ax, ay_pairs = ay;
     if (unilateral_) {
       gather_unilateral_walls(i, ax, ay, local_releases);
     } else {
       for (std::int32_t k = ghost_[i]; k < ghost_[i + 1]; ++k) ax += gv.tx[k], ay += gv.ty[k];
     }
+    const double vx_old = vx[i], vy_old = vy[i];
     vx[i] += kick * (m * ax);
     vy[i] += kick * (m * ay);
+    {  // A force F does kick F . v̄ on the kick from v(n - 1/2) to v(n + 1/2): exactly its share of ΔK.
+      const double mean_vx = 0.5 * (vx_old + vx[i]), mean_vy = 0.5 * (vy_old + vy[i]);
+      const double w = kick * m * m;  // force = m^2 x the gathered terms
+      wall_work_[i] = w * ((ax - ax_pairs) * mean_vx + (ay - ay_pairs) * mean_vy);
+      viscous_work_[i] = -w * (vis_x * mean_vx + vis_y * mean_vy);
+    }
     bad |= !(vx[i] * vx[i] + vy[i] * vy[i] < v2_limit);
     x[i] += dt_ * vx[i];
     y[i] += dt_ * vy[i];
@@ -321,6 +338,8 @@ SphSolver::SphSolver(const RunParams& params, Particles particles, BoundaryConfi
   }
   correction_.assign(4 * n, 0.0);
   ae_flag_.assign(n, 0);
+  wall_work_.assign(n, 0.0), viscous_work_.assign(n, 0.0), drop_energy_.assign(n, 0.0), drop_lag_.assign(n, 0.0);
+  youngs_ = params.material.youngs, poisson_ = params.material.poisson;
   volume_.assign(n, 0.0);
   inv_rho_.assign(n, 0.0);
   list_ = build_neighbours(p_, walls_, boundaries_, kernel_.support(), params.geometry.skin_over_dx * params.geometry.dx,
@@ -383,12 +402,21 @@ void SphSolver::update_stress() {
     double sxx = p_.sxx[i] + dt_ * dsxx;
     double syy = p_.syy[i] + dt_ * dsyy;
     double sxy = p_.sxy[i] + dt_ * dsxy;
+    if (ghost_[i + 1] > ghost_[i]) wall_work_[i] += ghost_stress_power(i, volume, sxx, syy, sxy);
     unsigned char flag = 0;
     if (failure) {
       const Stress2 trial{sxx, syy, sxy};
       const Strength strength = strength_.with_cohesion(p_.cohesion[i]);
       const DropResult r = paper_rule ? stress_drop_unchecked(trial, strength, p_.state[i])
                                       : rule_->drop(trial, strength, p_.state[i]);
+      // The energy the map released: (w(trial) − w(after)) V, V = m/ρ (SPEC.md §11); an untouched
+      // stress releases none. And the leap-frog's share of the drop (StepEnergy::drop_lag).
+      if (r.stress.sx != sxx || r.stress.sy != syy || r.stress.txy != sxy) {
+        drop_energy_[i] = released_energy(trial, r.stress, youngs_, poisson_, p_.mass / p_.rho[i]);
+        drop_lag_[i] = -0.5 * dt_ * volume[i] *
+                       (exx * (sxx - r.stress.sx) + eyy * (syy - r.stress.sy) + 2 * exy * (sxy - r.stress.txy));
+        flag |= flag_dropped;
+      }
       sxx = r.stress.sx, syy = r.stress.sy, sxy = r.stress.txy;
       p_.state[i] = r.state;
       if (r.event == FailureEvent::tensile) flag |= flag_ae_tensile;
@@ -406,6 +434,48 @@ void SphSolver::update_stress() {
 #pragma omp critical(rocksph_unstable)
     stress_bad_ = true;
   }
+}
+
+double SphSolver::ghost_stress_power(std::int32_t i, const double* volume, double sxx, double syy,
+                                     double sxy) const {
+  const auto n = static_cast<std::int32_t>(p_.size());
+  double lxx = 0, lxy = 0, lyx = 0, lyy = 0;
+  for (std::int32_t k = ghost_[i]; k < ghost_[i + 1]; ++k) {
+    if (unilateral_ && released_[i] && skips_ghost(i, ghosts_.j[k])) continue;
+    const double vol = volume[ghosts_.j[k] % n];
+    lxx += vol * ghosts_.tx[k], lxy += vol * ghosts_.txy[k], lyx += vol * ghosts_.tyx[k], lyy += vol * ghosts_.ty[k];
+  }
+  if (params_.numerics.gradient_correction) {  // the same L (M^-1)^T as the whole gradient's
+    const double* c = &correction_[4 * static_cast<std::size_t>(i)];
+    const double a = lxx * c[0] + lxy * c[1], b = lxx * c[2] + lxy * c[3];
+    const double d = lyx * c[0] + lyy * c[1], f = lyx * c[2] + lyy * c[3];
+    lxx = a, lxy = b, lyx = d, lyy = f;
+  }
+  // σ̄ : ε̇ with σ̄ the step's mean stress: for the Hooke rate, Δt σ̄ : ε̇ is exactly the change of w.
+  const double mxx = 0.5 * (p_.sxx[i] + sxx), myy = 0.5 * (p_.syy[i] + syy), mxy = 0.5 * (p_.sxy[i] + sxy);
+  return dt_ * volume[i] * (mxx * lxx + myy * lyy + mxy * (lxy + lyx));
+}
+
+void SphSolver::sum_work() {
+  energy_.wall_work = 0, energy_.viscous = 0;
+  const std::size_t n = p_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    energy_.wall_work += wall_work_[i];
+    energy_.viscous += viscous_work_[i];
+  }
+}
+
+double SphSolver::kinetic_energy() const {
+  double k = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) k += p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i];
+  return 0.5 * p_.mass * k;
+}
+
+double SphSolver::elastic_energy() const {
+  double w = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    w += elastic_energy_density({p_.sxx[i], p_.syy[i], p_.sxy[i]}, youngs_, poisson_) / p_.rho[i];
+  return p_.mass * w;
 }
 
 void SphSolver::throw_instability() const {
@@ -450,14 +520,21 @@ void SphSolver::sweep_events(StepEvents& events) {
   const auto n = static_cast<std::int32_t>(p_.size());
   events.ae_particles.clear();
   events.ae_modes.clear();
+  events.ae_energies.clear();
   events.mode_changes = 0;
+  energy_.drops = 0, energy_.drop_lag = 0;
   events.capped_particles.clear();
   for (std::int32_t i = 0; i < n; ++i) {
     const unsigned char f = ae_flag_[i];
     if (f == 0) continue;
+    if (f & flag_dropped) {  // in particle order: the sums are the same on any thread count
+      energy_.drops += drop_energy_[i];
+      energy_.drop_lag += drop_lag_[i];
+    }
     if (f & (flag_ae_tensile | flag_ae_shear)) {
       events.ae_particles.push_back(i);
       events.ae_modes.push_back((f & flag_ae_tensile) ? FailureState::tensile : FailureState::shear);
+      events.ae_energies.push_back((f & flag_dropped) ? drop_energy_[i] : 0.0);
       p_.fail_step[i] = step_;
     }
     if (f & flag_mode_change) ++events.mode_changes;
@@ -469,7 +546,7 @@ std::size_t SphSolver::memory_bytes() const {
   std::size_t b = 0;
   auto add = [&](const auto& v) { b += v.capacity() * sizeof(v[0]); };
   for (const auto* v : {&p_.x, &p_.y, &p_.x0, &p_.y0, &p_.vx, &p_.vy, &p_.rho, &p_.sxx, &p_.syy, &p_.sxy,
-                        &p_.cohesion, &correction_, &volume_, &inv_rho_, &list_.x_built, &list_.y_built,
+                        &p_.cohesion, &correction_, &volume_, &inv_rho_, &wall_work_, &viscous_work_, &drop_energy_, &drop_lag_, &list_.x_built, &list_.y_built,
                         &release_gap_top_, &release_gap_bottom_, &wall_force_y_})
     add(*v);
   for (const PairGeometry* g : {&pairs_, &ghosts_}) {
@@ -517,6 +594,7 @@ void SphSolver::step(StepEvents& events) {
   releases_ += releases;
   if (kick_bad_ || stress_bad_ || !list_failure_.empty()) throw_instability();
   sweep_events(events);
+  sum_work();
 }
 
 }  // namespace rocksph

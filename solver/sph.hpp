@@ -23,8 +23,32 @@ namespace rocksph {
 struct StepEvents {
   std::vector<std::int32_t> ae_particles;  // particles with an AE event this step, ascending
   std::vector<FailureState> ae_modes;      // the mode of each of those events (tensile or shear)
+  std::vector<double> ae_energies;         // the energy each of those events released, J/m (below)
   int mode_changes = 0;
   std::vector<std::int32_t> capped_particles;  // particles where the edge cap applied this step
+};
+
+// The energy bookkeeping of one step, J per metre of thickness (SPEC.md §11; docs/energy.md). The
+// semi-discrete SPH equations conserve energy pair by pair: the stress forces of the real pairs do,
+// on the particles' velocities, minus the work the same stresses do on the particles' strain rates.
+// So what enters the specimen enters through the mirror walls alone, and it goes into the kinetic
+// energy, the elastic energy, the drops of the failure rule and the artificial viscosity:
+//   wall_work = ΔK + ΔW_el + drops + viscous + residual,
+// the residual being the leap-frog's time discretisation (forces at x(n), σ(n); rates at v(n+1/2)).
+struct StepEnergy {
+  // Work done on the real particles by their ghost links (the platen and the roller): the ghosts'
+  // forces on v̄ = (v(n-1/2) + v(n+1/2))/2, plus the stress power of the ghosts' share of each
+  // particle's strain rate, Δt V_i σ̄_i : ε̇_i,ghost with σ̄ the mean of σ(n) and the trial σ(n+1).
+  double wall_work = 0;
+  double viscous = 0;  // dissipated by the real pairs' artificial viscosity (>= 0 up to round-off)
+  double drops = 0;    // released by every application of the failure rule (events, returns, caps)
+  // The leap-frog's share of the drops: the map acts at the end of a step, but the forces see the
+  // dropped stress σ' over half of the kick that straddles it (the force of step n + 1 works on
+  // v̄(n + 1), half of which is v(n + 1/2)). Summed by parts, the forces' work equals the stress power
+  // with σ̄ = (σ(n) + σ')/2, not (σ(n) + σ_trial)/2: the difference, −(Δt/2) V ε̇ : (σ_trial − σ'), is
+  // this term. It vanishes with Δt (O(Δt) per brittle drop, O(Δt²) per return of a plastic flow);
+  // measured: −20.6 J/m against 162.6 J/m of drops for scheme 4 (docs/energy.md).
+  double drop_lag = 0;
 };
 
 class SphSolver {
@@ -41,6 +65,10 @@ class SphSolver {
   // limit, |v| < c_p also keeps every particle's move per step below h. The checks ride on the
   // existing passes (a compare per particle) and change no bit of a result.
   void step(StepEvents& events);
+  // The energy bookkeeping of the last step (StepEnergy), and the two stored energies of the state.
+  const StepEnergy& step_energy() const { return energy_; }
+  double kinetic_energy() const;  // ½ Σ m v², v at n + 1/2 (leap-frog), J/m
+  double elastic_energy() const;  // Σ (m / ρ_i) w(σ_i), w of solver/energy.hpp, J/m
 
   const Particles& particles() const { return p_; }
   Particles& particles() { return p_; }
@@ -71,7 +99,11 @@ class SphSolver {
   void pair_geometry_and_rates();  // kernel gradients at x(n + 1) and (v_j - v_i) (x) grad W
   void moment_matrices();          // the gradient correction's inverse moment matrices (option)
   void update_stress();            // sigma(n + 1), rho(n + 1), then the stress-drop map
-  void sweep_events(StepEvents& events);  // the step's failure bookkeeping, in particle order
+  // The ghosts' share of particle i's stress power over the step (StepEnergy::wall_work), from the
+  // ghost links' rate terms; sxx..sxy the trial sigma(n + 1).
+  double ghost_stress_power(std::int32_t i, const double* volume, double sxx, double syy, double sxy) const;
+  void sum_work();  // energy_'s wall work and viscous terms from the per-particle shares, in particle order
+  void sweep_events(StepEvents& events);  // the step's failure bookkeeping and drop energy, in particle order
   [[noreturn]] void throw_instability() const;  // names the first particle out of bounds (serial)
 
   RunParams params_;
@@ -123,6 +155,11 @@ class SphSolver {
   std::vector<double> correction_;  // inverse kernel-gradient moment matrix per particle (option)
   std::vector<double> volume_, inv_rho_;  // m/rho_j and 1/rho_j at the start of a pass
   std::vector<unsigned char> ae_flag_;
+  // Per particle, its shares of the step's energy bookkeeping (StepEnergy), summed in particle order
+  // after the step so that the sums do not depend on the thread count.
+  std::vector<double> wall_work_, viscous_work_, drop_energy_, drop_lag_;
+  StepEnergy energy_;
+  double youngs_, poisson_;
   // Unilateral walls: per particle, which walls it has let go (bit 1 the platen, bit 2 the bottom),
   // its distance from that wall when it let go, and the wall force applied in the last step.
   std::vector<unsigned char> released_;

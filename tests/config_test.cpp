@@ -61,6 +61,8 @@ RunParams unusual() {
   p.numerics.curve_every = 7;
   p.numerics.ae_bin = 11;
   p.material.rule = static_cast<FailureRuleIndex>(1);
+  p.ae.cluster_radius = 4e-3;
+  p.ae.cluster_duration = 2e-6;
   return p;
 }
 
@@ -90,10 +92,11 @@ TEST(Config, RoundTripIsExact) {
   EXPECT_EQ(params_to_json(q).dump(), j.dump());
   EXPECT_EQ(q.heterogeneity.seed, std::numeric_limits<std::uint64_t>::max());
   EXPECT_EQ(q.geometry.skin_over_dx, 0.1 + 0.2);
-  // Defaults, too, and into a different base: every key but the four that the default leaves out
-  // (loading.contact, loading.bottom_contact, heterogeneity.cell, material.rule), which keep the
-  // base's value.
+  // Defaults, too, and into a different base: every key but those that the default leaves out
+  // (loading.contact, loading.bottom_contact, heterogeneity.cell, material.rule, the ae group),
+  // which keep the base's value.
   RunParams expected;
+  expected.ae = p.ae;
   expected.heterogeneity.cell = p.heterogeneity.cell;
   expected.material.rule = p.material.rule;
   expected.loading.contact = p.loading.contact;

@@ -2,6 +2,7 @@
 // whose trends have known verdicts.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -37,6 +38,33 @@ TEST_F(EnsembleDocument, EnsembleDocumentFromTheResults) {
   // Curves on different grids cannot be averaged pointwise.
   per_run[1].strain.pop_back();
   EXPECT_THROW(ensemble_json(plan_, per_run), std::runtime_error);
+}
+
+// Each scheme's AE catalogue is its seeds' clustered events, pooled: the count adds up, N(>= M) falls
+// with M from the whole catalogue at the lowest bin, and the b-value is that of the pooled events.
+TEST_F(EnsembleDocument, TheCatalogueIsPooledOverTheSeeds) {
+  std::vector<RunMetrics> per_run;
+  for (std::size_t i = 0; i < plan_.runs.size(); ++i) {
+    per_run.push_back(run_metrics(read_result(file(i))));
+    // The fixture's 10 steps fail nothing: a catalogue per run, one without a magnitude among them.
+    const double d = 0.1 * static_cast<double>(i);
+    per_run.back().catalogue = {{-4.0 - d, 0.9, true}, {-3.5, 0.95, true}, {-3.0 + d, 0.5, false}, {std::nan(""), 0.2, true}};
+  }
+  const auto doc = ensemble_json(plan_, per_run);
+  const std::size_t nseeds = plan_.seeds.size();
+  for (std::size_t s = 0; s < plan_.schemes.size(); ++s) {
+    const auto& c = doc["per_scheme"][plan_.schemes[s].label]["ae_catalogue"];
+    std::vector<CatalogueEntry> pooled;
+    std::size_t with_magnitude = 0;
+    for (std::size_t k = 0; k < nseeds; ++k)
+      for (const CatalogueEntry& e : per_run[s * nseeds + k].catalogue) pooled.push_back(e), with_magnitude += std::isfinite(e.magnitude);
+    ASSERT_GT(pooled.size(), 0u);
+    EXPECT_EQ(c["events"].get<std::size_t>(), pooled.size());
+    const auto& n = c["gutenberg_richter"]["at_least"];
+    EXPECT_EQ(n[0].get<double>(), static_cast<double>(with_magnitude));
+    for (std::size_t i = 1; i < n.size(); ++i) EXPECT_LE(n[i].get<double>(), n[i - 1].get<double>());
+    EXPECT_EQ(c["b_value"]["whole"]["events"].get<int>(), b_values(pooled).whole.events);
+  }
 }
 
 TEST(Ensemble, TrendsAcrossSyntheticSchemes) {

@@ -92,6 +92,7 @@ TEST(ParameterTable, KeysAreUniqueAndCoverEveryMember) {
   EXPECT_EQ(entries_in("heterogeneity"), field_count<Heterogeneity>());
   EXPECT_EQ(entries_in("loading"), field_count<Loading>());
   EXPECT_EQ(entries_in("numerics"), field_count<Numerics>());
+  EXPECT_EQ(entries_in("ae"), field_count<AeClustering>());
   std::size_t in_groups = 0;
   for (std::string_view g : parameter_groups()) in_groups += entries_in(g);
   EXPECT_EQ(in_groups, parameter_table().size());
@@ -212,7 +213,9 @@ TEST(ParameterTable, ParamsDiffNamesExactlyTheEntriesThatDiffer) {
 TEST(ParameterTable, OnlyTheMarkedEntriesAreLeftOutAtTheirDefault) {
   const nlohmann::json j = params_to_json(RunParams{});
   for (const Parameter& e : parameter_table())
-    EXPECT_EQ(j.at(std::string(e.group)).contains(std::string(e.key)), e.written == Written::always) << e.field();
+    EXPECT_EQ(j.contains(std::string(e.group)) && j.at(std::string(e.group)).contains(std::string(e.key)),
+              e.written == Written::always)
+        << e.field();
 }
 
 // A value just outside each bound is refused naming the field, the bound or the value just inside
@@ -270,6 +273,8 @@ TEST(ParameterTable, RangeMessages) {
       {"numerics.av_eta", "must be finite and positive"},
       {"numerics.curve_every", "must be >= 1"},
       {"numerics.ae_bin", "must be >= 1"},
+      {"ae.cluster_radius", "must lie in [0, 1] m"},
+      {"ae.cluster_duration", "must lie in [0, 1] s"},
   };
   std::size_t ranged = 0;
   for (const Parameter& e : parameter_table()) ranged += !e.range.any();

@@ -40,8 +40,9 @@ RunResult synthetic() {
   p.state[7] = FailureState::tensile;
   p.fail_step[7] = 35;
   r.curve = {{0, 0.0, 0.0}, {20, 6e-5, 1.5e6}, {40, 1.2e-4, 3.1e6}};
-  r.ae = {{20, 6e-5, 0, 0}, {40, 1.2e-4, 2, 2}};
-  r.events = {{5, 30, 9e-5, FailureState::shear, 33.5e6}, {7, 35, 1.05e-4, FailureState::tensile, 33.7e6}};
+  r.ae = {{20, 6e-5, 0, 0, 0.0}, {40, 1.2e-4, 2, 2, 1.5}};
+  r.events = {{5, 30, 9e-5, FailureState::shear, 33.5e6, 0.02, 1.5e-3, 2.5e-3, 20e6},
+              {7, 35, 1.05e-4, FailureState::tensile, 33.7e6, 0.01, 3.5e-3, 2.5e-3, 21e6}};
   auto& s = r.summary;
   s.peak_stress = 3.1e6;
   s.peak_strain = 1.2e-4;
@@ -83,9 +84,12 @@ TEST(ResultIo, EverySummaryKey) {
   const auto& s = j.at("summary");
   for (const char* k : {"peak_stress_MPa", "peak_strain", "peak_step", "ae_before_peak", "ae_total", "ae_rate_max",
                         "ae_rate_max_strain", "failed_shear", "failed_tensile", "mode_changes", "capped_events",
-                        "capped_particles", "final_strain", "fingerprint"})
+                        "capped_particles", "final_strain", "fingerprint", "ae_energy_J_per_m", "drop_energy_J_per_m",
+                        "wall_work_J_per_m", "energy_residual", "ae_clusters", "b_value", "b_value_sigma", "b_pre_peak",
+                        "b_pre_peak_sigma"})
     EXPECT_TRUE(s.contains(k)) << k;
-  EXPECT_EQ(s.size(), 14u);
+  EXPECT_EQ(s.size(), 23u);
+  EXPECT_TRUE(s.at("b_value").is_null()) << "too few events: no number";
   EXPECT_EQ(s.at("fingerprint"), "00ab12cd34ef5678");
   EXPECT_TRUE(std::regex_match(s.at("fingerprint").get<std::string>(), std::regex("[0-9a-f]{16}")));
   EXPECT_DOUBLE_EQ(s.at("peak_stress_MPa").get<double>(), 3.1);
@@ -115,7 +119,8 @@ TEST(ResultIo, WriteAndReadBack) {
   const auto j = read_result(d / "result.json");
   EXPECT_EQ(j, result_to_json(r, nlohmann::json{{"version", "test"}}));  // every double round-trips
   EXPECT_EQ(read_file(d / "curve.csv"), "step,strain,stress_MPa\n0,0,0\n20,6e-05,1.5\n40,0.00012,3.1\n");
-  EXPECT_EQ(read_file(d / "ae.csv"), "step_end,strain,events,cumulative\n20,6e-05,0,0\n40,0.00012,2,2\n");
+  EXPECT_EQ(read_file(d / "ae.csv"),
+            "step_end,strain,events,cumulative,energy_J_per_m\n20,6e-05,0,0,0\n40,0.00012,2,2,1.5\n");
   for (const auto& e : fs::directory_iterator(d))
     EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
   fs::remove_all(d);
@@ -160,6 +165,24 @@ TEST(ResultIo, ReadRejectsBadFiles) {
   badparams["parameters"]["geometry"]["dx"] = -1;
   write_file_atomic(d / "params.json", badparams.dump());
   EXPECT_NE(error_of(d / "params.json").find("parameters.geometry.dx"), std::string::npos);
+
+  // The energy and catalogue fields: optional (results written before them read), numbers where present,
+  // a b-value a number or null.
+  auto energy = good;
+  energy["summary"]["ae_energy_J_per_m"] = "lots";
+  write_file_atomic(d / "energy.json", energy.dump());
+  EXPECT_NE(error_of(d / "energy.json").find("\"summary.ae_energy_J_per_m\" must be a number"), std::string::npos)
+      << error_of(d / "energy.json");
+  auto b = good;
+  b["summary"]["b_value"] = "1.2";
+  write_file_atomic(d / "b.json", b.dump());
+  EXPECT_NE(error_of(d / "b.json").find("\"summary.b_value\" must be a number"), std::string::npos) << error_of(d / "b.json");
+  auto before = good;
+  for (const char* k : {"ae_energy_J_per_m", "drop_energy_J_per_m", "wall_work_J_per_m", "energy_residual", "ae_clusters",
+                        "b_value", "b_value_sigma", "b_pre_peak", "b_pre_peak_sigma"})
+    before["summary"].erase(k);
+  write_file_atomic(d / "before.json", before.dump());
+  EXPECT_EQ(error_of(d / "before.json"), "") << "a result written before the energy fields";
 
   write_file_atomic(d / "good.json", result_json_text(good));
   EXPECT_EQ(error_of(d / "good.json"), "");

@@ -15,7 +15,7 @@ for f in convergence.json convergence.md figures/convergence_elastic.png figures
   elastic/h1.2-plain/dx1.json elastic/h1.2-corrected/dx2.json failure/dx2/scheme1/seed2/result.json; do
   [ -s "study/$f" ] || die "study/$f missing"
 done
-jq -e '.schema == "rocksph.convergence/1" and (.elastic | length) == 2 and (.failure[0].quantities | length) == 8' \
+jq -e '.schema == "rocksph.convergence/1" and (.elastic | length) == 2 and (.failure[0].quantities | length) == 11' \
   study/convergence.json >/dev/null || die "document layout"
 # The plain series' P-wave speed tends to the lattice factor times the continuum (SPEC.md §4).
 jq -e '.elastic[0].quantities[0] | .quantity == "p_wave_speed" and (.limit_factor - 0.9452 | fabs) < 1e-4

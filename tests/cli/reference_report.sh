@@ -18,4 +18,9 @@ for f in report.html provenance.json figures/fig2_cohesion.png figures/fig3_stre
          figures/fig4_failure_sequence.png figures/fig5_failure_maps.png figures/fig6_acoustic_emission.png; do
   [ -s "$ROCKSPH_SOURCE_DIR/reports/reference/$f" ] || fail "reports/reference/$f missing or empty"
 done
+# The AE catalogue's figures (issue 21): the Gutenberg-Richter counts and b by stress stage.
+for f in ae_gutenberg_richter ae_b_stages; do
+  compgen -G "$ROCKSPH_SOURCE_DIR/reports/reference/figures/extra*_$f.png" >/dev/null || fail "reports/reference/figures: no $f figure"
+done
+grep -q '^## AE as physical events: energy, magnitudes and the b-value$' "$report" || fail "the report has no AE catalogue section"
 echo "reference report: PASS"

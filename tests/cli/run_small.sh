@@ -21,7 +21,7 @@ done
 grep -q '^  "schema": "rocksph.result/1",$' a/result.json || die "schema line"
 grep -q ' M particle-steps/s on 2 threads' a.stderr || die "no final throughput line"
 [ "$(head -1 a/curve.csv)" = "step,strain,stress_MPa" ] || die "curve.csv header"
-[ "$(head -1 a/ae.csv)" = "step_end,strain,events,cumulative" ] || die "ae.csv header"
+[ "$(head -1 a/ae.csv)" = "step_end,strain,events,cumulative,energy_J_per_m" ] || die "ae.csv header"
 [ "$(wc -l <a/ae.csv)" -eq $((STEPS / 20 + 1)) ] || die "ae.csv rows"
 grep -q '^POINTS 5000 double$' a/vtk/step_000100.vtk || die "vtk point count"
 fa=$(fingerprint a/result.json)

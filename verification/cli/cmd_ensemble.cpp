@@ -35,6 +35,7 @@
 #include "verification/cli/command.hpp"
 #include "verification/cli/mpi_comm.hpp"
 #include "verification/ensemble/ensemble.hpp"
+#include "verification/report/ae_report.hpp"
 #include "verification/report/ensemble_report.hpp"
 #include "verification/documents/output_set.hpp"
 #include "verification/report/report.hpp"
@@ -109,6 +110,7 @@ void write_ensemble_report(const EnsemblePlan& p, const fs::path& out, const nlo
   }
   in.extra.push_back(ensemble_report_section(doc, out / "report" / "ensemble"));
   if (!in.results.empty()) in.extra.back().title += " (Figs. 2-6 above: seed " + std::to_string(p.seeds.front()) + ")";
+  in.extra.push_back(ae_catalogue_section(doc, in.results, out / "report" / "ae"));
   in.input_files.push_back(out / "ensemble.json");
   write_report(in, out / "report");
 }

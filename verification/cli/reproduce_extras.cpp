@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "solver/fingerprint.hpp"
+#include "verification/report/ae_report.hpp"
 #include "verification/report/convergence_report.hpp"
 #include "verification/ensemble/ensemble.hpp"
 #include "verification/report/ensemble_report.hpp"
@@ -81,6 +82,7 @@ std::vector<ReportSection> reproduce_extra_sections(const ReportInputs& in, cons
     s.markdown += "\nA larger ensemble: `rocksph ensemble --seeds 32 --jobs 2 --out out/ensemble32` (resumable; "
                   "`mpirun -np K rocksph ensemble ...` across machines with the MPI build).\n";
     sections.push_back(std::move(s));
+    sections.push_back(ae_catalogue_section(ensemble, in.results, out_dir / "ae"));
   }
   // The gate's committed calibration (a long study, not re-run here).
   const std::filesystem::path calibration = reference_dir().path / "gate_calibration.json";

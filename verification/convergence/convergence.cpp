@@ -208,6 +208,10 @@ FailureValues failure_values(const nlohmann::json& r) {
   v.ae_before_peak_per_cm2 = s.at("ae_before_peak").get<double>() / area_cm2;
   v.ae_total_per_cm2 = s.at("ae_total").get<double>() / area_cm2;
   v.failed_area_share = s.at("ae_total").get<double>() * dx * dx * 1e4 / area_cm2;
+  const double nan = std::nan("");
+  v.ae_energy_per_cm2 = s.value("ae_energy_J_per_m", nan) / area_cm2;
+  v.drop_energy_per_cm2 = s.value("drop_energy_J_per_m", nan) / area_cm2;
+  v.ae_clusters_per_cm2 = s.value("ae_clusters", nan) / area_cm2;
   const ShearBand band = main_shear_band(r);
   v.band_angle_deg = std::abs(band.angle_deg);
   v.band_width_over_dx = band.width_spacings;
@@ -228,6 +232,9 @@ const std::vector<FailureQuantity>& failure_quantities() {
       {"band_angle", "deg", "main band's axis from the horizontal (absolute)", &FailureValues::band_angle_deg},
       {"band_width", "mm", "main band's width (sqrt(12 var + 1) spacings)", &FailureValues::band_width_mm},
       {"band_width_over_dx", "spacings", "main band's width in lattice spacings", &FailureValues::band_width_over_dx},
+      {"ae_energy_per_cm2", "J/m per cm^2", "energy released by the AE events per cm^2 (J per metre of thickness)", &FailureValues::ae_energy_per_cm2},
+      {"drop_energy_per_cm2", "J/m per cm^2", "energy released by every drop per cm^2 (J per metre of thickness)", &FailureValues::drop_energy_per_cm2},
+      {"ae_clusters_per_cm2", "1/cm^2", "clustered AE events per cm^2", &FailureValues::ae_clusters_per_cm2},
   };
   return q;
 }

@@ -77,6 +77,11 @@ struct FailureValues {
   double band_angle_deg = 0;      // |principal axis| of the main band from the horizontal
   double band_width_mm = 0;       // sqrt(12 var_perp) of the band's particles: a uniform band's width
   double band_width_over_dx = 0;
+  // The AE catalogue's candidates for converging where the counts do not (issue 21), per cm^2 of the
+  // specimen; NaN for a result written before them.
+  double ae_energy_per_cm2 = 0;    // J/m released by the AE events
+  double drop_energy_per_cm2 = 0;  // J/m released by every drop
+  double ae_clusters_per_cm2 = 0;  // clustered AE events
   double seconds = 0;             // wall time of the run
   double particle_steps = 0;
 };

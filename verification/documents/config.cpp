@@ -139,6 +139,9 @@ nlohmann::json params_to_json(const RunParams& p) {
     if (e.written == Written::unless_default && v == e.default_value()) continue;
     j[std::string(e.group)][std::string(e.key)] = to_json(e, v);
   }
+  // A group whose every line holds its default is left out as its lines are (a newer group, "ae").
+  for (std::string_view group : parameter_groups())
+    if (j[std::string(group)].empty()) j.erase(std::string(group));
   return j;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "solver/fingerprint.hpp"
+#include "verification/documents/ae_catalogue_json.hpp"
 #include "verification/documents/atomic_file.hpp"
 #include "verification/documents/config.hpp"
 
@@ -142,6 +143,17 @@ nlohmann::json result_to_json(const RunResult& r, const nlohmann::json& provenan
   nlohmann::json summary = s;
   summary["peak_stress_MPa"] = s.peak_stress / Pa_per_MPa;
   summary["fingerprint"] = fingerprint_hex(s.fingerprint);
+  // Energies per metre of thickness (SPEC.md §11); b-values null where the events are too few.
+  summary["ae_energy_J_per_m"] = s.ae_energy;
+  summary["drop_energy_J_per_m"] = s.drop_energy;
+  summary["wall_work_J_per_m"] = s.wall_work;
+  summary["energy_residual"] = s.energy_residual;
+  summary["ae_clusters"] = s.ae_clusters;
+  const BValues& b = r.catalogue.b;
+  summary["b_value"] = b_value_to_json(b.whole)["b"];
+  summary["b_value_sigma"] = b_value_to_json(b.whole)["sigma"];
+  summary["b_pre_peak"] = b_value_to_json(b.pre_peak)["b"];
+  summary["b_pre_peak_sigma"] = b_value_to_json(b.pre_peak)["sigma"];
   j["summary"] = std::move(summary);
   j["performance"] = {{"wall_seconds", r.wall_seconds},
                       {"particle_steps_per_second", r.particle_steps_per_second},
@@ -155,15 +167,22 @@ nlohmann::json result_to_json(const RunResult& r, const nlohmann::json& provenan
              {"step_end", column(a.size(), [&](std::size_t i) { return a[i].step_end; })},
              {"strain", column(a.size(), [&](std::size_t i) { return a[i].strain; })},
              {"events", column(a.size(), [&](std::size_t i) { return a[i].events; })},
-             {"cumulative", column(a.size(), [&](std::size_t i) { return a[i].cumulative; })}};
+             {"cumulative", column(a.size(), [&](std::size_t i) { return a[i].cumulative; })},
+             {"energy_J_per_m", column(a.size(), [&](std::size_t i) { return a[i].energy; })}};
   nlohmann::json events = nlohmann::json::array();
   for (const auto& e : r.events)
     events.push_back({{"particle", e.particle},
                       {"step", e.step},
                       {"strain", e.strain},
                       {"mode", std::string(to_string(e.mode))},
-                      {"cohesion_MPa", e.cohesion / Pa_per_MPa}});
+                      {"cohesion_MPa", e.cohesion / Pa_per_MPa},
+                      {"energy_J_per_m", e.energy},
+                      {"x_mm", e.x * mm},
+                      {"y_mm", e.y * mm},
+                      {"stress_MPa", e.stress / Pa_per_MPa}});
   j["events"] = std::move(events);
+  j["energy"] = energy_to_json(r.energy);
+  j["ae_catalogue"] = catalogue_to_json(r.catalogue);
   j["cohesion_MPa"] = column(n, [&](std::size_t i) { return p.cohesion[i] / Pa_per_MPa; });
   j["lattice"] = {{"nx", p.nx}, {"ny", p.ny}, {"dx_mm", r.params.geometry.dx * mm}};
   j["final_state"] = {
@@ -182,7 +201,8 @@ nlohmann::json result_to_json(const RunResult& r, const nlohmann::json& provenan
 std::string result_json_text(const nlohmann::json& result) {
   // Reading order: what a person looks at first comes first.
   static const char* order[] = {"schema", "summary",      "performance", "parameters", "provenance", "lattice",
-                                "curve",  "ae",           "events",      "cohesion_MPa", "final_state"};
+                                "curve",  "ae",           "events",      "energy",     "ae_catalogue",
+                                "cohesion_MPa", "final_state"};
   std::string out = "{\n";
   bool first = true;
   auto emit = [&](const std::string& k, const nlohmann::json& v) {
@@ -209,10 +229,10 @@ std::string curve_csv(const RunResult& r) {
 }
 
 std::string ae_csv(const RunResult& r) {
-  std::string out = "step_end,strain,events,cumulative\n";
+  std::string out = "step_end,strain,events,cumulative,energy_J_per_m\n";
   for (const auto& b : r.ae)
     append_csv_row(out, static_cast<long>(b.step_end), b.strain, static_cast<long>(b.events),
-                   static_cast<long>(b.cumulative));
+                   static_cast<long>(b.cumulative), b.energy);
   return out;
 }
 
@@ -259,6 +279,12 @@ nlohmann::json parse_result(std::string_view text, const std::filesystem::path& 
                         "ae_rate_max_strain", "failed_shear", "failed_tensile", "mode_changes", "capped_events",
                         "capped_particles", "final_strain"})
     need_number(path, summary, "summary.", k);
+  // The energy and catalogue fields came later (issue 21): checked where present, so that the results
+  // written before them still read.
+  for (const char* k : {"ae_energy_J_per_m", "drop_energy_J_per_m", "wall_work_J_per_m", "energy_residual", "ae_clusters"})
+    if (summary.contains(k)) need_number(path, summary, "summary.", k);
+  for (const char* k : {"b_value", "b_value_sigma", "b_pre_peak", "b_pre_peak_sigma"})
+    if (summary.contains(k) && !summary[k].is_null()) need_number(path, summary, "summary.", k);
   need(path, summary, "summary.", "fingerprint");
   const auto& fp = summary["fingerprint"];
   if (!fp.is_string() || fp.get<std::string>().size() != 16 ||

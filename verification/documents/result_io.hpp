@@ -1,10 +1,13 @@
 #pragma once
 // The files a run leaves behind (schema "rocksph.result/1"):
 //   result.json  parameters (a valid --config file), provenance, summary, performance, the σ_a-ε_a
-//                curve and AE bins (columnar arrays), AE events, the cohesion map, the lattice and the
-//                final state (positions, displacements, stresses, failure state and step per particle);
+//                curve and AE bins (columnar arrays), AE events (each with the energy its drop
+//                released, J/m), the energy balance, the AE catalogue (clustered events, magnitudes,
+//                b-values: verification/documents/ae_catalogue_json.hpp), the cohesion map, the
+//                lattice and the final state (positions, displacements, stresses, failure state and
+//                step per particle);
 //   curve.csv    step,strain,stress_MPa
-//   ae.csv       step_end,strain,events,cumulative
+//   ae.csv       step_end,strain,events,cumulative,energy_J_per_m
 // Units as the key names say (MPa, mm); strains dimensionless. "performance" is the only part that
 // differs between two runs of the same parameters.
 #include <filesystem>

@@ -1,8 +1,10 @@
 #include "verification/ensemble/ensemble_document.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "verification/documents/ae_catalogue_json.hpp"
 #include "verification/documents/atomic_file.hpp"
 #include "verification/documents/config.hpp"
 #include "verification/documents/provenance.hpp"
@@ -135,6 +137,31 @@ ojson mean_curve(const EnsemblePlan& plan, const std::vector<RunMetrics>& per_ru
           {"stress_MPa_max", hi}};
 }
 
+// Scheme s's clustered AE events over all its seeds: the b-values (verification/documents/
+// ae_catalogue_json.hpp) and N(>= M) on magnitudes k/10, for the Gutenberg-Richter figure.
+ojson pooled_catalogue(const EnsemblePlan& plan, const std::vector<RunMetrics>& per_run, std::size_t s) {
+  const std::size_t nseeds = plan.seeds.size();
+  std::vector<CatalogueEntry> pooled;
+  for (std::size_t k = 0; k < nseeds; ++k) {
+    const auto& c = per_run[s * nseeds + k].catalogue;
+    pooled.insert(pooled.end(), c.begin(), c.end());
+  }
+  std::vector<double> m;
+  for (const CatalogueEntry& e : pooled)
+    if (std::isfinite(e.magnitude)) m.push_back(e.magnitude);
+  std::sort(m.begin(), m.end());
+  std::vector<double> at, count;
+  if (!m.empty())
+    for (long k = static_cast<long>(std::floor(m.front() * 10)); k <= static_cast<long>(std::floor(m.back() * 10)); ++k) {
+      const double mk = k / 10.0;
+      at.push_back(mk);
+      count.push_back(static_cast<double>(m.end() - std::lower_bound(m.begin(), m.end(), mk)));
+    }
+  return {{"events", pooled.size()},
+          {"b_value", ojson::parse(b_values_to_json(b_values(pooled)).dump())},
+          {"gutenberg_richter", {{"magnitude", at}, {"at_least", count}}}};
+}
+
 ojson per_scheme_json(const EnsemblePlan& plan, const std::vector<RunMetrics>& per_run, const SchemeValues& values) {
   const auto& metrics = metric_table();
   ojson per_scheme;
@@ -150,6 +177,7 @@ ojson per_scheme_json(const EnsemblePlan& plan, const std::vector<RunMetrics>& p
     }
     e["metrics"] = ms;
     e["curve"] = mean_curve(plan, per_run, s);
+    e["ae_catalogue"] = pooled_catalogue(plan, per_run, s);
     per_scheme[plan.schemes[s].label] = e;
   }
   return per_scheme;
@@ -204,6 +232,7 @@ RunMetrics run_metrics(const nlohmann::json& r) {
   out.strain = r.at("curve").at("strain").get<std::vector<double>>();
   out.stress_MPa = r.at("curve").at("stress_MPa").get<std::vector<double>>();
   out.fingerprint = r.at("summary").at("fingerprint").get<std::string>();
+  if (r.contains("ae_catalogue")) out.catalogue = read_catalogue_entries(r, "result.json");
   return out;
 }
 

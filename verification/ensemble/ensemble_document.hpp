@@ -1,7 +1,8 @@
 #pragma once
 // The ensemble document, DIR/ensemble.json (schema rocksph.ensemble/1): per scheme and summary metric
 // n, mean, sd, min, max, the 95% t-interval of the mean and the per-seed values; the mean/sd/min/max
-// sigma_a-eps_a curve; and per trend the paired comparison of consecutive schemes over the same
+// sigma_a-eps_a curve; the AE catalogue pooled over the seeds (b-values, the Gutenberg-Richter
+// counts: one run has too few events above completeness for a b-value); and per trend the paired comparison of consecutive schemes over the same
 // seeds with a verdict. A function of the result.json files' summaries, curves and final states
 // only (no timings, dates or hosts).
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include "verification/ensemble/ensemble_stats.hpp"
 #include "verification/ensemble/metrics.hpp"
 #include "verification/checks/paper.hpp"
+#include "solver/ae_statistics.hpp"
 
 namespace rocksph {
 
@@ -24,6 +26,7 @@ struct RunMetrics {
   std::vector<double> strain;  // the sigma_a-eps_a curve
   std::vector<double> stress_MPa;
   std::string fingerprint;
+  std::vector<CatalogueEntry> catalogue;  // the run's clustered AE events (empty for a result before them)
 };
 // From a result.json document (as read_result returns it).
 RunMetrics run_metrics(const nlohmann::json& result);

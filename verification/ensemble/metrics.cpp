@@ -36,6 +36,11 @@ std::vector<Metric>& table() {
        [](const RunView& r) { return r.band.outside_share; }},
       {"band_spans", "the main shear band reaches two faces (1) or not (0)", "", "%.1f", 1,
        [](const RunView& r) { return r.band.spans ? 1.0 : 0.0; }},
+      // The AE catalogue (issue 21): energy and clustered events, which a count of failed particles is not.
+      {"ae_energy_J_per_m", "elastic energy released by the AE events (J per metre of thickness)", " J/m", "%.2f", 1,
+       [](const RunView& r) { return r.summary("ae_energy_J_per_m"); }},
+      {"ae_clusters", "clustered AE events (failures within ae.cluster_radius and ae.cluster_duration)", "", "%.1f", 1,
+       [](const RunView& r) { return r.summary("ae_clusters"); }},
   };
   return t;
 }
