@@ -70,7 +70,7 @@ TEST(ReferenceDir, OptionThenEnvironmentThenSourceTree) {
 // not as nlohmann's [json.exception.type_error.316] (issue 24), even when the folder exists.
 TEST(ReferenceDir, ANameThatIsNotUtf8NamesTheOptionOrVariable) {
   TempDir t;
-  const fs::path odd = t.path / "R\xe9f";
+  const fs::path odd = t.path / "R\xe9" "f";  // split: "\xe9f" would be one (out of range) escape
   fs::create_directories(odd);
   Env env("ROCKSPH_REFERENCE_DIR", odd.c_str());
   try {
