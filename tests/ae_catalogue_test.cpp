@@ -34,6 +34,19 @@ TEST(AeMagnitude, IsNanWithoutEnergy) {
   EXPECT_TRUE(std::isnan(ae_magnitude(INFINITY)));
 }
 
+// A cluster against the one worked out by hand: its first failure, time, centroid, summed energy,
+// size and magnitude.
+void expect_cluster(const AeCluster& got, const AeCluster& want) {
+  EXPECT_EQ(got.first, want.first);
+  EXPECT_EQ(got.step, want.step);
+  EXPECT_DOUBLE_EQ(got.time, want.time);
+  EXPECT_EQ(got.failures, want.failures);
+  EXPECT_DOUBLE_EQ(got.energy, want.energy);
+  EXPECT_NEAR(got.x, want.x, kTol);
+  EXPECT_NEAR(got.y, want.y, kTol);
+  EXPECT_DOUBLE_EQ(got.magnitude, want.magnitude);
+}
+
 // Radius 2.5 mm, duration 1 us: the window of the hand-made sets below.
 const ClusterWindow kWindow{2.5 * kMm, 1e-6};
 
@@ -51,30 +64,11 @@ TEST(ClusterFailures, SeparatesClustersInSpaceAndSplitsOneInTime) {
   const std::vector<AeCluster> c = cluster_failures(f, kWindow);
   ASSERT_EQ(c.size(), 3u);
   // A = {0, 1, 3}: E = 1 + 3 + 4 = 8; x = (0·1 + 2·3 + 0·4) / 8 = 0.75 mm; y = (0 + 0 + 1·4) / 8 = 0.5 mm.
-  EXPECT_EQ(c[0].first, 0);
-  EXPECT_EQ(c[0].step, 10);
-  EXPECT_DOUBLE_EQ(c[0].time, 1.0e-6);
-  EXPECT_EQ(c[0].failures, 3);
-  EXPECT_DOUBLE_EQ(c[0].energy, 8.0);
-  EXPECT_NEAR(c[0].x, 0.75 * kMm, kTol);
-  EXPECT_NEAR(c[0].y, 0.5 * kMm, kTol);
-  EXPECT_DOUBLE_EQ(c[0].magnitude, ae_magnitude(8.0));
+  expect_cluster(c[0], {10, 1.0e-6, 0.75 * kMm, 0.5 * kMm, 8.0, 3, ae_magnitude(8.0), 0});
   // B = {2, 4}: E = 3; x = (10·2 + 11·1) / 3 = 31/3 mm; y = (0 + 1·1) / 3 = 1/3 mm.
-  EXPECT_EQ(c[1].first, 2);
-  EXPECT_EQ(c[1].step, 11);
-  EXPECT_DOUBLE_EQ(c[1].time, 1.1e-6);
-  EXPECT_EQ(c[1].failures, 2);
-  EXPECT_DOUBLE_EQ(c[1].energy, 3.0);
-  EXPECT_NEAR(c[1].x, 31.0 / 3.0 * kMm, kTol);
-  EXPECT_NEAR(c[1].y, 1.0 / 3.0 * kMm, kTol);
+  expect_cluster(c[1], {11, 1.1e-6, 31.0 / 3.0 * kMm, 1.0 / 3.0 * kMm, 3.0, 2, ae_magnitude(3.0), 2});
   // C = {5, 6}: E = 10, equal weights: the midpoint (0.5, 0.5) mm.
-  EXPECT_EQ(c[2].first, 5);
-  EXPECT_EQ(c[2].step, 40);
-  EXPECT_DOUBLE_EQ(c[2].time, 4.0e-6);
-  EXPECT_EQ(c[2].failures, 2);
-  EXPECT_DOUBLE_EQ(c[2].energy, 10.0);
-  EXPECT_NEAR(c[2].x, 0.5 * kMm, kTol);
-  EXPECT_NEAR(c[2].y, 0.5 * kMm, kTol);
+  expect_cluster(c[2], {40, 4.0e-6, 0.5 * kMm, 0.5 * kMm, 10.0, 2, ae_magnitude(10.0), 5});
 }
 
 TEST(ClusterFailures, ChainsLinkFailuresBeyondTheRadius) {

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "solver/run.hpp"
+#include "small_specimen.hpp"
 
 namespace rocksph {
 namespace {
@@ -14,12 +15,9 @@ namespace {
 // 12 x 24 mm at 2.5 times the paper's platen speed: past its peak (step 637) within 1500 steps, with
 // shear and tensile failures, returns on the residual surface and caps (the paper's m = 2.5).
 RunParams failing_run() {
-  RunParams p;
-  p.geometry.width = 12e-3;
-  p.geometry.height = 24e-3;
+  RunParams p = small_specimen(Heterogeneity{}.seed, 2.5);
   p.numerics.steps = 1500;
   p.loading.platen_velocity = 0.5;
-  p.heterogeneity.weibull_m = 2.5;
   return p;
 }
 

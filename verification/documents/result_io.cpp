@@ -150,10 +150,11 @@ nlohmann::json result_to_json(const RunResult& r, const nlohmann::json& provenan
   summary["energy_residual"] = s.energy_residual;
   summary["ae_clusters"] = s.ae_clusters;
   const BValues& b = r.catalogue.b;
-  summary["b_value"] = b_value_to_json(b.whole)["b"];
-  summary["b_value_sigma"] = b_value_to_json(b.whole)["sigma"];
-  summary["b_pre_peak"] = b_value_to_json(b.pre_peak)["b"];
-  summary["b_pre_peak_sigma"] = b_value_to_json(b.pre_peak)["sigma"];
+  const nlohmann::json whole = b_value_to_json(b.whole), pre_peak = b_value_to_json(b.pre_peak);
+  summary["b_value"] = whole["b"];
+  summary["b_value_sigma"] = whole["sigma"];
+  summary["b_pre_peak"] = pre_peak["b"];
+  summary["b_pre_peak_sigma"] = pre_peak["sigma"];
   j["summary"] = std::move(summary);
   j["performance"] = {{"wall_seconds", r.wall_seconds},
                       {"particle_steps_per_second", r.particle_steps_per_second},
