@@ -76,6 +76,12 @@ mutants=(
   'verification/documents/ae_catalogue_json.cpp|    if (!(m[i].is_number() \|\| m[i].is_null())) bad(|    if (false) bad(|killed'
   'verification/documents/result_io.cpp|    if (summary.contains(k)) need_number(path, summary, "summary.", k);|    (void)k;|killed'
   'verification/report/ae_report.cpp|  if (d < -2 * s) return|  if (d < 0) return|killed'
+  'verification/convergence/convergence.cpp|  const bool gci_ok = monotone && std::isfinite(gci) && gci < gci_limit;|  const bool gci_ok = monotone && std::isfinite(gci);|killed'
+  'verification/convergence/convergence.cpp|(lo > change_limit \|\| hi < -change_limit);|(false);|killed'
+  'verification/convergence/convergence.cpp|  v.objective = gci_ok && change_known && !change_beyond && unreached.empty();|  v.objective = gci_ok && change_known && !change_beyond;|killed'
+  'solver/rule_crack_band.cpp|check_range(*find_parameter(field), p);|(void)field;|killed'
+  'verification/convergence/objectivity.cpp|    if (!seen.insert(rule).second) throw|    if (!seen.insert(rule).second && false) throw|killed'
+  'verification/convergence/objectivity.cpp|    all_not = all_not && q && !q->at("objective").get<bool>();|    all_not = all_not && q;|killed'
 )
 
 # Replaces the one occurrence of $2 in file $1 by $3; 1 if absent, 2 if not unique.

@@ -8,6 +8,7 @@
 
 #include "solver/angles.hpp"
 #include "solver/rule_cohesionless.hpp"
+#include "solver/rule_crack_band.hpp"
 #include "solver/rule_hold_sigma3.hpp"
 #include "solver/rule_shu2020.hpp"
 
@@ -18,6 +19,7 @@ std::span<const FailureRuleInfo> failure_rules() {
       shu2020_rule(),
       hold_sigma3_rule(),
       cohesionless_rule(),
+      crack_band_rule(),
   };
   return rules;
 }

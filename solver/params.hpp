@@ -42,6 +42,7 @@ struct Material {
   double k2 = 0.5;         // residual / actual tensile strength
   bool failure = true;     // off: purely elastic (the elastic_modulus check)
   FailureRuleIndex rule{};  // what a failed particle's stress does; 0: the paper's (SPEC.md §5)
+  double band_h = 1.2e-3;   // m; crack_band rule: the h at which the drawn cohesion is the strength
 };
 
 struct Heterogeneity {

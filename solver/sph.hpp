@@ -84,6 +84,9 @@ class SphSolver {
   const NeighbourList& neighbours() const { return list_; }
   int threads() const { return threads_; }
   std::size_t memory_bytes() const;  // the solver's arrays: particles, list, pair data
+  // Pair evaluations per step: unique real pairs plus ghost links of the current list (the bench's
+  // pair evaluations per second, as DualSPHysics and SPHinXsys report them).
+  std::size_t pair_evaluations() const { return pairs_.i.size() + ghosts_.i.size(); }
 
  private:
   // The passes of a step. Each is an orphaned OpenMP worksharing loop, run by the team of the one

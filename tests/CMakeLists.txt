@@ -42,5 +42,7 @@ set_tests_properties(cli.gate_golden cli.golden_gate PROPERTIES COST 150)
 set_tests_properties(cli.output_set PROPERTIES COST 25)
 # Mutation testing builds its own copy and runs the suite once per mutant: more than 25 minutes.
 set_tests_properties(cli.mutate PROPERTIES TIMEOUT 5400)
-# The full solution-verification study: 40 min idle, up to 90 on a loaded machine.
-set_tests_properties(cli.converge_study PROPERTIES TIMEOUT 7200)
+# The full solution-verification study, both refinement paths: about 70 min idle, longer loaded.
+set_tests_properties(cli.converge_study PROPERTIES TIMEOUT 10800)
+# The objectivity study at reduced size: about 15-25 min.
+set_tests_properties(cli.objectivity_study PROPERTIES TIMEOUT 3600)

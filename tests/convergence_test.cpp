@@ -6,6 +6,7 @@
 
 #include "solver/kernel.hpp"
 #include "verification/checks/elastic_checks.hpp"
+#include "verification/documents/config.hpp"
 
 namespace rocksph {
 namespace {
@@ -70,6 +71,34 @@ TEST(Convergence, AtResolutionKeepsCourantStrainAndSampling) {
     ADD_FAILURE() << "dx = 3 mm accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field, "--dx");
+  }
+}
+
+// The fixed-h path: h stays, h/dx grows as dx halves; the time step is the Courant limit of h (the
+// base's Courant number: 1.5e-7 s at h = 1.2 mm, so 3e-7 s at 2.4 mm) at every dx, and the steps
+// and samples follow it (the same final strain, sampling in strain and AE bin in time).
+TEST(Convergence, AtFixedHKeepsHAndTheCourantLimitOfH) {
+  const RunParams base;
+  for (const auto& [dx, h_over_dx] : {std::pair{2e-3, 1.2}, {1e-3, 2.4}, {0.5e-3, 4.8}}) {
+    const RunParams p = at_fixed_h(base, dx, 2.4e-3);
+    EXPECT_EQ(p.geometry.dx, dx);
+    EXPECT_DOUBLE_EQ(p.geometry.h_over_dx, h_over_dx);
+    EXPECT_DOUBLE_EQ(p.geometry.h_over_dx * p.geometry.dx, 2.4e-3);
+    EXPECT_DOUBLE_EQ(p.numerics.dt, 3e-7);
+    EXPECT_EQ(p.numerics.steps, 4500);
+    EXPECT_EQ(p.numerics.curve_every, 10);
+    EXPECT_EQ(p.numerics.ae_bin, 10);
+  }
+  // h = 1.2 mm is the base's h: at dx = 1 mm the paper's run itself.
+  EXPECT_TRUE(params_equal(at_fixed_h(base, 1e-3, 1.2e-3), base));
+  // h/dx beyond the table's range (1.2 mm at 0.2 mm is 6) and a step count that is not whole.
+  for (const auto& [dx, h] : {std::pair{0.2e-3, 1.2e-3}, {1e-3, 1.3e-3}}) {
+    try {
+      at_fixed_h(base, dx, h);
+      ADD_FAILURE() << "accepted h = " << h << " at dx = " << dx;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field, "--fixed-h");
+    }
   }
 }
 
@@ -152,4 +181,68 @@ TEST(Convergence, ElasticOrderAtTwoResolutionsMatchesTheTheory) {
 }
 
 }  // namespace
+// The verdict, from a quantity's document: objective needs a monotone sequence with the finest GCI
+// below 10% and a last paired change not resolved beyond 10%. A quadratic approach to 60 is
+// objective; a count that triples per halving (the paper's AE) is not, and says why; a sequence
+// converging with the change over the last halving resolved at -20% is not either.
+TEST(Convergence, ObjectivityVerdictNeedsASmallGciAndNoLargeResolvedChange) {
+  auto study = [](double (*value)(double dx, int seed)) {
+    FailureScheme s;
+    s.scheme = 4;
+    for (double dx : {2.0, 1.0, 0.5}) {
+      FailureLevel l;
+      l.dx = dx * 1e-3;
+      for (int k = 0; k < 3; ++k) {
+        FailureValues v;
+        v.peak_MPa = value(dx, k);
+        l.seeds.push_back(static_cast<std::uint64_t>(k + 1));
+        l.runs.push_back(v);
+      }
+      s.levels.push_back(l);
+    }
+    return failure_study_json({s}, false)[0]["quantities"][0];
+  };
+  const auto converging = study([](double dx, int k) { return 60 + 0.5 * dx * dx + 0.3 * (k - 1); });
+  ObjectivityVerdict v = objectivity_verdict(converging);
+  EXPECT_TRUE(v.objective) << v.why;
+  EXPECT_EQ(converging["objectivity"]["objective"], true);
+  const auto tripling = study([](double dx, int k) { return 100 / (dx * dx) * std::pow(3.0 / 4.0, std::log2(1 / dx)) + k; });
+  v = objectivity_verdict(tripling);
+  EXPECT_FALSE(v.objective);
+  EXPECT_NE(v.why.find("diverging"), std::string::npos) << v.why;
+  const auto slow = study([](double dx, int k) { return 60 + 40 * std::sqrt(dx) + 0.1 * k; });  // order 1/2: GCI large
+  v = objectivity_verdict(slow);
+  EXPECT_FALSE(v.objective);
+  EXPECT_NE(v.why.find("GCI not below 10%"), std::string::npos) << v.why;
+  const auto resolved = study([](double dx, int k) { return 100 - 40 * (dx == 0.5) - 5 * (dx == 1.0) + 0.1 * k; });
+  v = objectivity_verdict(resolved);
+  EXPECT_FALSE(v.objective);
+  EXPECT_NE(v.why.find("resolved beyond 10%"), std::string::npos) << v.why;
+}
+
+// A run that never passed its peak gives only a lower bound of sigma_c: the converging sequence
+// above is no longer objective when one finest run did not reach its peak, and the reason says where.
+TEST(Convergence, APeakNotReachedIsNoValueOfTheObjectivityVerdict) {
+  FailureScheme s;
+  s.scheme = 1;
+  for (double dx : {2.0, 1.0, 0.5}) {
+    FailureLevel l;
+    l.dx = dx * 1e-3;
+    for (int k = 0; k < 3; ++k) {
+      FailureValues v;
+      v.peak_MPa = 60 + 0.5 * dx * dx + 0.3 * (k - 1);
+      v.peak_reached = !(dx == 0.5 && k == 2);
+      l.seeds.push_back(static_cast<std::uint64_t>(k + 1));
+      l.runs.push_back(v);
+    }
+    s.levels.push_back(l);
+  }
+  const auto q = failure_study_json({s}, false)[0]["quantities"][0];
+  EXPECT_EQ(q["levels"][2]["peak_not_reached"], 1);
+  EXPECT_FALSE(q["levels"][1].contains("peak_not_reached"));
+  const ObjectivityVerdict v = objectivity_verdict(q);
+  EXPECT_FALSE(v.objective);
+  EXPECT_NE(v.why.find("the peak is not reached at dx = 0.5 mm (1 runs)"), std::string::npos) << v.why;
+}
+
 }  // namespace rocksph

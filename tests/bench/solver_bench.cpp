@@ -1,6 +1,8 @@
 // Throughput of the SPH step on the paper's elastic specimen scaled in size: particle-steps per
-// second on 1 and 2 threads, and the solver's memory per particle (time and memory should both be
-// linear in the particle count).
+// second and pair evaluations per second on 1 and 2 threads, and the solver's memory per particle
+// (time and memory should both be linear in the particle count); and at h/dx = 1.2, 2.4 and 4.8
+// (the fixed-h path of the objectivity study, issue 22), where each particle has about 4x and 16x
+// the neighbours: pair evaluations per second is the rate that should then stay put.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -14,6 +16,7 @@ void BM_Step(benchmark::State& state) {
   const int particles = static_cast<int>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
   rocksph::RunParams p;
+  p.geometry.h_over_dx = static_cast<double>(state.range(2)) / 10.0;
   // Keep the paper's 1:2 aspect: nx * (2 nx) = particles.
   const int nx = static_cast<int>(std::lround(std::sqrt(particles / 2.0)));
   p.geometry.width = nx * p.geometry.dx;
@@ -27,12 +30,21 @@ void BM_Step(benchmark::State& state) {
   state.counters["threads"] = threads;
   state.counters["particle_steps_per_s"] =
       benchmark::Counter(n * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["pair_evaluations_per_s"] = benchmark::Counter(
+      static_cast<double>(solver.pair_evaluations()) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["pairs_per_particle"] = static_cast<double>(solver.pair_evaluations()) / n;
   state.counters["bytes_per_particle"] = static_cast<double>(solver.memory_bytes()) / n;
 }
 
 BENCHMARK(BM_Step)
-    ->ArgsProduct({{5000, 20000, 80000}, {1, 2}})
-    ->ArgNames({"particles", "threads"})
+    ->ArgsProduct({{5000, 20000, 80000}, {1, 2}, {12}})
+    ->ArgNames({"particles", "threads", "h_over_dx_x10"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+BENCHMARK(BM_Step)
+    ->ArgsProduct({{20000}, {1, 2}, {24, 48}})
+    ->ArgNames({"particles", "threads", "h_over_dx_x10"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(2.0);

@@ -10,12 +10,12 @@ die() { echo "FAIL $*"; fail=1; }
 
 echo '{"geometry": {"width": 0.02, "height": 0.04}, "numerics": {"steps": 3000}}' >small.json
 "$ROCKSPH" converge --config small.json --dx 2,1 --h-over-dx 1.2 --other-h-spacings 2,1 --schemes 1 --seeds 2 --jobs 2 --threads 2 \
-  --out study >out.txt 2>err.txt || die "converge: exit $? $(tail -3 err.txt)"
+  --fixed-h 0 --out study >out.txt 2>err.txt || die "converge: exit $? $(tail -3 err.txt)"
 for f in convergence.json convergence.md figures/convergence_elastic.png figures/convergence_failure.png \
   elastic/h1.2-plain/dx1.json elastic/h1.2-corrected/dx2.json failure/dx2/scheme1/seed2/result.json; do
   [ -s "study/$f" ] || die "study/$f missing"
 done
-jq -e '.schema == "rocksph.convergence/1" and (.elastic | length) == 2 and (.failure[0].quantities | length) == 11' \
+jq -e '.schema == "rocksph.convergence/1" and (.elastic | length) == 2 and (.failure[0].quantities | length) == 14' \
   study/convergence.json >/dev/null || die "document layout"
 # The plain series' P-wave speed tends to the lattice factor times the continuum (SPEC.md §4).
 jq -e '.elastic[0].quantities[0] | .quantity == "p_wave_speed" and (.limit_factor - 0.9452 | fabs) < 1e-4
@@ -26,7 +26,7 @@ grep -q '^scheme 1, peak_stress: ' out.txt || die "no summary on stdout"
 # Resumed: nothing re-run, the same elastic numbers.
 jq -S .elastic study/convergence.json >e1.json
 "$ROCKSPH" converge --config small.json --dx 2,1 --h-over-dx 1.2 --other-h-spacings 2,1 --schemes 1 --seeds 2 --jobs 2 --threads 2 \
-  --out study >out2.txt 2>err2.txt || die "resume: exit $?"
+  --fixed-h 0 --out study >out2.txt 2>err2.txt || die "resume: exit $?"
 [ "$(grep -c '2 runs, 2 complete, 0 to do' err2.txt)" -eq 2 ] || die "resume re-ran: $(head -5 err2.txt)"
 [ "$(jq -S .elastic study/convergence.json)" = "$(cat e1.json)" ] || die "elastic changed on resume"
 
@@ -46,8 +46,30 @@ jq '.p_wave_speed = "fast"' study/elastic/h1.2-plain/dx2.json >tampered/elastic/
 # The same for a pool or ensemble run's result.json: a tampered run is named, not a type_error.
 jq '.performance.threads = "one"' study/failure/dx2/scheme1/seed2/result.json >tampered/failure/dx2/scheme1/seed2/result.json
 "$ROCKSPH" converge --config small.json --dx 2,1 --h-over-dx 1.2 --other-h-spacings 2,1 --schemes 1 --seeds 2 --no-run \
-  --out tampered >out5.txt 2>err5.txt; rc=$?
+  --fixed-h 0 --out tampered >out5.txt 2>err5.txt; rc=$?
 ! grep -q 'json.exception' err5.txt || die "tampered run result: a raw exception: $(cat err5.txt)"
+
+# The fixed-h path (issue 22): h = 2 mm at dx = 2 and 1 mm, so h/dx 1 and 2; the time step from the
+# Courant limit of h (1.5e-7 s x 2 / 1.2), the steps and samples scaled to the same final strain.
+"$ROCKSPH" converge --config small.json --dx 2,1 --fixed-h 2 --fixed-h-spacings 2,1 --failure-only --schemes 1 --seeds 2 \
+  --jobs 2 --out fixedh >out6.txt 2>err6.txt || die "--fixed-h: exit $? $(tail -3 err6.txt)"
+for dx in 2 1; do
+  r=fixedh/failure-h2/dx$dx/scheme1/seed1/result.json
+  jq -e --argjson h "$((2 / dx))" '.parameters.geometry.h_over_dx == $h and (.parameters.numerics.dt - 2.5e-7 | fabs) < 1e-20
+    and .parameters.numerics.steps == 1800 and .parameters.numerics.curve_every == 12' "$r" >/dev/null ||
+    die "fixed-h run at dx $dx: $(jq -c '.parameters.geometry, .parameters.numerics' "$r")"
+done
+jq -e '.failure_fixed_h.h_mm == 2 and (.failure_fixed_h.schemes[0].quantities | length) == 14
+  and ([.failure_fixed_h.schemes[0].quantities[] | has("objectivity")] | all)
+  and ([.failure_fixed_h.schemes[0].quantities[] | has("paper_resolution_error")] | any | not)' fixedh/convergence.json >/dev/null ||
+  die "fixed-h document: $(jq -c '.failure_fixed_h | {h_mm, n: (.schemes[0].quantities | length)}' fixedh/convergence.json)"
+[ -s fixedh/figures/convergence_fixed_h.png ] && grep -q '### Failure at fixed h = 2 mm' fixedh/convergence.md ||
+  die "no fixed-h section or figure"
+jq -e 'has("failure_fixed_h") | not' study/convergence.json >/dev/null || die "a fixed-h part with --fixed-h 0"
+"$ROCKSPH" converge --config small.json --dx 2,1 --fixed-h 1.3 --failure-only --out bad_h >/dev/null 2>err7.txt; rc=$?
+[ $rc -eq 2 ] && grep -q -- '--fixed-h: 1.3 mm does not scale numerics.steps' err7.txt || die "--fixed-h 1.3: exit $rc $(cat err7.txt)"
+"$ROCKSPH" converge --config small.json --dx 2,1 --fixed-h -1 --failure-only --out bad_h >/dev/null 2>err8.txt; rc=$?
+[ $rc -eq 2 ] && grep -q -- '--fixed-h: must be one smoothing length' err8.txt || die "--fixed-h -1: exit $rc $(cat err8.txt)"
 
 # The fixed 1 mm grid at dx = 1 mm is the ordinary field: the same fingerprint.
 fp() { jq -r .summary.fingerprint "$1"; }

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The full solution-verification study (label long: about 40 min on an idle 2-core machine, 80-90 on
-# a loaded one): rocksph converge with its defaults into a scratch folder. The runs are deterministic,
+# The full solution-verification study (label long: about 70 min on an idle 2-core machine, more on
+# a loaded one; both refinement paths): rocksph converge with its defaults into a scratch folder. The runs are deterministic,
 # so every measured value and statement must equal the committed reference/convergence/convergence.json
 # exactly; only timings and provenance may differ.
 set -u

@@ -1,5 +1,6 @@
 // rocksph converge [--out DIR] [--dx 2,1,0.5,0.25] [--h-over-dx 1.2,1.5,2] [--other-h-spacings 2,1,0.5]
 //                  [--schemes 1,4] [--seeds 3] [--cell 1] [--elastic-only | --failure-only]
+//                  [--fixed-h MM [--fixed-h-spacings 2,1,0.5]]
 //                  [--jobs J] [--threads T] [--config FILE] [--no-run]
 // The solution-verification study (verification/convergence/study.hpp): its options, the study in
 // one call, then DIR/convergence.json, DIR/convergence.md and its figures, and its headline lines.
@@ -55,6 +56,9 @@ const bool registered = register_command(
                      "--other-h-spacings (default 1.2,1.5,2)")->type_name("LIST");
       sub.add_option("--other-h-spacings", o->other_dx, "Spacings in mm for the other h/dx (default 2,1,0.5)")->type_name("LIST");
       sub.add_option("--h-dx", opts->old_h_dx, "")->group("");  // the old name, refused with a pointer
+      sub.add_option("--fixed-h", o->fixed_h, "The fixed-h path: the failure runs again at this smoothing length in mm, "
+                     "h/dx growing as dx halves (default 2.4; 0: not run)")->type_name("MM");
+      sub.add_option("--fixed-h-spacings", o->fixed_h_dx, "Spacings in mm of the fixed-h path (default 2,1,0.5)")->type_name("LIST");
       sub.add_option("--schemes", o->schemes, "Schemes of the failure study (default 1,4)")->type_name("LIST");
       add_seeds_option(sub, o->seeds, "Seeds 1..N per scheme and dx (default 3)");
       sub.add_option("--cell", o->cell_mm, "Side of the cohesion field's cells in mm (default 1: the paper's lattice)");

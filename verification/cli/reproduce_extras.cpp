@@ -6,6 +6,7 @@
 #include "solver/fingerprint.hpp"
 #include "verification/report/ae_report.hpp"
 #include "verification/report/convergence_report.hpp"
+#include "verification/report/objectivity_report.hpp"
 #include "verification/ensemble/ensemble.hpp"
 #include "verification/report/ensemble_report.hpp"
 #include "verification/report/gate_report.hpp"
@@ -97,6 +98,12 @@ std::vector<ReportSection> reproduce_extra_sections(const ReportInputs& in, cons
   if (std::filesystem::exists(convergence)) {
     say("convergence: the committed study " + convergence.string());
     sections.push_back(convergence_section(load_json_file(convergence), out_dir / "convergence"));
+  }
+  // The committed mesh-objectivity verdicts (scripts/objectivity.sh; not re-run here).
+  const std::filesystem::path objectivity = reference_dir().path / "objectivity" / "objectivity.json";
+  if (std::filesystem::exists(objectivity)) {
+    say("objectivity: the committed study " + objectivity.string());
+    sections.push_back(objectivity_section(load_json_file(objectivity), out_dir / "objectivity"));
   }
   return sections;
 }

@@ -82,6 +82,30 @@ RunParams at_resolution(const RunParams& base, double dx) {
   return p;
 }
 
+RunParams at_fixed_h(const RunParams& base, double dx, double h) {
+  RunParams p = base;
+  const double base_h = base.geometry.h_over_dx * base.geometry.dx, ratio = h / base_h;  // dt grows with h
+  auto whole = [&](int count, const char* what) {
+    const double v = count / ratio;
+    if (!(std::abs(v - std::round(v)) < 1e-9 * std::max(1.0, v)) || std::round(v) < 1)
+      throw InputError("--fixed-h", num(h * 1e3, 6) + " mm does not scale " + what + " (" + std::to_string(count) +
+                                        " at h = " + num(base_h * 1e3, 6) + " mm) to a whole number");
+    return static_cast<int>(std::round(v));
+  };
+  p.geometry.dx = dx;
+  p.geometry.h_over_dx = h / dx;
+  p.numerics.dt = base.numerics.dt * ratio;
+  p.numerics.steps = whole(base.numerics.steps, "numerics.steps");
+  p.numerics.curve_every = whole(base.numerics.curve_every, "numerics.curve_every");
+  p.numerics.ae_bin = whole(base.numerics.ae_bin, "numerics.ae_bin");
+  try {
+    validate(p);
+  } catch (const InputError& e) {
+    throw InputError("--fixed-h", num(h * 1e3, 6) + " mm at dx = " + num(dx * 1e3, 6) + " mm: " + e.field + ": " + e.reason);
+  }
+  return p;
+}
+
 Richardson richardson(double fine, double medium, double coarse, double ratio) {
   Richardson r;
   const double e21 = medium - fine, e32 = coarse - medium;
@@ -197,6 +221,25 @@ nlohmann::ordered_json elastic_study_json(const RunParams& base, const std::vect
 
 // ------------------------------------------------------------------------------------ failure
 
+namespace {
+// The secant of the sigma-eps curve from its peak to the first later sample at or below 80% of the
+// peak, in GPa (negative: softening); NaN when the curve never falls that far.
+double post_peak_slope_GPa(const nlohmann::json& curve) {
+  const auto& strain = curve.at("strain");
+  const auto& stress = curve.at("stress_MPa");
+  std::size_t peak = 0;
+  for (std::size_t i = 0; i < stress.size(); ++i)
+    if (stress[i].get<double>() > stress[peak].get<double>()) peak = i;
+  const double top = stress.empty() ? 0.0 : stress[peak].get<double>();
+  for (std::size_t i = peak + 1; i < stress.size(); ++i)
+    if (stress[i].get<double>() <= 0.8 * top) {
+      const double de = strain[i].get<double>() - strain[peak].get<double>();
+      return de > 0 ? (stress[i].get<double>() - top) / de * 1e-3 : std::nan("");
+    }
+  return std::nan("");
+}
+}  // namespace
+
 FailureValues failure_values(const nlohmann::json& r) {
   FailureValues v;
   const auto& s = r.at("summary");
@@ -216,6 +259,12 @@ FailureValues failure_values(const nlohmann::json& r) {
   v.band_angle_deg = std::abs(band.angle_deg);
   v.band_width_over_dx = band.width_spacings;
   v.band_width_mm = band.width_spacings * dx * 1e3;
+  v.band_width_over_h = band.width_spacings / g.at("h_over_dx").get<double>();
+  const auto b = s.find("b_value");
+  v.b_value = b != s.end() && b->is_number() ? b->get<double>() : nan;
+  v.post_peak_slope_GPa = post_peak_slope_GPa(r.at("curve"));
+  const auto& curve_stress = r.at("curve").at("stress_MPa");
+  v.peak_reached = !curve_stress.empty() && curve_stress.back().get<double>() <= 0.95 * v.peak_MPa;
   const auto& perf = r.at("performance");
   v.seconds = perf.value("wall_seconds", 0.0);
   v.particle_steps = static_cast<double>(r.at("cohesion_MPa").size()) * r.at("parameters").at("numerics").at("steps").get<double>();
@@ -235,6 +284,9 @@ const std::vector<FailureQuantity>& failure_quantities() {
       {"ae_energy_per_cm2", "J/m per cm^2", "energy released by the AE events per cm^2 (J per metre of thickness)", &FailureValues::ae_energy_per_cm2},
       {"drop_energy_per_cm2", "J/m per cm^2", "energy released by every drop per cm^2 (J per metre of thickness)", &FailureValues::drop_energy_per_cm2},
       {"ae_clusters_per_cm2", "1/cm^2", "clustered AE events per cm^2", &FailureValues::ae_clusters_per_cm2},
+      {"post_peak_slope", "GPa", "secant from the peak to the first sample at 80% of it (softening: negative)", &FailureValues::post_peak_slope_GPa},
+      {"b_value", "1", "Aki-Utsu b-value of the run's clustered AE events", &FailureValues::b_value},
+      {"band_width_over_h", "h", "main band's width in smoothing lengths h", &FailureValues::band_width_over_h},
   };
   return q;
 }
@@ -256,7 +308,7 @@ ojson richardson_json(const Richardson& r, const std::vector<double>& dx_mm) {
           {"observed_order", number(r.order)}, {"extrapolated", number(r.extrapolated)}, {"gci_fine", number(r.gci_fine)}};
 }
 
-ojson failure_quantity_json(const FailureScheme& s, const FailureQuantity& q) {
+ojson failure_quantity_json(const FailureScheme& s, const FailureQuantity& q, bool paper_levels) {
   const auto& levels = s.levels;
   const std::size_t n = levels.size();
   ojson per_level = ojson::array();
@@ -266,6 +318,9 @@ ojson failure_quantity_json(const FailureScheme& s, const FailureQuantity& q) {
     means.push_back(st.mean);
     ojson j = {{"dx_mm", l.dx * 1e3}, {"values", values_of(l, q.member)}};
     j.update(stats_json(st));
+    long unreached = 0;
+    for (const auto& r : l.runs) unreached += !r.peak_reached;
+    if (unreached > 0) j["peak_not_reached"] = unreached;
     per_level.push_back(j);
   }
   // Paired by seed: the change from each level to the finest, with its 95% interval, against the
@@ -285,7 +340,7 @@ ojson failure_quantity_json(const FailureScheme& s, const FailureQuantity& q) {
   const double fine_dx = levels.back().dx * 1e3;
   // The paper's 1 mm level, when studied.
   std::size_t paper = n;
-  for (std::size_t k = 0; k < n; ++k)
+  for (std::size_t k = 0; k < n && paper_levels; ++k)
     if (std::abs(levels[k].dx - 1e-3) < 1e-12) paper = k;
   if (n >= 3) {
     std::vector<double> dx3 = {levels[n - 1].dx * 1e3, levels[n - 2].dx * 1e3, levels[n - 3].dx * 1e3};
@@ -319,16 +374,93 @@ ojson failure_quantity_json(const FailureScheme& s, const FailureQuantity& q) {
                  " seeds (seed-to-seed sd " + num(spread.sd, 3) + " " + q.unit + ")";
   }
   out["statement"] = statement;
+  const ObjectivityVerdict v = objectivity_verdict(out);
+  out["objectivity"] = {{"objective", v.objective}, {"why", v.why}};
   return out;
 }
 
 }  // namespace
 
-nlohmann::ordered_json failure_study_json(const std::vector<FailureScheme>& schemes) {
+FailureScheme failure_scheme_from_json(const nlohmann::ordered_json& scheme, const std::vector<double>& dx_mm) {
+  FailureScheme s;
+  s.scheme = scheme.at("scheme").get<int>();
+  s.m = scheme.at("m").get<double>();
+  const auto seeds = scheme.at("seeds").get<std::vector<std::uint64_t>>();
+  const auto& quantities = scheme.at("quantities");
+  if (quantities.empty()) return s;
+  const auto value = [](const nlohmann::ordered_json& j) { return j.is_number() ? j.get<double>() : std::nan(""); };
+  const auto& first = quantities.at(0).at("levels");
+  for (std::size_t k = 0; k < first.size(); ++k) {
+    const double dx = value(first[k].at("dx_mm"));
+    bool wanted = dx_mm.empty();
+    for (double d : dx_mm) wanted = wanted || std::abs(d - dx) < 1e-9;
+    if (!wanted) continue;
+    FailureLevel l;
+    l.dx = dx * 1e-3;
+    l.seeds = seeds;
+    l.runs.resize(seeds.size());
+    for (const auto& q : quantities) {
+      const FailureQuantity* known = nullptr;
+      for (const auto& fq : failure_quantities())
+        if (q.at("quantity") == fq.name) known = &fq;
+      if (!known) continue;
+      const auto& values = q.at("levels").at(k).at("values");
+      for (std::size_t i = 0; i < l.runs.size() && i < values.size(); ++i) l.runs[i].*(known->member) = value(values[i]);
+      const long unreached = q.at("levels").at(k).value("peak_not_reached", 0L);
+      for (long i = 0; i < unreached && i < static_cast<long>(l.runs.size()); ++i) l.runs[static_cast<std::size_t>(i)].peak_reached = false;
+    }
+    s.levels.push_back(std::move(l));
+  }
+  return s;
+}
+
+ObjectivityVerdict objectivity_verdict(const nlohmann::ordered_json& q, double gci_limit, double change_limit) {
+  ObjectivityVerdict v;
+  const auto& levels = q.at("levels");
+  if (levels.size() < 3 || !q.contains("richardson_finest")) {
+    v.why = "fewer than three levels: no Richardson sequence";
+    return v;
+  }
+  const auto value = [](const nlohmann::ordered_json& j) { return j.is_number() ? j.get<double>() : std::nan(""); };
+  const auto& r = q.at("richardson_finest");
+  const std::string behaviour = r.at("behaviour").get<std::string>();
+  const double gci = value(r.at("gci_fine"));
+  const double finest = value(levels.back().at("mean"));
+  const auto& change = levels[levels.size() - 2].at("change_to_finest");
+  // The last refinement's change, finest minus the level before it (change_to_finest is the
+  // reverse), relative to the finest mean.
+  const double scale = std::abs(finest);
+  const double lo = -value(change.at("ci_hi")) / scale, hi = -value(change.at("ci_lo")) / scale;
+  const double mean = -value(change.at("mean")) / scale;
+  const bool monotone = behaviour == "monotone" || behaviour == "constant";
+  const bool gci_ok = monotone && std::isfinite(gci) && gci < gci_limit;
+  const bool change_beyond = std::isfinite(lo) && std::isfinite(hi) && (lo > change_limit || hi < -change_limit);
+  const bool change_known = std::isfinite(lo) && std::isfinite(hi);
+  // A run that never passed its peak gives a lower bound, not a value: no verdict of convergence on
+  // the quantities of the peak and after it.
+  const std::string name = q.value("quantity", "");
+  const bool peak_bound = name == "peak_stress" || name == "peak_strain" || name == "post_peak_slope";
+  std::string unreached;
+  for (const auto& l : levels)
+    if (peak_bound && l.contains("peak_not_reached"))
+      unreached += (unreached.empty() ? "" : ", ") + num(value(l.at("dx_mm")), 3) + " mm (" +
+                   std::to_string(l.at("peak_not_reached").get<long>()) + " runs)";
+  v.objective = gci_ok && change_known && !change_beyond && unreached.empty();
+  std::string why = behaviour + (monotone ? ", GCI of the finest " + pct(gci, 1) : std::string(" (no GCI)"));
+  why += "; the last refinement changes it by " + pct(mean, 1) + " [" + pct(lo, 1) + ", " + pct(hi, 1) + "] of the finest";
+  if (!change_known) why += " (no interval: a value is missing)";
+  else if (change_beyond) why += ", resolved beyond " + pct(change_limit, 0).substr(1);
+  if (monotone && !gci_ok) why += "; GCI not below " + pct(gci_limit, 0).substr(1);
+  if (!unreached.empty()) why += "; the peak is not reached at dx = " + unreached + ": only a lower bound there";
+  v.why = why;
+  return v;
+}
+
+nlohmann::ordered_json failure_study_json(const std::vector<FailureScheme>& schemes, bool paper_levels) {
   ojson out = ojson::array();
   for (const auto& s : schemes) {
     ojson qs = ojson::array();
-    for (const auto& q : failure_quantities()) qs.push_back(failure_quantity_json(s, q));
+    for (const auto& q : failure_quantities()) qs.push_back(failure_quantity_json(s, q, paper_levels));
     ojson cost = ojson::array();
     for (const auto& l : s.levels) {
       double sec = 0, ps = 0;

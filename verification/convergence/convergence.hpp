@@ -36,6 +36,14 @@ double modulus_limit_factor(double h_over_dx, bool corrected);
 // ("--dx") when dx does not divide the paper's steps and bins into whole numbers.
 RunParams at_resolution(const RunParams& base, double dx);
 
+// `base` on the lattice of spacing dx (m) at a fixed smoothing length h (m): h/dx = h / dx, the time
+// step set by the Courant limit of h (base.dt scaled by h over base's h: the base's Courant number),
+// steps, curve_every and ae_bin scaled by the time step so that the final strain, the sampling in
+// strain and the AE bin in time are the base's. The SPH analogue of refining at a fixed horizon
+// (issue 22): the band follows h, not dx. InputError ("--fixed-h") when h/dx leaves the parameter
+// table's range or a count is not whole.
+RunParams at_fixed_h(const RunParams& base, double dx, double h);
+
 // Richardson extrapolation over three levels refined by a constant ratio r > 1 (fine, medium,
 // coarse values), following Roache: R = (medium - fine) / (coarse - medium). 0 < R < 1: monotone
 // convergence at the observed order p = ln(1/R) / ln r, extrapolated value fine + (fine - medium)
@@ -82,6 +90,15 @@ struct FailureValues {
   double ae_energy_per_cm2 = 0;    // J/m released by the AE events
   double drop_energy_per_cm2 = 0;  // J/m released by every drop
   double ae_clusters_per_cm2 = 0;  // clustered AE events
+  // Issue 22's quantities named in advance: the softening after the peak, the b-value of the run's
+  // clustered events (NaN when it has too few), the band in units of the smoothing length.
+  double post_peak_slope_GPa = 0;  // secant from the peak to the first sample at 80% of it; NaN if none
+  double b_value = 0;
+  double band_width_over_h = 0;
+  // Whether the run passed its peak: the last sample of the curve 5% or more below it. Otherwise
+  // sigma_c and eps_c are only lower bounds (a rule that strengthens with refinement can need a
+  // longer loading than the paper's).
+  bool peak_reached = true;
   double seconds = 0;             // wall time of the run
   double particle_steps = 0;
 };
@@ -109,6 +126,26 @@ struct FailureScheme {
 // levels of the seed means (and over the three coarsest when there are four); the paired change
 // from each level to the finest with its 95% t-interval; how far the paper's dx = 1 mm is from the
 // extrapolated (or the finest) value; a statement.
-nlohmann::ordered_json failure_study_json(const std::vector<FailureScheme>& schemes);
+// With paper_levels false (a path whose 1 mm level is not the paper's lattice, e.g. fixed h), no
+// level is called the paper's resolution.
+nlohmann::ordered_json failure_study_json(const std::vector<FailureScheme>& schemes, bool paper_levels = true);
+
+// One scheme of a failure study document (failure_study_json) read back: per level its seeds and
+// every quantity's per-seed values, the levels restricted to dx_mm (all when empty). So a study can
+// be judged again on the levels another study has too. peak_reached is read back from the levels'
+// peak_not_reached counts (the first that many seeds of the level marked).
+FailureScheme failure_scheme_from_json(const nlohmann::ordered_json& scheme, const std::vector<double>& dx_mm = {});
+
+// The mesh-objectivity verdict of one quantity (issue 22), from its document in failure_study_json:
+// objective when the Richardson sequence of the three finest levels is monotone (or constant) with
+// a GCI of the finest below `gci_limit`, and the paired change over the last refinement is not
+// resolved beyond `change_limit` of the finest mean (its 95% interval over the seeds does not lie
+// wholly beyond ±change_limit); not objective otherwise, with the reason in numbers.
+struct ObjectivityVerdict {
+  bool objective = false;
+  std::string why;
+};
+ObjectivityVerdict objectivity_verdict(const nlohmann::ordered_json& quantity, double gci_limit = 0.10,
+                                       double change_limit = 0.10);
 
 }  // namespace rocksph

@@ -170,6 +170,13 @@ StudyPlan plan_study(const StudyRequest& o) {
     RunParams cells = plan.base;
     cells.heterogeneity.cell = o.cell_mm * 1e-3;
     for (double dx : dxs) plan.failure.emplace_back(dx, plan_ensemble(at_resolution(cells, dx), schemes, seeds_up_to(o.seeds)));
+    const std::vector<double> h = parse_numbers(o.fixed_h, "--fixed-h");
+    if (h.size() != 1 || !(h[0] >= 0)) throw InputError("--fixed-h", "must be one smoothing length in mm (0: no fixed-h path)");
+    if (h[0] > 0) {
+      plan.fixed_h = h[0] * 1e-3;
+      for (double dx : parse_dx_list(o.fixed_h_dx, "--fixed-h-spacings"))
+        plan.failure_fixed_h.emplace_back(dx, plan_ensemble(at_fixed_h(cells, dx, plan.fixed_h), schemes, seeds_up_to(o.seeds)));
+    }
   }
   return plan;
 }
@@ -188,15 +195,18 @@ void measure_elastic(StudyPlan& plan, const StudyRequest& o, const Say& say) {
   }
 }
 
-std::vector<FailureScheme> run_failure(const StudyPlan& plan, const StudyRequest& o, const nlohmann::json& prov,
-                                       const Say& say) {
+namespace {
+
+std::vector<FailureScheme> run_levels(const std::vector<std::pair<double, EnsemblePlan>>& levels, std::size_t schemes,
+                                      const fs::path& root, const StudyRequest& o, const nlohmann::json& prov, const Say& say) {
   // No failure ensembles (--elastic-only): no schemes either, rather than schemes without levels.
-  if (plan.failure.empty()) return {};
-  std::vector<FailureScheme> failure(plan.schemes);
-  for (const auto& [dx, ensemble] : plan.failure) {
-    const fs::path dir = plan.out / "failure" / ("dx" + mm(dx));
+  if (levels.empty()) return {};
+  std::vector<FailureScheme> failure(schemes);
+  for (const auto& [dx, ensemble] : levels) {
+    const fs::path dir = root / ("dx" + mm(dx));
     if (!o.no_run) {
-      tell(say, "failure runs at dx = " + mm(dx) + " mm into " + dir.string());
+      tell(say, "failure runs at dx = " + mm(dx) + " mm (h/dx " + number_text(ensemble.base.geometry.h_over_dx) + ") into " +
+                    dir.string());
       run_local_ensemble(ensemble, dir, o.jobs, prov, say);
     }
     for (std::size_t s = 0; s < ensemble.schemes.size(); ++s) {
@@ -215,6 +225,18 @@ std::vector<FailureScheme> run_failure(const StudyPlan& plan, const StudyRequest
     }
   }
   return failure;
+}
+
+}  // namespace
+
+std::vector<FailureScheme> run_failure(const StudyPlan& plan, const StudyRequest& o, const nlohmann::json& prov,
+                                       const Say& say) {
+  return run_levels(plan.failure, plan.schemes, plan.out / "failure", o, prov, say);
+}
+
+std::vector<FailureScheme> run_failure_fixed_h(const StudyPlan& plan, const StudyRequest& o, const nlohmann::json& prov,
+                                               const Say& say) {
+  return run_levels(plan.failure_fixed_h, plan.schemes, plan.out / ("failure-h" + mm(plan.fixed_h)), o, prov, say);
 }
 
 // The fixed grid at the paper's dx is the ordinary field (heterogeneity.cell = dx): those runs must be
@@ -247,22 +269,27 @@ ojson golden_fingerprint_check(const StudyPlan& plan, const Say& say) {
 }
 
 ojson study_document(const StudyPlan& plan, const std::vector<FailureScheme>& failure, const ojson& golden_check,
-                     const StudyRequest& o, const nlohmann::json& prov, double invocation_seconds) {
+                     const StudyRequest& o, const nlohmann::json& prov, double invocation_seconds,
+                     const std::vector<FailureScheme>& failure_fixed_h) {
   std::vector<ElasticSeries> elastic;
   double elastic_seconds = 0, failure_seconds = 0;
   for (const auto& s : plan.series) {
     elastic.push_back(s.s);
     for (const auto& l : s.s.levels) elastic_seconds += l.seconds;
   }
-  for (const auto& s : failure)
-    for (const auto& l : s.levels)
-      for (const auto& r : l.runs) failure_seconds += r.seconds;
+  for (const auto* study : {&failure, &failure_fixed_h})
+    for (const auto& s : *study)
+      for (const auto& l : s.levels)
+        for (const auto& r : l.runs) failure_seconds += r.seconds;
   ojson doc;
   doc["schema"] = convergence_schema;
   doc["settings"] = {{"dx_mm", o.dx}, {"h_over_dx", o.h_over_dx}, {"h_dx_mm", o.other_dx}, {"schemes", o.schemes},
                      {"seeds", o.seeds}, {"cell_mm", o.cell_mm}, {"base_parameters", params_to_json(plan.base)}};
+  if (plan.fixed_h > 0) doc["settings"]["fixed_h"] = {{"h_mm", o.fixed_h}, {"dx_mm", o.fixed_h_dx}};
   doc["elastic"] = elastic_study_json(plan.base, elastic);
   doc["failure"] = failure_study_json(failure);
+  if (plan.fixed_h > 0)
+    doc["failure_fixed_h"] = {{"h_mm", plan.fixed_h * 1e3}, {"dx_mm", o.fixed_h_dx}, {"schemes", failure_study_json(failure_fixed_h, false)}};
   doc["failure_golden_check"] = golden_check;
   doc["summary"] = summary_lines(doc["elastic"], doc["failure"]);
   const double total = elastic_seconds + failure_seconds / std::max(1, o.jobs);
@@ -284,9 +311,10 @@ ojson run_convergence_study(const StudyRequest& request, const Say& say) {
   measure_elastic(plan, request, say);
   const nlohmann::json prov = provenance(1, process_command_line());
   const std::vector<FailureScheme> failure = run_failure(plan, request, prov, say);
+  const std::vector<FailureScheme> fixed_h = run_failure_fixed_h(plan, request, prov, say);
   const ojson golden_check = golden_fingerprint_check(plan, say);
   const double seconds = std::chrono::duration<double>(clock_type::now() - start).count();
-  return study_document(plan, failure, golden_check, request, prov, seconds);
+  return study_document(plan, failure, golden_check, request, prov, seconds, fixed_h);
 }
 
 }  // namespace rocksph

@@ -92,14 +92,23 @@ void elastic_part(const json& elastic, std::ostringstream& md, std::string& dat,
   plot += "unset multiplot\n";
 }
 
-void failure_part(const json& failure, std::ostringstream& md, std::string& dat, std::string& plot) {
+// One path's failure study: its table per scheme with each quantity's mesh-objectivity verdict, and
+// its figure's data (dat_name) and panels. A quantity without a finite value at any level (the
+// b-value of runs too small for one) keeps its row and gets no panel: gnuplot refuses an empty plot.
+void failure_part(const json& failure, const std::string& dat_name, std::ostringstream& md, std::string& dat, std::string& plot) {
   const auto dxs = dx_columns(levels_of(failure, "failure"));
-  md << "### Failure: per scheme over seeds, the material held fixed\n\n"
-        "The cohesion field is drawn on 1 mm cells (`heterogeneity.cell`), so every dx sees the same material; "
+  std::set<std::string> plotted;
+  for (const auto& s : failure)
+    for (const auto& q : s.at("quantities"))
+      for (const auto& l : q.at("levels"))
+        if (std::isfinite(number(l.at("mean")))) plotted.insert(q.at("quantity").get<std::string>());
+  md << "The cohesion field is drawn on 1 mm cells (`heterogeneity.cell`), so every dx sees the same material; "
         "each cell: the mean over the seeds ± their sd. Richardson over the three finest levels of the means "
         "(R = (f_medium - f_fine) / (f_coarse - f_medium); monotone when 0 < R < 1, then the observed order p, "
         "the extrapolated value and Roache's GCI with the factor 1.25). *1 mm error*: the paper's resolution "
-        "against the extrapolated value (or, when the sequence is not monotone, against the finest level).\n\n";
+        "against the extrapolated value (or, when the sequence is not monotone, against the finest level). "
+        "*objective*: the finest GCI below 10% and the last refinement's paired change not resolved beyond 10% "
+        "(verification/convergence/convergence.hpp, objectivity_verdict).\n\n";
   std::map<std::string, std::string> panels;
   std::map<std::string, std::string> units;
   std::vector<std::string> order;
@@ -109,9 +118,9 @@ void failure_part(const json& failure, std::ostringstream& md, std::string& dat,
     md << "**Scheme " << scheme << "** (m = " << f(number(s.at("m")), "%g") << ", seeds " << s.at("seeds").dump()
        << ")\n\n| quantity |";
     for (double d : dxs) md << " " << f(d, "%g") << " mm |";
-    md << " finest three | order | extrapolated | 1 mm error |\n|---|";
+    md << " finest three | order | extrapolated | 1 mm error | objective |\n|---|";
     for (std::size_t k = 0; k < dxs.size(); ++k) md << "---|";
-    md << "---|---|---|---|\n";
+    md << "---|---|---|---|---|\n";
     std::vector<std::string> statements;
     for (const auto& q : s.at("quantities")) {
       const std::string name = q.at("quantity");
@@ -126,27 +135,36 @@ void failure_part(const json& failure, std::ostringstream& md, std::string& dat,
         const json& r = q.at("richardson_finest");
         md << " " << r.at("behaviour").get<std::string>() << " | " << f(number(r.at("observed_order")), "%.2f") << " | "
            << f(number(r.at("extrapolated")), "%.4g") << " | "
-           << (q.contains("paper_resolution_error") ? pct(number(q.at("paper_resolution_error"))) : "—") << " |\n";
+           << (q.contains("paper_resolution_error") ? pct(number(q.at("paper_resolution_error"))) : "—") << " |";
       } else {
-        md << " — | — | — | — |\n";
+        md << " — | — | — | — |";
       }
-      statements.push_back(name + ": " + q.at("statement").get<std::string>());
+      const bool objective = q.contains("objectivity") && q.at("objectivity").value("objective", false);
+      md << " " << (q.contains("objectivity") ? (objective ? "yes" : "no") : "—") << " |\n";
+      statements.push_back(name + ": " + q.at("statement").get<std::string>() +
+                           (q.contains("objectivity") ? "; " + std::string(objective ? "objective" : "not objective") + ": " +
+                                                            q.at("objectivity").value("why", std::string())
+                                                      : std::string()));
       dat += "# scheme " + std::to_string(scheme) + " " + name + ": dx_mm mean min max\n";
       for (const auto& l : q.at("levels"))
         dat += f(number(l.at("dx_mm")), "%.6g") + " " + f(number(l.at("mean")), "%.8g") + " " +
                f(number(l.at("min")), "%.8g") + " " + f(number(l.at("max")), "%.8g") + "\n";
       dat += "\n\n";
+      if (!plotted.count(name)) {
+        ++block;
+        continue;
+      }
       if (!panels.count(name)) order.push_back(name);
       units[name] = q.at("unit");
       std::string& p = panels[name];
-      p += std::string(p.empty() ? "" : ", \\\n     ") + "'convergence_failure.dat' index " + std::to_string(block++) +
+      p += std::string(p.empty() ? "" : ", \\\n     ") + "'" + dat_name + "' index " + std::to_string(block++) +
            " using 1:2:3:4 with yerrorlines lw 2 title " + gp_str("scheme " + std::to_string(scheme));
     }
     md << "\n";
     for (const auto& st : statements) md << "- " << st << "\n";
     md << "\n";
   }
-  plot = "set multiplot layout 2," + std::to_string((order.size() + 1) / 2) +
+  plot = "set multiplot layout " + std::to_string((order.size() + 4) / 5) + ",5" +
          "\nset logscale x 2\nset xlabel 'dx (mm)'\nset grid lc rgb '#dddddd'\nset termoption noenhanced\n"
          "set key top left font ',8'\n";
   for (const auto& name : order)
@@ -169,11 +187,22 @@ ReportSection convergence_section(const json& study, const std::filesystem::path
   if (study.contains("summary"))
     for (const auto& line : study.at("summary")) md << "- " << line.get<std::string>() << "\n";
   md << "\n";
-  std::string elastic_dat, elastic_plot, failure_dat, failure_plot;
+  std::string elastic_dat, elastic_plot, failure_dat, failure_plot, fixed_dat, fixed_plot;
   const bool has_elastic = study.contains("elastic") && !study.at("elastic").empty();
   const bool has_failure = study.contains("failure") && !study.at("failure").empty();
+  const bool has_fixed_h = study.contains("failure_fixed_h") && !at(study.at("failure_fixed_h"), "schemes", "failure_fixed_h.").empty();
   if (has_elastic) elastic_part(study.at("elastic"), md, elastic_dat, elastic_plot);
-  if (has_failure) failure_part(study.at("failure"), md, failure_dat, failure_plot);
+  if (has_failure) {
+    md << "### Failure at fixed h/dx: per scheme over seeds, the material held fixed\n\n";
+    failure_part(study.at("failure"), "convergence_failure.dat", md, failure_dat, failure_plot);
+  }
+  if (has_fixed_h) {
+    const json& fh = study.at("failure_fixed_h");
+    md << "### Failure at fixed h = " << f(number(at(fh, "h_mm", "failure_fixed_h.")), "%g")
+       << " mm: h/dx grows as dx halves\n\nThe time step is set by the Courant limit of h, so it is the same at every dx; "
+          "the band follows h in SPH, so this is the path on which a rule can be mesh-objective. ";
+    failure_part(fh.at("schemes"), "convergence_fixed_h.dat", md, fixed_dat, fixed_plot);
+  }
   if (study.contains("failure_golden_check") && study["failure_golden_check"].value("compared", 0) > 0) {
     const json& g = study["failure_golden_check"];
     md << "The fixed 1 mm grid at dx = 1 mm is the ordinary per-particle field: " << g.value("identical", 0) << " of "
@@ -194,7 +223,11 @@ ReportSection convergence_section(const json& study, const std::filesystem::path
   }
   if (has_failure) {
     write_file_atomic(out_dir / "convergence_failure.dat", failure_dat);
-    sec.figures.push_back(gp.render("convergence_failure", 1800, 850, header + "# Re-run: gnuplot convergence_failure.gp\n", failure_plot));
+    sec.figures.push_back(gp.render("convergence_failure", 1800, 1200, header + "# Re-run: gnuplot convergence_failure.gp\n", failure_plot));
+  }
+  if (has_fixed_h) {
+    write_file_atomic(out_dir / "convergence_fixed_h.dat", fixed_dat);
+    sec.figures.push_back(gp.render("convergence_fixed_h", 1800, 1200, header + "# Re-run: gnuplot convergence_fixed_h.gp\n", fixed_plot));
   }
   return sec;
 }
