@@ -79,6 +79,7 @@ mutants=(
   'verification/convergence/convergence.cpp|  const bool gci_ok = monotone && std::isfinite(gci) && gci < gci_limit;|  const bool gci_ok = monotone && std::isfinite(gci);|killed'
   'verification/convergence/convergence.cpp|(lo > change_limit \|\| hi < -change_limit);|(false);|killed'
   'verification/convergence/convergence.cpp|  v.objective = gci_ok && change_known && !change_beyond && unreached.empty();|  v.objective = gci_ok && change_known && !change_beyond;|killed'
+  'verification/checks/elastic_checks.cpp|8 * p.geometry.dx, std::ceil(4 * h / p.geometry.dx - 1e-9) * p.geometry.dx});|8 * p.geometry.dx, 0.0 * h});|killed'
   'solver/rule_crack_band.cpp|check_range(*find_parameter(field), p);|(void)field;|killed'
   'verification/convergence/objectivity.cpp|    if (!seen.insert(rule).second) throw|    if (!seen.insert(rule).second && false) throw|killed'
   'verification/convergence/objectivity.cpp|    all_not = all_not && q && !q->at("objective").get<bool>();|    all_not = all_not && q;|killed'

@@ -163,6 +163,22 @@ TEST(Convergence, FailureStudyExtrapolatesTheSeedMeansAndPairsTheSeeds) {
 // faces have truncated kernel support in a layer about 2h = 2.4 dx thick, a share of the width that
 // halves with dx: its error against f c_b is first order in dx (measured -7.97% -> -4.02%, 0.99).
 // A broken kernel gradient moves c_p off f c_p, f summed from SPEC.md's formula, not the solver's.
+// The solver at the fixed-h path's h/dx (issue 22), on dx = 2 mm: the confined column's front at
+// the limit f(h/dx) c_p (measured -0.37% at 2.4 and -0.54% at 4.8, once the column is at least 4h
+// wide: 8 particles, 0.83 of a support, ran 21.6% slow at 4.8), and the corrected scheme's modulus at
+// E' (+0.1%; the plain one carries the 2h-thick free-face layer, -3.9% and -8.2% here).
+TEST(Convergence, ElasticChecksHoldAtTheNewHOverDx) {
+  const Elastic e(RunParams{}.material);
+  for (double h_over_dx : {2.4, 4.8}) {
+    RunParams p = at_resolution(RunParams{}, 2e-3);
+    p.geometry.h_over_dx = h_over_dx;
+    EXPECT_GE(p_wave_column_width(p), 4 * h_over_dx * p.geometry.dx) << h_over_dx;
+    EXPECT_NEAR(measured_p_wave_speed(p, 2) / (lattice_factor(h_over_dx) * e.p_wave), 1.0, 0.01) << h_over_dx;
+    p.numerics.gradient_correction = true;
+    EXPECT_NEAR(measured_modulus(p, 2) / e.bar_modulus, 1.0, 0.005) << h_over_dx;
+  }
+}
+
 TEST(Convergence, ElasticOrderAtTwoResolutionsMatchesTheTheory) {
   const RunParams base;
   const Elastic e(base.material);

@@ -23,4 +23,13 @@ for f in ae_gutenberg_richter ae_b_stages; do
   compgen -G "$ROCKSPH_SOURCE_DIR/reports/reference/figures/extra*_$f.png" >/dev/null || fail "reports/reference/figures: no $f figure"
 done
 grep -q '^## AE as physical events: energy, magnitudes and the b-value$' "$report" || fail "the report has no AE catalogue section"
+# The mesh-objectivity verdicts (issue 22), once the study is committed: the section and a figure
+# per scheme of the study.
+if [ -f "$ROCKSPH_SOURCE_DIR/reference/objectivity/objectivity.json" ]; then
+  grep -q '^## Mesh objectivity: does a failure rule.s result belong to the rock?$' "$report" || fail "the report has no objectivity section"
+  for n in $(jq -r '[.rules[].paths[].schemes[].scheme] | unique | .[]' "$ROCKSPH_SOURCE_DIR/reference/objectivity/objectivity.json"); do
+    compgen -G "$ROCKSPH_SOURCE_DIR/reports/reference/figures/extra*_objectivity_scheme$n.png" >/dev/null ||
+      fail "reports/reference/figures: no objectivity figure of scheme $n"
+  done
+fi
 echo "reference report: PASS"

@@ -94,9 +94,13 @@ Check wave_speed_check(const char* name, const RunParams& base, double continuum
 }  // namespace
 
 double p_wave_column_width(const RunParams& p) {
-  // 1D strain whatever the width. At least 8 particles across: with 4 (h/dx = 2, dx = 1 mm) the front
-  // ran 18% slow, with 8 it is at f c_p (measured: 2867 -> 3509 m/s, limit 3500; unchanged at h/dx 1.2).
-  return std::max(4e-3, 8 * p.geometry.dx);
+  // 1D strain whatever the width, as long as a particle's support reaches no further than the mirror
+  // image across the far wall: the width at least twice the support 2h. With 4 particles across (h/dx
+  // = 2, dx = 1 mm: the width one support) the front ran 18% slow, with 8 it is at f c_p (measured:
+  // 2867 -> 3509 m/s, limit 3500); at h/dx = 4.8 with 8 (the width 0.83 support) 21.6% slow. So at
+  // least 8 particles and 4h, in whole particles; the same 8 as before up to h/dx = 2.
+  const double h = p.geometry.h_over_dx * p.geometry.dx;
+  return std::max({4e-3, 8 * p.geometry.dx, std::ceil(4 * h / p.geometry.dx - 1e-9) * p.geometry.dx});
 }
 
 double measured_p_wave_speed(const RunParams& p, int threads) {

@@ -16,7 +16,7 @@ namespace rocksph {
 // the same physical column): the front speed in a laterally confined column 200 mm high and
 // p_wave_column_width() wide (1D strain), in a free 10 x 600 mm bar, and the slope of sigma_a-eps_a of p's specimen with failure
 // off over eps_a in [0.3e-3, end]. Each returns 0 when the front never reaches every station.
-double p_wave_column_width(const RunParams& p);  // max(4 mm, 8 dx)
+double p_wave_column_width(const RunParams& p);  // max(4 mm, 8 dx, 4h in whole dx)
 double measured_p_wave_speed(const RunParams& p, int threads);
 double measured_bar_wave_speed(const RunParams& p, int threads);
 double measured_modulus(const RunParams& p, int threads);
