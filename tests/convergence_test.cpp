@@ -54,6 +54,14 @@ TEST(Convergence, RichardsonNamesOscillationDivergenceAndAConstant) {
   EXPECT_NEAR(observed_order(0.04, 0.01, 2.0), 2.0, 1e-12);
 }
 
+// A level without a value (NaN: a b-value of too few events) is no sequence: neither monotone nor
+// anything else.
+TEST(Convergence, RichardsonOfAMissingValueIsIncomplete) {
+  const Richardson r = richardson(1.0, std::nan(""), 3.0, 2.0);
+  EXPECT_EQ(r.behaviour, "incomplete");
+  EXPECT_TRUE(std::isnan(r.gci_fine));
+}
+
 TEST(Convergence, AtResolutionKeepsCourantStrainAndSampling) {
   const RunParams base;
   const RunParams p = at_resolution(base, 0.5e-3);

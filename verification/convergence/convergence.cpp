@@ -108,6 +108,11 @@ RunParams at_fixed_h(const RunParams& base, double dx, double h) {
 
 Richardson richardson(double fine, double medium, double coarse, double ratio) {
   Richardson r;
+  // A level without a value (a b-value with too few events) leaves no sequence to judge.
+  if (!std::isfinite(fine) || !std::isfinite(medium) || !std::isfinite(coarse)) {
+    r.behaviour = "incomplete";
+    return r;
+  }
   const double e21 = medium - fine, e32 = coarse - medium;
   const double scale = std::max({std::abs(fine), std::abs(medium), std::abs(coarse), 1e-300});
   if (std::abs(e21) <= 1e-12 * scale && std::abs(e32) <= 1e-12 * scale) {
@@ -450,6 +455,8 @@ ObjectivityVerdict objectivity_verdict(const nlohmann::ordered_json& q, double g
   why += "; the last refinement changes it by " + pct(mean, 1) + " [" + pct(lo, 1) + ", " + pct(hi, 1) + "] of the finest";
   if (!change_known) why += " (no interval: a value is missing)";
   else if (change_beyond) why += ", resolved beyond " + pct(change_limit, 0).substr(1);
+  else if (lo < -change_limit || hi > change_limit)
+    why += " (the interval reaches beyond " + pct(change_limit, 0).substr(1) + ": the seeds do not show the change small, only not large)";
   if (monotone && !gci_ok) why += "; GCI not below " + pct(gci_limit, 0).substr(1);
   if (!unreached.empty()) why += "; the peak is not reached at dx = " + unreached + ": only a lower bound there";
   v.why = why;

@@ -50,7 +50,7 @@ RunParams at_fixed_h(const RunParams& base, double dx, double h);
 // / (r^p - 1) and GCI_fine = 1.25 |(fine - medium) / fine| / (r^p - 1). R < 0: oscillatory;
 // R >= 1: not converging; both without an order or extrapolation.
 struct Richardson {
-  std::string behaviour;  // "monotone", "oscillatory", "diverging", "constant"
+  std::string behaviour;  // "monotone", "oscillatory", "diverging", "constant"; "incomplete": a value missing
   double ratio_R = std::numeric_limits<double>::quiet_NaN();
   double order = std::numeric_limits<double>::quiet_NaN();
   double extrapolated = std::numeric_limits<double>::quiet_NaN();
