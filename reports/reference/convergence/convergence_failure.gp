@@ -1,10 +1,10 @@
 # the solution-verification section of rocksph's report (verification/report/convergence_report.cpp).
 # Re-run: gnuplot convergence_failure.gp
 if (!exists('out')) out = 'convergence_failure.png'
-set terminal pngcairo size 1800,850 enhanced font 'Sans,11'
+set terminal pngcairo size 1800,1200 enhanced font 'Sans,11'
 set encoding utf8
 set output out
-set multiplot layout 2,4
+set multiplot layout 2,5
 set logscale x 2
 set xlabel 'dx (mm)'
 set grid lc rgb '#dddddd'
