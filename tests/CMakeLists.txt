@@ -44,5 +44,5 @@ set_tests_properties(cli.output_set PROPERTIES COST 25)
 set_tests_properties(cli.mutate PROPERTIES TIMEOUT 5400)
 # The full solution-verification study, both refinement paths: about 70 min idle, longer loaded.
 set_tests_properties(cli.converge_study PROPERTIES TIMEOUT 10800)
-# The objectivity study at reduced size: about 15-25 min.
+# The objectivity study at reduced size: about 10 min.
 set_tests_properties(cli.objectivity_study PROPERTIES TIMEOUT 3600)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The mesh-objectivity study re-run at reduced size (label long: about 15-25 min on 2 cores): the
-# paper's loading on a 25 x 50 mm specimen, scheme 4, seeds 1-3, both rules (the paper's and the crack
+# The mesh-objectivity study re-run at reduced size (label long: about 10 min on 2 cores beside other
+# work): the paper's loading on a 24 x 48 mm specimen, scheme 4, seeds 1-3, both rules (the paper's and the crack
 # band), both paths (fixed h/dx over dx = 2, 1, 0.5 mm; fixed h = 2.4 mm over the same dx, h/dx to
 # 4.8), then rocksph objectivity. What must hold at any size: the negative control, the paper's AE
 # count per area not objective at fixed h/dx (it grows about 3x per halving), and a verdict with its
@@ -10,7 +10,7 @@ ROCKSPH=${ROCKSPH:-${ROCKSPH_BUILD_DIR:-build}/rocksph}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1
-half='"geometry": {"width": 0.025, "height": 0.05}'
+half='"geometry": {"width": 0.024, "height": 0.048}'
 echo "{$half}" >paper.json
 echo "{$half, \"material\": {\"rule\": \"crack_band\"}}" >band.json
 for rule in paper band; do
