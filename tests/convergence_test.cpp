@@ -205,27 +205,33 @@ TEST(Convergence, ElasticOrderAtTwoResolutionsMatchesTheTheory) {
 }
 
 }  // namespace
+// The peak-stress document of a study of three seeds over dx = 2, 1, 0.5 mm, each run's value and
+// whether it passed its peak given by (dx in mm, seed index).
+static nlohmann::ordered_json peak_stress_study(double (*value)(double dx, int seed),
+                                         bool (*reached)(double dx, int seed) = nullptr) {
+  FailureScheme s;
+  s.scheme = 4;
+  for (double dx : {2.0, 1.0, 0.5}) {
+    FailureLevel l;
+    l.dx = dx * 1e-3;
+    for (int k = 0; k < 3; ++k) {
+      FailureValues v;
+      v.peak_MPa = value(dx, k);
+      v.peak_reached = !reached || reached(dx, k);
+      l.seeds.push_back(static_cast<std::uint64_t>(k + 1));
+      l.runs.push_back(v);
+    }
+    s.levels.push_back(l);
+  }
+  return failure_study_json({s}, false)[0]["quantities"][0];
+}
+
 // The verdict, from a quantity's document: objective needs a monotone sequence with the finest GCI
 // below 10% and a last paired change not resolved beyond 10%. A quadratic approach to 60 is
 // objective; a count that triples per halving (the paper's AE) is not, and says why; a sequence
 // converging with the change over the last halving resolved at -20% is not either.
 TEST(Convergence, ObjectivityVerdictNeedsASmallGciAndNoLargeResolvedChange) {
-  auto study = [](double (*value)(double dx, int seed)) {
-    FailureScheme s;
-    s.scheme = 4;
-    for (double dx : {2.0, 1.0, 0.5}) {
-      FailureLevel l;
-      l.dx = dx * 1e-3;
-      for (int k = 0; k < 3; ++k) {
-        FailureValues v;
-        v.peak_MPa = value(dx, k);
-        l.seeds.push_back(static_cast<std::uint64_t>(k + 1));
-        l.runs.push_back(v);
-      }
-      s.levels.push_back(l);
-    }
-    return failure_study_json({s}, false)[0]["quantities"][0];
-  };
+  auto study = [](double (*value)(double dx, int seed)) { return peak_stress_study(value); };
   const auto converging = study([](double dx, int k) { return 60 + 0.5 * dx * dx + 0.3 * (k - 1); });
   ObjectivityVerdict v = objectivity_verdict(converging);
   EXPECT_TRUE(v.objective) << v.why;
@@ -247,21 +253,8 @@ TEST(Convergence, ObjectivityVerdictNeedsASmallGciAndNoLargeResolvedChange) {
 // A run that never passed its peak gives only a lower bound of sigma_c: the converging sequence
 // above is no longer objective when one finest run did not reach its peak, and the reason says where.
 TEST(Convergence, APeakNotReachedIsNoValueOfTheObjectivityVerdict) {
-  FailureScheme s;
-  s.scheme = 1;
-  for (double dx : {2.0, 1.0, 0.5}) {
-    FailureLevel l;
-    l.dx = dx * 1e-3;
-    for (int k = 0; k < 3; ++k) {
-      FailureValues v;
-      v.peak_MPa = 60 + 0.5 * dx * dx + 0.3 * (k - 1);
-      v.peak_reached = !(dx == 0.5 && k == 2);
-      l.seeds.push_back(static_cast<std::uint64_t>(k + 1));
-      l.runs.push_back(v);
-    }
-    s.levels.push_back(l);
-  }
-  const auto q = failure_study_json({s}, false)[0]["quantities"][0];
+  const auto q = peak_stress_study([](double dx, int k) { return 60 + 0.5 * dx * dx + 0.3 * (k - 1); },
+                                   [](double dx, int k) { return !(dx == 0.5 && k == 2); });
   EXPECT_EQ(q["levels"][2]["peak_not_reached"], 1);
   EXPECT_FALSE(q["levels"][1].contains("peak_not_reached"));
   const ObjectivityVerdict v = objectivity_verdict(q);

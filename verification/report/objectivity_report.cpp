@@ -8,6 +8,8 @@
 
 #include "solver/errors.hpp"
 #include "verification/documents/atomic_file.hpp"
+#include "verification/documents/format.hpp"
+#include "verification/report/report_style.hpp"
 #include "verification/report/gnuplot.hpp"
 
 namespace rocksph {
@@ -19,17 +21,12 @@ const json& at(const json& j, const char* key, const std::string& path) {
   if (!j.is_object() || !j.contains(key)) throw InputError("objectivity." + path + key, "missing");
   return j.at(key);
 }
-double number(const json& v) { return v.is_number() ? v.get<double>() : std::nan(""); }
-std::string f(double v, const char* pattern) {
-  if (!std::isfinite(v)) return "n/a";
-  char b[64];
-  std::snprintf(b, sizeof b, pattern, v);
-  return b;
-}
+// The section's numbers as every report section prints them (documents/format.hpp), n/a for none.
+std::string f(double v, const char* pattern) { return format_number(v, pattern, "n/a"); }
 
 std::string column_name(const json& rule, const json& path) {
   std::string name = rule.at("rule").get<std::string>() + ", " + path.at("path").get<std::string>();
-  if (path.contains("h_mm")) name += " " + f(number(path.at("h_mm")), "%g") + " mm";
+  if (path.contains("h_mm")) name += " " + f(num(path.at("h_mm")), "%g") + " mm";
   return name;
 }
 
@@ -105,9 +102,9 @@ ReportSection objectivity_section(const json& doc, const std::filesystem::path& 
           bool finite = false;
           dat += "# " + column_name(*r, *p) + " " + name + ": dx_mm mean min max\n";
           for (const auto& l : q.at("levels")) {
-            finite = finite || std::isfinite(number(l.at("mean")));
-            dat += f(number(l.at("dx_mm")), "%.6g") + " " + f(number(l.at("mean")), "%.8g") + " " + f(number(l.at("min")), "%.8g") +
-                   " " + f(number(l.at("max")), "%.8g") + "\n";
+            finite = finite || std::isfinite(num(l.at("mean")));
+            dat += f(num(l.at("dx_mm")), "%.6g") + " " + f(num(l.at("mean")), "%.8g") + " " + f(num(l.at("min")), "%.8g") +
+                   " " + f(num(l.at("max")), "%.8g") + "\n";
           }
           dat += "\n\n";
           const std::size_t index = block++;
