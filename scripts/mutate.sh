@@ -21,9 +21,12 @@ shift || true
 only=("$@")
 per_mutant_timeout=${ROCKSPH_MUTANT_TIMEOUT:-600}
 jobs=${ROCKSPH_MUTATE_JOBS:-2}
-tests_cli='^cli\.(drop|compare|run_small|run_errors|verify)$'
+quick_cli='drop|compare|run_small|run_errors|verify'
+tests_cli="^cli\.($quick_cli)\$"
 
 # file | original text (must occur exactly once) | replacement | expected (killed|equivalent: why)
+#   [| more command-line tests, comma-separated names after cli., run beside the quick ones: the
+#   tests of a refusal that only a command shows]
 mutants=(
   'solver/stress_drop.cpp|if (centre + d.rt0 < r0) {|if (centre + d.rt0 <= r0) {|killed'
   'solver/stress_drop.cpp|    } else if (r0 >= line0) {|    } else if (r0 > line0) {|killed'
@@ -83,6 +86,20 @@ mutants=(
   'solver/rule_crack_band.cpp|check_range(*find_parameter(field), p);|(void)field;|killed'
   'verification/convergence/objectivity.cpp|    if (!seen.insert(rule).second) throw|    if (!seen.insert(rule).second && false) throw|killed'
   'verification/convergence/objectivity.cpp|    all_not = all_not && q && !q->at("objective").get<bool>();|    all_not = all_not && q;|killed'
+  'verification/cli/cmd_bless.cpp|"with --ensemble: runs at a time (default 2)")->needs(ensemble);|"with --ensemble: runs at a time (default 2)");|killed|bless'
+  'verification/cli/cmd_gate.cpp|          ->needs("--max-seeds");|          ;|killed|gate'
+  'verification/gate/calibration_run.cpp|    if (std::find(in.cs.sizes.begin(), in.cs.sizes.end(), static_cast<std::size_t>(s)) != in.cs.sizes.end())|    if (false)|killed'
+  'verification/gate/calibration_run.cpp|    if (s < 2 \|\| s > golden.seeds.size())|    if (s < 2)|killed'
+  'verification/gate/calibration_run.cpp|o.trials > 100000)|o.trials > 100000000)|killed'
+  'verification/gate/calibration_run.cpp|  if (eligible < 2)|  if (eligible < 2 && false)|killed'
+  'verification/gate/calibration_run.cpp|  if (o.no_run && !fs::is_directory(o.pool, ec))|  if (false)|killed|gate'
+  'verification/cli/cmd_gate_calibrate.cpp|  if (!o.out.empty()) check_can_write_file(out, "--out");|  if (false) check_can_write_file(out, "--out");|killed|gate'
+  'verification/documents/atomic_file.cpp|  if (fs::is_directory(path, ec)) throw InputError(field,|  if (false) throw InputError(field,|killed'
+  'verification/convergence/study.cpp|    if (!decimal_number_text(item) \|\| !std::isfinite(v))|    if (!std::isfinite(v))|killed|converge'
+  'verification/convergence/study.cpp|  if (!v.is_number()) throw InputError(file.string() + "." + key,|  if (false) throw InputError(file.string() + "." + key,|killed|converge'
+  'verification/documents/reference_dir.cpp|  if (!valid_utf8(value))|  if (false)|killed'
+  'verification/documents/config.cpp|{ return s.size() <= 40 ? s : s.substr(0, 40) + "..."; }|{ return s; }|killed'
+  'verification/ensemble/ensemble.cpp|    if (!todo.empty()) fs::remove(out / "ensemble.json", ec);|    if (false) fs::remove(out / "ensemble.json", ec);|killed|ensemble'
 )
 
 # Replaces the one occurrence of $2 in file $1 by $3; 1 if absent, 2 if not unique.
@@ -136,8 +153,9 @@ report=()
 for idx in "${!mutants[@]}"; do
   n=$((idx + 1))
   if ((${#only[@]})) && [[ " ${only[*]} " != *" $n "* ]]; then continue; fi
-  IFS='|' read -r file old new expect <<<"$(sed 's/\\|/\x01/g' <<<"${mutants[$idx]}")"
+  IFS='|' read -r file old new expect extra <<<"$(sed 's/\\|/\x01/g' <<<"${mutants[$idx]}")"
   old=${old//$'\x01'/|} new=${new//$'\x01'/|} expect=${expect//$'\x01'/|}
+  tests_cli="^cli\.($quick_cli${extra:+|${extra//,/|}})\$"
   cp "$src/$file" "$work/original"
   current=$file
   apply "$src/$file" "$old" "$new"

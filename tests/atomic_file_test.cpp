@@ -87,5 +87,25 @@ TEST(AtomicFile, ReadsAreBounded) {
   fs::remove_all(d);
 }
 
+// An output that write_file_atomic could not write is refused up front, naming the option, and a
+// writable one is left as it was (no file made, no temporary left).
+TEST(AtomicFile, AnOutputThatCannotBeWrittenIsRefusedBeforehand) {
+  const fs::path d = temp_dir("rocksph_atomic_check");
+  { std::ofstream(d / "afile") << "x"; }
+  fs::create_directories(d / "folder");
+  for (const fs::path& bad : {d / "afile" / "out.json", d / "folder"}) {
+    try {
+      check_can_write_file(bad, "--out");
+      ADD_FAILURE() << bad << " was taken for writable";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field, "--out");
+    }
+  }
+  check_can_write_file(d / "new" / "out.json", "--out");
+  EXPECT_FALSE(fs::exists(d / "new" / "out.json"));
+  EXPECT_TRUE(fs::is_empty(d / "new"));
+  fs::remove_all(d);
+}
+
 }  // namespace
 }  // namespace rocksph

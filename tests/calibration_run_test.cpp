@@ -10,6 +10,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "solver/parameter_table.hpp"
 #include "solver/run.hpp"
@@ -105,12 +107,19 @@ TEST_F(CalibrationRun, WithoutItsRunsThePoolIsRefusedUnlessNoRun) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.field, "--pool");
   }
+  // Under --no-run what is complete is used, but the golden runs alone are not a pool: refused
+  // naming the pool and what it holds, before anything says what was read (issue 24).
   CalibrationRequest partial = request_;
-  partial.no_run = true;  // what is complete: the golden runs alone, every change left out
-  const CalibrationPool pool = read_pool(partial, in, p, wall, walls, {});
-  EXPECT_EQ(pool.realisations.size(), 2u);
-  EXPECT_EQ(pool.realisations[0][0].size(), 1u);
-  EXPECT_TRUE(pool.changes.empty());
+  partial.no_run = true;
+  std::vector<std::string> said;
+  try {
+    read_pool(partial, in, p, wall, walls, [&](const std::string& line) { said.push_back(line); });
+    ADD_FAILURE() << "a pool with no harmless run was read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field, "--pool");
+    EXPECT_NE(std::string(e.what()).find("holds 0 of"), std::string::npos) << e.what();
+  }
+  for (const auto& line : said) EXPECT_EQ(line.find("pool read"), std::string::npos) << line;
 }
 
 TEST_F(CalibrationRun, BadOptionsAreRefusedByName) {

@@ -95,6 +95,7 @@ bad --dx --dx 2,1,0.3
 bad --dx --dx 2,x
 bad --dx --dx 2,      # an empty last item (was read as 2)
 bad --dx --dx 0x2     # not decimal (was read as 2)
+bad --fixed-h --fixed-h 0x5 --no-run --failure-only   # not decimal (read as 0, the path silently off)
 bad --dx --dx 3,1.5
 bad --seeds --seeds 1
 bad --cell --cell -1

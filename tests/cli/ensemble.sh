@@ -111,6 +111,26 @@ cmp -s ref/ensemble.json killed/ensemble.json && echo "ok   killed and resumed: 
   die "resumed ensemble.json differs: $(diff ref/ensemble.json killed/ensemble.json | head -5)"
 [ -z "$(find killed -name '*.tmp.*')" ] || die "temporary files left after the resume"
 
+# Re-planned with a fourth seed and killed after its first run: the old plan's ensemble.json is gone
+# (it no longer describes the folder); the resumed re-plan writes the new one.
+"$ROCKSPH" ensemble --config slow.json --schemes 1,4 --seeds 4 --jobs 1 --out killed --quiet &
+bg=$!
+for _ in $(seq 1 3000); do
+  [ -e killed/scheme1/seed4/result.json ] && break
+  sleep 0.01
+done
+exec 3>&2 2>/dev/null
+kill -9 "$bg"
+wait "$bg"
+exec 2>&3 3>&-
+bg=
+[ -e killed/scheme1/seed4/result.json ] && [ ! -e killed/ensemble.json ] &&
+  echo "ok   an interrupted re-plan leaves no ensemble.json of the old plan" ||
+  die "re-plan killed: ensemble.json $( [ -e killed/ensemble.json ] && echo "of the old plan kept" || echo absent)"
+"$ROCKSPH" ensemble --config slow.json --schemes 1,4 --seeds 4 --jobs 2 --out killed --quiet ||
+  die "re-plan resumed: exit $?"
+[ "$(jq '.seeds | length' killed/ensemble.json)" = 4 ] || die "the resumed re-plan's ensemble.json has not 4 seeds"
+
 # Bad input: non-zero exit, one line on stderr naming the problem, no ensemble.json.
 expect() {
   local name=$1 what=$2

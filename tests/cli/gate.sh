@@ -65,7 +65,7 @@ jq -e '.looks_planned == 2 and .alpha_per_look == 0.025 and (.looks | length) >=
 # Bad input: one line naming the field, exit 2.
 bad() {  # expected-field, then the gate's arguments
   local field=$1; shift
-  out=$("$ROCKSPH" gate "$@" 2>&1 >/dev/null); rc=$?
+  out=$("$ROCKSPH" "${BAD_CMD:-gate}" "$@" 2>&1 >/dev/null); rc=$?
   [ $rc -eq 2 ] || die "$*: exit $rc, expected 2 ($out)"
   [ "$(printf '%s\n' "$out" | grep -c .)" -eq 1 ] || die "$*: not one line: $out"
   grep -qF -- "$field" <<<"$out" || die "$*: message does not name $field: $out"
@@ -83,6 +83,8 @@ bad "--expect" --base small.json --golden ref/ensemble.json --expect maybe --out
 bad "--golden" --base small.json --golden missing.json --out b8
 bad "--seeds-per-look" --base small.json --golden ref/ensemble.json --batch 4 --max-seeds 8 --out b9  # the old name
 bad "--seeds-per-look" --base small.json --golden ref/ensemble.json --seeds-per-look 1 --max-seeds 8 --out b10
+bad "--seeds-per-look requires --max-seeds" --base small.json --golden ref/ensemble.json --seeds-per-look 4 --out b11
+bad "--max-seeds: the golden ensemble has 8 seeds (1..8), not 12" --base small.json --golden ref/ensemble.json --max-seeds 12 --out b12
 [ ! -e b1/gate.json ] && [ ! -e b3/runs ] || die "bad input wrote outputs"
 
 # Under mpirun the verdicts and intervals are the local ones.
@@ -102,5 +104,16 @@ fi
 jq -e '.null.per_size."8".trials == 40 and (.power.changes | length) == 5 and
        (.chaos_vs_heterogeneity.per_scheme.scheme4.peak_stress_MPa | has("chaos_sd") and has("field_sd"))' \
   pool/gate_calibration.json >/dev/null || die "gate_calibration.json lacks its rates"
+grep -q "^gate-calibrate: pool read: 64 of 64 harmless runs (2 perturbations), 8 of 8 seeds perturbed" cal.out ||
+  die "the pool-read line does not say what was read: $(grep 'pool read' cal.out)"
+
+# gate-calibrate's refusals come before anything runs or says what it read (issue 24).
+mkdir -p emptypool
+touch afile
+cal=(--base small.json --golden ref/ensemble.json --null-seeds 8 --change-seeds 8 --sizes 4,8 --trials 40)
+BAD_CMD=gate-calibrate bad "--pool: missing is not a folder" "${cal[@]}" --no-run --pool missing
+BAD_CMD=gate-calibrate bad "--pool: emptypool holds 0 of 64 harmless runs" "${cal[@]}" --no-run --pool emptypool
+BAD_CMD=gate-calibrate bad "--out" "${cal[@]}" --pool newpool --out afile/cal.json
+[ ! -e newpool ] || die "gate-calibrate with a bad --out ran its pool first"
 [ $fail -eq 0 ] && echo "PASS gate"
 finish $fail

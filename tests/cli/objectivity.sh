@@ -40,5 +40,10 @@ echo '{"schema": "rocksph.result/1"}' >notastudy.json
 [ $? -eq 2 ] && grep -q -- '--study: notastudy.json: not a convergence study' e2.txt || die "not a study: $(cat e2.txt)"
 "$ROCKSPH" objectivity --out bad >/dev/null 2>e3.txt
 [ $? -eq 2 ] || die "no --study: accepted"
+touch afile
+"$ROCKSPH" objectivity --study study_paper/convergence.json --study study_band/convergence.json --out afile/obj \
+  >/dev/null 2>e4.txt
+[ $? -eq 2 ] && [ "$(wc -l <e4.txt)" -eq 1 ] && grep -q -- '--out: cannot write afile/obj/objectivity.json' e4.txt ||
+  die "an --out under a file: $(cat e4.txt)"
 [ ! -e bad/objectivity.json ] || die "a refused call wrote objectivity.json"
 exit $fail

@@ -122,5 +122,25 @@ grep -qF "reference folder $myref (option)" bless.err || bad "bless does not say
   bad "bless wrote outside the folder it resolved"
 ok "bless: $(cat bless.out)"
 
+# The digest is the one documented in reference_dir.hpp, computed here independently, also with a
+# file beyond the 256 MiB read bound (sparse: no disk); it once recorded "unknown" (issue 24).
+cp -r "$refdir" bigref
+truncate -s 300M bigref/big.bin
+digest() (
+  cd "$1" || exit 1
+  find . -type f -printf '%P\n' | LC_ALL=C sort | while IFS= read -r f; do
+    printf '%s\0%s\0' "$f" "$(stat -c %s "$f")"
+    cat "$f"
+  done | sha256sum | cut -d' ' -f1
+)
+before=$failures
+(cd elsewhere && ROCKSPH_REFERENCE_DIR="$work/bigref" "$installed" run --scheme 1 --config "$work/tiny.json" --threads 1 \
+  --quiet --out "$work/r_big") || bad "run with a 300 MiB file in the reference folder failed"
+want=$(digest bigref)
+[ "$(prov r_big .provenance.reference.sha256)" = "$want" ] ||
+  bad "reference digest with a 300 MiB file: $(prov r_big .provenance.reference.sha256), want $want"
+[ "$(prov r_inst .provenance.reference.sha256)" = "$(digest "$refdir")" ] || bad "the installed folder's digest is not the documented one"
+[ "$failures" -eq "$before" ] && ok "reference digest as documented, also over a 300 MiB file"
+
 echo "$failures failed"
 [ "$failures" -eq 0 ]

@@ -33,8 +33,9 @@ int calibrate_command(const CalibrateOpts& o) {
   r.reviewed_margins_file = reference_dir().path / "gate.json";
   r.margins_file = o.margins.empty() ? r.reviewed_margins_file : fs::path(o.margins);
   r.pool = o.pool;
-  const nlohmann::ordered_json doc = run_calibration(r, say);
   const fs::path out = o.out.empty() ? fs::path(o.pool) / "gate_calibration.json" : fs::path(o.out);
+  if (!o.out.empty()) check_can_write_file(out, "--out");  // before the runs and trials, not after
+  const nlohmann::ordered_json doc = run_calibration(r, say);
   write_file_atomic(out, ensemble_json_text(doc));
   say("wrote " + out.string());
   return 0;

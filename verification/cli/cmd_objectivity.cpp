@@ -25,12 +25,12 @@ struct ObjectivityOpts {
 };
 
 int objectivity_command(const ObjectivityOpts& o) {
+  const fs::path out(o.out);
+  check_can_write_file(out / "objectivity.json", "--out");
   std::vector<RuleStudy> studies;
   for (const std::string& file : o.studies)
     studies.push_back({file, nlohmann::ordered_json::parse(read_json_file(file, "--study").dump())});
   const nlohmann::ordered_json doc = objectivity_document(studies);
-  const fs::path out(o.out);
-  fs::create_directories(out);
   write_file_atomic(out / "objectivity.json", doc.dump(1) + "\n");
   const ReportSection sec = objectivity_section(nlohmann::json::parse(doc.dump()), out / "figures");
   std::string md = "# " + sec.title + "\n\n" + sec.markdown;

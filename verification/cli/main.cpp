@@ -14,6 +14,7 @@
 
 #include "solver/errors.hpp"
 #include "verification/cli/command.hpp"
+#include "verification/documents/json.hpp"
 
 namespace rocksph::cli {
 namespace {
@@ -125,6 +126,10 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const InputError& e) {
     print_error(e.what());
+    return 2;
+  } catch (const nlohmann::json::exception& e) {
+    // The backstop of read_document: a document read where no reader names its file.
+    print_error(("a JSON document is not as this build reads it (" + rocksph::json_error_text(e) + ")").c_str());
     return 2;
   } catch (const std::exception& e) {
     print_error(e.what());

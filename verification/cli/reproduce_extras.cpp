@@ -12,6 +12,7 @@
 #include "verification/report/gate_report.hpp"
 #include "verification/golden/golden.hpp"
 #include "verification/documents/provenance.hpp"
+#include "verification/documents/json.hpp"
 
 namespace rocksph {
 
@@ -89,21 +90,24 @@ std::vector<ReportSection> reproduce_extra_sections(const ReportInputs& in, cons
   const std::filesystem::path calibration = reference_dir().path / "gate_calibration.json";
   if (std::filesystem::exists(calibration)) {
     say("gate: the committed calibration " + calibration.string());
-    sections.push_back(gate_calibration_section(load_json_file(calibration),
-                                                load_json_file(reference_dir().path / "gate.json"),
-                                                out_dir / "gate"));
+    sections.push_back(read_document(calibration.string(), "reference", [&] {
+      return gate_calibration_section(load_json_file(calibration), load_json_file(reference_dir().path / "gate.json"),
+                                      out_dir / "gate");
+    }));
   }
   // The committed solution-verification study (a long study, not re-run here).
   const std::filesystem::path convergence = reference_dir().path / "convergence" / "convergence.json";
   if (std::filesystem::exists(convergence)) {
     say("convergence: the committed study " + convergence.string());
-    sections.push_back(convergence_section(load_json_file(convergence), out_dir / "convergence"));
+    sections.push_back(read_document(convergence.string(), "reference",
+                                     [&] { return convergence_section(load_json_file(convergence), out_dir / "convergence"); }));
   }
   // The committed mesh-objectivity verdicts (scripts/objectivity.sh; not re-run here).
   const std::filesystem::path objectivity = reference_dir().path / "objectivity" / "objectivity.json";
   if (std::filesystem::exists(objectivity)) {
     say("objectivity: the committed study " + objectivity.string());
-    sections.push_back(objectivity_section(load_json_file(objectivity), out_dir / "objectivity"));
+    sections.push_back(read_document(objectivity.string(), "reference",
+                                     [&] { return objectivity_section(load_json_file(objectivity), out_dir / "objectivity"); }));
   }
   return sections;
 }

@@ -316,6 +316,12 @@ ojson richardson_json(const Richardson& r, const std::vector<double>& dx_mm) {
 ojson failure_quantity_json(const FailureScheme& s, const FailureQuantity& q, bool paper_levels) {
   const auto& levels = s.levels;
   const std::size_t n = levels.size();
+  if (n == 0) {  // a scheme without levels (a study read back without them): nothing to judge, no finest level
+    ojson out = {{"quantity", q.name}, {"unit", q.unit}, {"what", q.what}, {"levels", ojson::array()}, {"statement", "no levels"}};
+    const ObjectivityVerdict v = objectivity_verdict(out);
+    out["objectivity"] = {{"objective", v.objective}, {"why", v.why}};
+    return out;
+  }
   ojson per_level = ojson::array();
   std::vector<double> means;
   for (const auto& l : levels) {

@@ -7,6 +7,7 @@
 
 #include "solver/errors.hpp"
 #include "verification/convergence/convergence.hpp"
+#include "verification/documents/json.hpp"
 
 namespace rocksph {
 namespace {
@@ -95,7 +96,7 @@ ojson objectivity_document(const std::vector<RuleStudy>& studies) {
       throw InputError("--study", r.source + ": not a convergence study (schema " + std::string(convergence_schema) + ")");
     if (!r.study.contains("failure") || r.study.at("failure").empty())
       throw InputError("--study", r.source + ": has no failure study");
-    const std::string rule = rule_of(r.study);
+    const std::string rule = read_document(r.source, "--study", [&] { return rule_of(r.study); });
     if (!seen.insert(rule).second) throw InputError("--study", r.source + ": a second study of the rule " + rule);
   }
   // The levels every study has, per path: the rules are judged on the same lattices.
@@ -104,7 +105,9 @@ ojson objectivity_document(const std::vector<RuleStudy>& studies) {
     bool first = true;
     for (const RuleStudy& r : studies) {
       if (fixed_h && !r.study.contains("failure_fixed_h")) continue;
-      const std::vector<double> mine = level_dx(fixed_h ? r.study.at("failure_fixed_h").at("schemes") : r.study.at("failure"));
+      const std::vector<double> mine = read_document(r.source, "--study", [&] {
+        return level_dx(fixed_h ? r.study.at("failure_fixed_h").at("schemes") : r.study.at("failure"));
+      });
       if (first) common = mine;
       else
         std::erase_if(common, [&](double d) { return std::none_of(mine.begin(), mine.end(), [&](double e) { return std::abs(d - e) < 1e-9; }); });
@@ -113,7 +116,7 @@ ojson objectivity_document(const std::vector<RuleStudy>& studies) {
     return common;
   };
   const std::vector<double> common_ratio = common_levels(false), common_h = common_levels(true);
-  for (const RuleStudy& r : studies) {
+  for (const RuleStudy& r : studies) read_document(r.source, "--study", [&] {
     ojson entry = {{"rule", rule_of(r.study)}, {"source", r.source}, {"paths", ojson::array()}};
     ojson fixed_ratio = path_json("fixed h/dx", r.study.at("failure"), common_ratio, r.source);
     fixed_ratio["h_over_dx"] = r.study.at("settings").at("base_parameters").at("geometry").value("h_over_dx", 1.2);
@@ -124,7 +127,7 @@ ojson objectivity_document(const std::vector<RuleStudy>& studies) {
       entry["paths"].push_back(fixed_h);
     }
     doc["rules"].push_back(entry);
-  }
+  });
   // The negative control: the paper's rule's AE count per area at fixed h/dx, in every scheme.
   ojson control = {{"rule", "shu2020"}, {"path", "fixed h/dx"}, {"quantity", "ae_total_per_cm2"}};
   const ojson* paper = nullptr;

@@ -75,6 +75,21 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
   }
 }
 
+void check_can_write_file(const std::filesystem::path& path, const char* field) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(field, path.string() + " is a folder, not a file");
+  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
+  if (ec) throw InputError(field, "cannot write " + path.string() + ": " + ec.message());
+  fs::path tmp;
+  try {
+    ::close(create_temporary(path, tmp));
+  } catch (const std::runtime_error& e) {
+    throw InputError(field, "cannot write " + path.string() + " (" + e.what() + ")");
+  }
+  fs::remove(tmp, ec);
+}
+
 std::string read_file(const std::filesystem::path& path, const char* field, std::size_t max_bytes) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw InputError(field, "cannot read " + path.string() + ": " + errno_text(errno));

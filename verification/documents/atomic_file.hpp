@@ -14,6 +14,11 @@ namespace rocksph {
 // path on failure.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
 
+// Refuses, as InputError(field, ...), an output file that write_file_atomic could not write: a
+// folder in its place, a parent that cannot be made, a folder it cannot create a file in. Called
+// before a long computation, so that a bad --out fails in its first second, not after an hour.
+void check_can_write_file(const std::filesystem::path& path, const char* field);
+
 // Every file read is bounded: a larger one (or an endless one, /dev/zero) is refused.
 constexpr std::size_t kMaxReadBytes = std::size_t{256} << 20;  // 256 MiB
 

@@ -109,6 +109,12 @@ nlohmann::json parse_json(std::string_view text, const std::string& field, const
   }
 }
 
+std::string json_error_text(const std::exception& e) {
+  const std::string what = e.what();
+  const std::size_t tag = what.rfind("[json.exception.", 0) == 0 ? what.find("] ") : std::string::npos;
+  return tag == std::string::npos ? what : what.substr(tag + 2);
+}
+
 const nlohmann::json& json_member(const nlohmann::json& j, const char* key, const std::string& at) {
   if (!j.is_object()) throw InputError(at, "not an object");
   auto it = j.find(key);

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "solver/errors.hpp"
+
 namespace rocksph {
 
 // The limits of every JSON text rocksph reads (files and --batch lines): deeper nesting would make
@@ -30,6 +32,23 @@ std::string json_echo(const nlohmann::json& v, std::size_t max = 80);
 // The member `key` of the object j, or InputError naming where: `at` when j is not an object,
 // "at.key" when the member is missing. The readers of documents check their fields through it.
 const nlohmann::json& json_member(const nlohmann::json& j, const char* key, const std::string& at);
+
+// A nlohmann::json exception's message without its "[json.exception.type_error.302] " tag.
+std::string json_error_text(const std::exception& e);
+
+// Reads a document rocksph wrote and reads back (a study, a golden, a committed reference document)
+// through `read`. Its readers take fields with at() and get<>(), so a field missing or of another
+// type raises a nlohmann::json exception: that becomes InputError(field, "FILE: not as this build
+// writes it (why)"), exit 2 naming the file, where it once reached the user raw, "[json.exception...]"
+// with exit 1 (issue 24).
+template <class Read>
+decltype(auto) read_document(const std::string& file, const std::string& field, Read&& read) {
+  try {
+    return read();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(field, file + ": not as this build writes it (" + json_error_text(e) + ")");
+  }
+}
 
 // Parses a JSON file (read_file, then parse_json). InputError(field, "cannot read PATH") when
 // missing, unreadable or too large, InputError(field, "malformed JSON at byte N: ...") when it does not

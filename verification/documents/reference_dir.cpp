@@ -1,6 +1,8 @@
 #include "verification/documents/reference_dir.hpp"
 
 #include <algorithm>
+#include <array>
+#include <fstream>
 #include <cstdlib>
 #include <map>
 #include <mutex>
@@ -101,10 +103,23 @@ std::string reference_digest(const fs::path& dir) {
   auto update = [&](const std::string& s) {
     if (EVP_DigestUpdate(ctx.get(), s.data(), s.size()) != 1) throw std::runtime_error("sha256: EVP_DigestUpdate failed");
   };
+  // Each file is streamed, so that one of any size is digested (read whole, a file over the 256 MiB
+  // read bound once left the folder "unknown" and the run unverifiable).
+  std::array<char, 1 << 16> buf;
   for (const auto& f : files) {
-    const std::string content = read_file(dir / f, "reference");
-    update(f + '\0' + std::to_string(content.size()) + '\0');
-    update(content);
+    const fs::path file = dir / f;
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw InputError("reference", "cannot read " + file.string());
+    const std::uintmax_t size = fs::file_size(file);
+    update(f + '\0' + std::to_string(size) + '\0');
+    std::uintmax_t read = 0;
+    while (in) {
+      in.read(buf.data(), buf.size());
+      const auto n = static_cast<std::size_t>(in.gcount());
+      if (n > 0 && EVP_DigestUpdate(ctx.get(), buf.data(), n) != 1) throw std::runtime_error("sha256: EVP_DigestUpdate failed");
+      read += n;
+    }
+    if (in.bad() || read != size) throw InputError("reference", file.string() + " changed or failed while it was read");
   }
   unsigned char md[EVP_MAX_MD_SIZE];
   unsigned int len = 0;

@@ -230,8 +230,13 @@ nlohmann::json execute_ensemble(const std::vector<EnsembleTodo>& todo, const fs:
   for (std::size_t k = 0; k < todo.size(); ++k)
     if (static_cast<int>(k % static_cast<std::size_t>(std::max(1, transport.size))) == transport.rank)
       mine.push_back(k);
-  if (root)  // rank 0 writes every run's files
+  if (root) {  // rank 0 writes every run's files
     for (const auto& t : todo) remove_stale_temporaries(out / t.dir);
+    // An ensemble.json beside runs still to do describes another plan (or runs since removed): it
+    // goes now, so that an interrupted re-plan leaves no finished-looking summary of the old one.
+    std::error_code ec;
+    if (!todo.empty()) fs::remove(out / "ensemble.json", ec);
+  }
 
   std::vector<PlannedRun> plan;
   for (const auto& t : todo) plan.push_back({t.dir, t.params});

@@ -94,6 +94,7 @@ CalibrationPool read_pool(const CalibrationRequest& o, const CalibrationInputs& 
   pool.realisations.resize(golden.schemes.size());
   for (std::size_t s = 0; s < golden.schemes.size(); ++s)
     for (const auto& m : golden.members[s]) pool.realisations[s].push_back({m});
+  std::size_t harmless = 0, planned = 0;
   for (std::size_t k = 0; k < p.eps.size(); ++k) {
     const Found found = read_complete(p.parts[k].plan, fs::path(o.pool) / p.parts[k].name, !o.no_run, wall, walls);
     std::size_t n = 0;
@@ -101,7 +102,17 @@ CalibrationPool read_pool(const CalibrationRequest& o, const CalibrationInputs& 
       for (std::size_t i = 0; i < found[s].size(); ++i)
         if (found[s][i]) pool.realisations[s][i].push_back(*found[s][i]), ++n;
     p.perturbations[k]["complete_runs"] = n;
+    harmless += n;
+    planned += p.parts[k].plan.runs.size();
   }
+  // Refused here, naming the pool, before anything says what was read (an empty or unfinished pool
+  // under --no-run once printed a pool of 2 x 24 seeds, then failed inside the statistics).
+  const std::size_t eligible = perturbed_seeds(pool).size();
+  if (eligible < 2)
+    throw InputError("--pool", o.pool.string() + " holds " + std::to_string(harmless) + " of " + std::to_string(planned) +
+                                   " harmless runs complete, " + std::to_string(eligible) +
+                                   " seed(s) with one in every scheme; the calibration needs two" +
+                                   (o.no_run ? " (--no-run uses the pool as it is)" : ""));
   for (std::size_t c = 0; c < p.changes.size(); ++c) {
     const auto& part = p.parts[p.eps.size() + c];
     const Found found = read_complete(part.plan, fs::path(o.pool) / part.name, !o.no_run, wall, walls);
@@ -120,8 +131,11 @@ CalibrationPool read_pool(const CalibrationRequest& o, const CalibrationInputs& 
     pool.change_list.push_back(p.changes[c]);
     pool.change_list.back().seeds = prefix;
   }
-  tell(say, "pool read: " + std::to_string(p.eps.size()) + " perturbations x " + std::to_string(golden.seeds.size()) +
-      " seeds, " + std::to_string(p.changes.size()) + " changes; " + std::to_string(in.cs.trials) + " trials per case");
+  tell(say, "pool read: " + std::to_string(harmless) + " of " + std::to_string(planned) + " harmless runs (" +
+                std::to_string(p.eps.size()) + " perturbations), " + std::to_string(eligible) + " of " +
+                std::to_string(golden.seeds.size()) + " seeds perturbed in every scheme, " +
+                std::to_string(pool.changes.size()) + " of " + std::to_string(p.changes.size()) + " changes; " +
+                std::to_string(in.cs.trials) + " trials per case");
   return pool;
 }
 
@@ -129,6 +143,9 @@ nlohmann::ordered_json run_calibration(const CalibrationRequest& o, const Say& s
   const auto start = clock_type::now();
   const CalibrationInputs in = calibration_inputs(o);
   PoolPlan p = plan_pool(o, in);
+  std::error_code ec;
+  if (o.no_run && !fs::is_directory(o.pool, ec))
+    throw InputError("--pool", o.pool.string() + " is not a folder (--no-run reads the complete runs of an existing pool)");
 
   // --- 3. The runs (resumable).
   const nlohmann::json prov = provenance(1, process_command_line());

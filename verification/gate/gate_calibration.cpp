@@ -188,9 +188,6 @@ nlohmann::json change_config(const CalibrationChange& c) {
   return {{std::string(c.parameter->group), {{std::string(c.parameter->key), c.value}}}};
 }
 
-namespace {
-
-// Seeds with two or more harmless realisations in every scheme: the ones a null trial can draw.
 std::vector<std::size_t> perturbed_seeds(const CalibrationPool& pool) {
   std::vector<std::size_t> eligible;
   for (std::size_t k = 0; k < pool.golden->seeds.size(); ++k) {
@@ -200,6 +197,8 @@ std::vector<std::size_t> perturbed_seeds(const CalibrationPool& pool) {
   }
   return eligible;
 }
+
+namespace {
 
 ojson pool_json(const CalibrationPool& pool, std::size_t eligible) {
   const GoldenEnsemble& g = *pool.golden;

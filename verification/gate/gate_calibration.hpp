@@ -58,6 +58,10 @@ struct CalibrationSettings {
   std::size_t sequential_batch = 8;       // the sequential gate: looks of 8, up to the largest size
 };
 
+// The golden seeds (indices) with at least one harmless realisation besides the golden run in every
+// scheme: the seeds a null trial can draw.
+std::vector<std::size_t> perturbed_seeds(const CalibrationPool& pool);
+
 // The whole calibration document: chaos against heterogeneity, null trials (fixed sizes and the
 // sequential gate), power per change and size, the minimal detectable effects, the OC data.
 nlohmann::ordered_json calibrate_gate(const CalibrationPool& pool, const GateSettings& settings,

@@ -5,6 +5,7 @@
 #include "solver/parameter_table.hpp"
 #include "verification/documents/atomic_file.hpp"
 #include "verification/documents/config.hpp"
+#include "verification/documents/json.hpp"
 #include "verification/documents/provenance.hpp"
 #include "verification/documents/result_io.hpp"
 
@@ -90,9 +91,11 @@ GateReference read_gate_reference(const fs::path& golden_file, const fs::path& m
   GateReference g;
   g.golden_file = golden_file;
   g.margins_file = margins_file;
-  g.settings = gate_settings_from_json(read_json_file(margins_file, "--margins"));
+  g.settings = read_document(margins_file.string(), "--margins",
+                             [&] { return gate_settings_from_json(read_json_file(margins_file, "--margins")); });
   check_margins_cover_the_reviewed(g.settings, margins_file, reviewed_margins_file);
-  g.golden = golden_ensemble_from_json(read_json_file(golden_file, "--golden"));
+  g.golden = read_document(golden_file.string(), "--golden",
+                           [&] { return golden_ensemble_from_json(read_json_file(golden_file, "--golden")); });
   check_margins_against_golden(g.settings, g.golden);
   g.reference = base_file.empty() ? RunParams{} : params_from_json(read_json_file(base_file, "--base"));
   refuse_stale_golden(g.reference, g.golden);
