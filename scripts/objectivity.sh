@@ -5,13 +5,13 @@
 # paper's, the negative control, and the crack band) its failure runs alone, resumable (an
 # interrupted study keeps every finished run), into ${OBJECTIVITY:-out/objectivity}/RULE:
 #   rocksph converge --failure-only: schemes 1 and 4, seeds 1-3, the cohesion on 1 mm cells, on both
-#   refinement paths: fixed h/dx = 1.2 over dx = ${DX:-2,1,0.5} mm and fixed h = ${FIXED_H:-2.4} mm
-#   over the same dx (h/dx 1.2, 2.4, 4.8);
+#   refinement paths: fixed h/dx = 1.2 over dx = ${DX:-2,1,0.5,0.25} mm and fixed h = ${FIXED_H:-2.4}
+#   mm over dx = ${FIXED_H_DX:-2,1,0.5} mm (h/dx 1.2, 2.4, 4.8);
 # each study copied to reference/objectivity/RULE.json; then rocksph objectivity on the committed
 # documents writes reference/objectivity/objectivity.json, the verdicts the report's section "Mesh
-# objectivity" shows. Cost (docs/measurements.md): per rule about 6 core-minutes at fixed h/dx and
-# 30 at fixed h (the 0.5 mm level at h/dx 4.8, 16x the neighbours). The paper's rule at fixed h/dx
-# down to 0.25 mm is the solution-verification study (scripts/converge.sh).
+# objectivity" shows. Cost (docs/measurements.md): per rule about 6 core-minutes at fixed h/dx to
+# 0.5 mm, about 60 more for the 0.25 mm level, and 30 at fixed h (the 0.5 mm level at h/dx 4.8, 16x
+# the neighbours). The paper's rule's runs at fixed h/dx are those of scripts/converge.sh.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 objectivity=${OBJECTIVITY:-$root/out/objectivity}
@@ -22,8 +22,8 @@ mkdir -p reference/objectivity "$objectivity"
 studies=()
 for rule in ${RULES:-shu2020 crack_band}; do
   echo "{\"material\": {\"rule\": \"$rule\"}}" >"$objectivity/$rule.config.json"
-  build/rocksph converge --failure-only --config "$objectivity/$rule.config.json" --dx "${DX:-2,1,0.5}" \
-    --fixed-h "${FIXED_H:-2.4}" --fixed-h-spacings "${DX:-2,1,0.5}" --out "$objectivity/$rule" --jobs "$(nproc)"
+  build/rocksph converge --failure-only --config "$objectivity/$rule.config.json" --dx "${DX:-2,1,0.5,0.25}" \
+    --fixed-h "${FIXED_H:-2.4}" --fixed-h-spacings "${FIXED_H_DX:-2,1,0.5}" --out "$objectivity/$rule" --jobs "$(nproc)"
   cp "$objectivity/$rule/convergence.json" "reference/objectivity/$rule.json"
   studies+=(--study "reference/objectivity/$rule.json")
 done
