@@ -3,8 +3,8 @@
 # commands that read them and tampered field by field (a string, null or an array in place of the
 # value, or the key deleted), give a one-line error naming the file or field (exit 2), a verdict, or
 # a result; never "[json.exception...]", an internal error (exit 1 with "rocksph: error:") or a crash.
-# Per document up to $TAMPER_PATHS (default 30) of its paths (array indices folded to 0, evenly spaced), four
-# tamperings each:
+# Per document up to $TAMPER_PATHS of its paths (default 30, 8 under the sanitizers; array indices
+# folded to 0, evenly spaced), four tamperings each:
 #   objectivity --study      the committed studies of the objectivity study (reference/objectivity)
 #   gate-calibrate --no-run  the golden ensemble and the margins (read before the pool is)
 #   compare                  a run's result.json, as the result and as the golden
@@ -14,7 +14,14 @@
 set -u
 . "$(dirname "$0")/common.bash"
 src=${ROCKSPH_SOURCE_DIR:?set ROCKSPH_SOURCE_DIR to the source folder}
-max=${TAMPER_PATHS:-30}
+# Under the sanitizers every command is several times slower and what they look for (memory errors
+# in the readers) the fuzzers cover: fewer paths there.
+sanitized=0
+grep -q "ROCKSPH_SANITIZE:BOOL=ON" "${ROCKSPH_BUILD_DIR:-/nonexistent}/CMakeCache.txt" 2>/dev/null && sanitized=1
+max=${TAMPER_PATHS:-$( ((sanitized)) && echo 8 || echo 30)}
+report_values='"x" DEL'
+((sanitized)) && report_values='"x"'
+
 fail=0 tries=0
 die() { echo "FAIL $*"; fail=1; }
 
@@ -68,7 +75,7 @@ tamper run/result.json b.json "$max" "$all" "$ROCKSPH" compare a.json b.json
 # reproduce: the committed documents its report reads from the reference folder.
 cp -r "$src/reference" ref
 for d in gate_calibration.json convergence/convergence.json objectivity/objectivity.json; do
-  tamper "$src/reference/$d" "ref/$d" 1 '"x" DEL' "$ROCKSPH" reproduce --reference ref --config small.json --ensemble-seeds 0 --quiet --out rep
+  tamper "$src/reference/$d" "ref/$d" 1 "$report_values" "$ROCKSPH" reproduce --reference ref --config small.json --ensemble-seeds 0 --quiet --out rep
 done
 
 echo "$tries tampered documents read"
