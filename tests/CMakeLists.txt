@@ -40,6 +40,7 @@ endforeach()
 # one of them alone.
 set_tests_properties(cli.gate_golden cli.golden_gate PROPERTIES COST 150)
 set_tests_properties(cli.output_set PROPERTIES COST 25)
+set_tests_properties(cli.tampered_documents PROPERTIES COST 120)
 # Mutation testing builds its own copy and runs the suite once per mutant: more than 25 minutes.
 set_tests_properties(cli.mutate PROPERTIES TIMEOUT 5400)
 # The full solution-verification study, both refinement paths: about 70 min idle, longer loaded.

@@ -5,7 +5,8 @@
 # a result; never "[json.exception...]", an internal error (exit 1 with "rocksph: error:") or a crash.
 # Per document up to $TAMPER_PATHS of its paths (default 30, 8 under the sanitizers; array indices
 # folded to 0, evenly spaced), four tamperings each:
-#   objectivity --study      the committed studies of the objectivity study (reference/objectivity)
+#   objectivity --study      the committed studies of the objectivity study (reference/objectivity;
+#                            a third of the paths)
 #   gate-calibrate --no-run  the golden ensemble and the margins (read before the pool is)
 #   compare                  a run's result.json, as the result and as the golden
 #   reproduce                the reference folder's calibration, convergence and objectivity
@@ -52,7 +53,9 @@ tamper() {  # DOC TARGET PATHS VALUES CMD...: DOC's tampered copies written to T
 cp "$src/reference/objectivity/shu2020.json" paper.json
 cp "$src/reference/objectivity/crack_band.json" band.json
 all='"x" null [] DEL'
-tamper "$src/reference/objectivity/crack_band.json" band.json "$max" "$all" "$ROCKSPH" objectivity --study paper.json --study band.json --out obj
+# (A study that still reads writes the verdicts' figures: each try costs a gnuplot run, so a third
+# of the paths.)
+tamper "$src/reference/objectivity/crack_band.json" band.json $((max / 3 + 1)) "$all" "$ROCKSPH" objectivity --study paper.json --study band.json --out obj
 
 # gate-calibrate --no-run on an empty pool: the golden ensemble and the margins are read first.
 mkdir -p pool
