@@ -1,93 +1,108 @@
-// The committed calibration read into types (verification/gate/calibration_reader.hpp): a small
-// document read back number for number, a metric without numbers read as not calibrated, and each
-// malformed part refused naming its field.
+// The committed calibration read into types (verification/gate/calibration_reader.hpp): a document
+// calibrate_gate wrote on a synthetic pool read back number for number, a metric without numbers read
+// as not calibrated, and each malformed part refused naming its field.
 #include "verification/gate/calibration_reader.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "refused_field.hpp"
+#include "synthetic_calibration.hpp"
 
 namespace rocksph {
 namespace {
 
 using json = nlohmann::json;
 
-json small_calibration() {
-  return json::parse(R"({
-    "schema": "rocksph.gate_calibration/1",
-    "pool": {"golden_seeds": 24, "perturbed_seeds": 16, "perturbed_runs": 256, "schemes": [1, 4],
-             "decorrelated": {"share": 0.9}},
-    "chaos_vs_heterogeneity": {"per_scheme": {
-      "scheme1": {"peak_stress_MPa": {"field_sd_percent": 2.8, "chaos_sd_percent": 0.97}},
-      "scheme4": {"peak_stress_MPa": {"field_sd_percent": 3.0, "chaos_sd_percent": null}}}},
-    "minimal_detectable_effect": {"per_size": {"8": {
-      "scheme1": {"peak_stress_MPa": {"percent": 1.4}}, "scheme4": {"peak_stress_MPa": {"percent": 0.4}}}}},
-    "null": {"per_size": {"8": {
-      "changed": {"count": 2, "trials": 40, "rate": 0.05, "ci95": [0.006, 0.17]},
-      "equivalent": {"count": 30, "trials": 40, "rate": 0.75, "ci95": [0.59, 0.87]},
-      "inconclusive": {"count": 8, "trials": 40, "rate": 0.2, "ci95": [0.09, 0.36]},
-      "mean_seeds_used": 8}}},
-    "power": {"changes": [{"name": "phi1_6", "parameter": "material.phi1_deg", "value": 6.0, "relative_change": 0.2,
-                           "effect": {"scheme1": {"peak_stress_MPa": {"percent": 1.5}}},
-                           "per_size": {"8": {"changed": {"count": 40, "trials": 40, "rate": 1.0, "ci95": [0.91, 1.0]}}}}]},
-    "settings": {"alpha": 0.05}
-  })");
+const json& small_calibration() {
+  static const json doc = synthetic_calibration();
+  return doc;
 }
 
 std::string field_of(const json& doc) { return refused_field([&] { calibration_from_json(doc); }); }
 
 TEST(CalibrationReader, ReadsEveryPartBack) {
-  const Calibration c = calibration_from_json(small_calibration());
-  EXPECT_EQ(c.golden_seeds, 24);
-  EXPECT_EQ(c.schemes, (std::vector<int>{1, 4}));
-  EXPECT_DOUBLE_EQ(c.decorrelated_share, 0.9);
-  ASSERT_EQ(c.null.size(), 1u);
-  EXPECT_EQ(c.null[0].changed.count, 2);
-  EXPECT_DOUBLE_EQ(c.null[0].changed.rate, 0.05);
+  const json& d = small_calibration();
+  const Calibration c = calibration_from_json(d);
+  EXPECT_EQ(c.seeds, 8);
+  EXPECT_EQ(c.independent_gates, 8);
+  ASSERT_EQ(c.families.size(), 4u);
+  EXPECT_EQ(c.families[0].name, "density");
+  EXPECT_EQ(c.families[0].gates, 2);
+  EXPECT_DOUBLE_EQ(c.families[0].decorrelated_share, d["null"]["families"][0]["decorrelated"]["share"].get<double>());
+  ASSERT_EQ(c.null.size(), 3u);  // 8 seeds, their halves, sequential
+  auto null_of = [&](const std::string& size) {
+    for (const auto& o : c.null)
+      if (o.size == size) return o;
+    ADD_FAILURE() << "no null outcomes at " << size;
+    return CalibratedOutcomes{};
+  };
+  EXPECT_EQ(null_of("8").realisations, 8);
+  EXPECT_EQ(null_of("4").realisations, 16);  // the halves
+  EXPECT_EQ(null_of("8").equivalent.count, d["null"]["per_size"]["8"]["equivalent"]["count"].get<long>());
+  EXPECT_EQ(c.p_values, 8 * 4 * 2);
   ASSERT_EQ(c.power.size(), 1u);
   EXPECT_EQ(c.power[0].parameter, "material.phi1_deg");
-  EXPECT_DOUBLE_EQ(c.power[0].peak_effect_percent.at("scheme1"), 1.5);
-  EXPECT_EQ(c.power[0].detected.at(0).second.count, 40);
-  EXPECT_DOUBLE_EQ(c.spread_of("scheme1", "peak_stress_MPa")->chaos_sd_percent, 0.97);
-  EXPECT_TRUE(std::isnan(c.spread_of("scheme4", "peak_stress_MPa")->chaos_sd_percent));  // null: not measured
-  EXPECT_DOUBLE_EQ(*c.worst_detectable(0, "peak_stress_MPa"), 1.4);
+  EXPECT_EQ(c.power[0].realisations, 2);
+  for (const auto& o : c.power[0].outcomes)  // 1.2 MPa against 0.5: beyond in both (and in all four halves)
+    EXPECT_EQ(o.beyond_margin.count, o.size == "4" ? 4 : 2) << o.size;
+  EXPECT_FALSE(c.power[0].blind);
+  EXPECT_NEAR(c.power[0].peak_effect_percent.at("scheme1"), 100 * 1.2 / 30, 0.4);
+  ASSERT_EQ(c.scan.size(), 1u);
+  EXPECT_NEAR(c.spread_of("scheme1", "peak_stress_MPa")->chaos_sd_percent, 100 * 0.05 / 30, 0.05);
+  EXPECT_DOUBLE_EQ(*c.worst_detectable(0, "peak_stress_MPa"),
+                   std::max({d["minimal_detectable_effect"]["per_size"]["4"]["scheme1"]["peak_stress_MPa"]["percent"].get<double>(),
+                             d["minimal_detectable_effect"]["per_size"]["4"]["scheme2"]["peak_stress_MPa"]["percent"].get<double>(),
+                             d["minimal_detectable_effect"]["per_size"]["4"]["scheme3"]["peak_stress_MPa"]["percent"].get<double>(),
+                             d["minimal_detectable_effect"]["per_size"]["4"]["scheme4"]["peak_stress_MPa"]["percent"].get<double>()}));
+  ASSERT_EQ(c.oc.size(), 2u);
+  EXPECT_EQ(c.oc_shift.size(), 21u);
+  const CalibratedCurve& curve = c.oc[1].second.at("scheme1.peak_stress_MPa");
+  EXPECT_GT(curve.equivalent.front(), 0.9);       // no shift: equivalent
+  EXPECT_GT(curve.detected_failing.back(), 0.9);  // twice the margin: detected, failing
+  ASSERT_EQ(c.reference_spread.size(), 3u);
+  EXPECT_EQ(c.reference_spread[2].reference_runs, 4);
+  // A mean of more references has less chaos: a harmless change passes more often.
+  EXPECT_GE(c.reference_spread[2].p_harmless_passes, c.reference_spread[0].p_harmless_passes);
   EXPECT_FALSE(c.gate_seconds.has_value());
 }
 
 TEST(CalibrationReader, AMetricWithoutNumbersIsNotCalibrated) {
   const Calibration c = calibration_from_json(small_calibration());
   EXPECT_FALSE(c.spread_of("scheme1", "residual_ratio").has_value());
-  EXPECT_FALSE(c.spread_of("scheme2", "peak_stress_MPa").has_value());
-  EXPECT_FALSE(c.worst_detectable(0, "residual_ratio").has_value());
+  EXPECT_FALSE(c.spread_of("scheme5", "peak_stress_MPa").has_value());
+  EXPECT_FALSE(c.worst_detectable(0, "ae_total").has_value());
 }
 
 TEST(CalibrationReader, EachMalformedPartIsRefusedByField) {
-  json d = small_calibration();
-  d["schema"] = "rocksph.gate/1";
-  EXPECT_EQ(field_of(d), "gate_calibration.schema");
-  d = small_calibration();
-  d.erase("pool");
-  EXPECT_EQ(field_of(d), "gate_calibration.pool");
-  d = small_calibration();
-  d["null"]["per_size"] = json::object();
-  EXPECT_EQ(field_of(d), "gate_calibration.null.per_size");
-  d = small_calibration();
-  d["null"]["per_size"]["8"]["changed"]["count"] = 41;  // more than its trials
-  EXPECT_EQ(field_of(d), "gate_calibration.null.per_size.8.changed");
-  d = small_calibration();
-  d["null"]["per_size"]["8"]["changed"]["ci95"] = {0.2, 0.3};  // the rate outside its interval
-  EXPECT_EQ(field_of(d), "gate_calibration.null.per_size.8.changed");
-  d = small_calibration();
-  d["power"]["changes"][0]["value"] = "six";
-  EXPECT_EQ(field_of(d), "gate_calibration.power.changes[0].value");
-  d = small_calibration();
-  d["chaos_vs_heterogeneity"]["per_scheme"]["scheme1"]["peak_stress_MPa"]["field_sd_percent"] = "x";
-  EXPECT_EQ(field_of(d), "gate_calibration.chaos_vs_heterogeneity.per_scheme.scheme1.peak_stress_MPa.field_sd_percent");
-  d = small_calibration();
-  d["cost"] = {{"measured_gate_16_seeds", {{"jobs", 2}}}};
-  EXPECT_EQ(field_of(d), "gate_calibration.cost.measured_gate_16_seeds.wall_seconds");
+  auto refused_with = [](const std::function<void(json&)>& edit) {
+    json d = small_calibration();
+    edit(d);
+    return field_of(d);
+  };
+  EXPECT_EQ(refused_with([](json& d) { d["schema"] = "rocksph.gate_calibration/1"; }), "gate_calibration.schema");
+  EXPECT_EQ(refused_with([](json& d) { d.erase("null"); }), "gate_calibration.null");
+  EXPECT_EQ(refused_with([](json& d) { d["null"]["per_size"] = json::object(); }), "gate_calibration.null.per_size");
+  EXPECT_EQ(refused_with([](json& d) { d["null"]["per_size"]["8"]["changed"]["count"] = 9; }),  // more than its gates
+            "gate_calibration.null.per_size.8.changed");
+  EXPECT_EQ(refused_with([](json& d) { d["null"]["per_size"]["8"]["equivalent"]["ci95"] = {1.5, 2.0}; }),
+            "gate_calibration.null.per_size.8.equivalent");  // the rate outside its interval
+  EXPECT_EQ(refused_with([](json& d) { d["null"]["families"][1]["gates"] = -1; }), "gate_calibration.null.families[1].gates");
+  EXPECT_EQ(refused_with([](json& d) { d["power"]["changes"][0]["value"] = "six"; }), "gate_calibration.power.changes[0].value");
+  EXPECT_EQ(refused_with([](json& d) { d["power"]["changes"][0].erase("blind_at_8_seeds"); }),
+            "gate_calibration.power.changes[0].blind_at_8_seeds");
+  EXPECT_EQ(refused_with([](json& d) {
+              d["chaos_vs_heterogeneity"]["per_scheme"]["scheme1"]["peak_stress_MPa"]["field_sd_percent"] = "x";
+            }),
+            "gate_calibration.chaos_vs_heterogeneity.per_scheme.scheme1.peak_stress_MPa.field_sd_percent");
+  EXPECT_EQ(refused_with([](json& d) { d["operating_characteristic"]["per_size"]["8"]["scheme1.peak_stress_MPa"]["equivalent"] = {0.5}; }),
+            "gate_calibration.operating_characteristic.per_size.8.scheme1.peak_stress_MPa.equivalent");
+  EXPECT_EQ(refused_with([](json& d) { d["reference_spread"]["per_R"][1]["p_harmless_passes"] = nullptr; }),
+            "gate_calibration.reference_spread.per_R[1].p_harmless_passes");
+  EXPECT_EQ(refused_with([](json& d) { d["cost"] = {{"measured_gate_16_seeds", {{"jobs", 2}}}}; }),
+            "gate_calibration.cost.measured_gate_16_seeds.wall_seconds");
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // The gate's calibration as a library (verification/gate/calibration_run.hpp): the options it refuses
-// by name, and the pool it plans (the harmless realisations of Young's modulus on the first seeds,
-// then each real change of the study on its seeds, over the reference parameters). Nothing is run
-// here; tests/cli/gate.sh runs a small calibration end to end.
+// by name, and the pool it plans (the independent null gates of each harmless family on the first
+// seeds, the bifurcation scan, each change of the dose ladder in its realisations, over the reference
+// parameters). Nothing is run here; tests/cli/gate.sh runs a small calibration end to end.
 #include "verification/gate/calibration_run.hpp"
 
 #include <gtest/gtest.h>
@@ -9,7 +9,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -56,10 +58,12 @@ class CalibrationRun : public ::testing::Test {
     request_.margins_file = dir_ / "margins.json";
     request_.base_file = (dir_ / "base.json").string();
     request_.pool = dir_ / "pool";
-    request_.null_seeds = 3;
+    request_.null_seeds = 4;
     request_.change_seeds = 2;
-    request_.sizes = "2,3";
-    request_.trials = 40;
+    request_.scan_seeds = 1;
+    request_.batch = 2;
+    request_.gates_per_family = 2;
+    request_.realisations = 2;
   }
   void TearDown() override { fs::remove_all(dir_); }
   static std::string refused(const CalibrationRequest& r) { return refused_field([&] { calibration_inputs(r); }); }
@@ -67,38 +71,66 @@ class CalibrationRun : public ::testing::Test {
   CalibrationRequest request_;
 };
 
-TEST_F(CalibrationRun, ThePoolIsTheHarmlessRealisationsThenEachChange) {
+TEST_F(CalibrationRun, ThePoolIsTheNullGatesTheScanAndTheLadder) {
   const CalibrationInputs in = calibration_inputs(request_);
   EXPECT_EQ(in.scheme_list, "1,4");
-  EXPECT_EQ(in.cs.sizes, (std::vector<std::size_t>{2, 3}));
+  EXPECT_EQ(in.cs.seeds, 4u);
   const PoolPlan p = plan_pool(request_, in);
-  ASSERT_EQ(p.eps.size(), 2u);
-  ASSERT_EQ(p.parts.size(), 2u + default_changes().size());
-  EXPECT_EQ(p.parts[0].name, "null1");
-  for (std::size_t k = 0; k < 2; ++k) {
-    EXPECT_EQ(p.parts[k].plan.seeds.size(), 3u);  // the null seeds
-    // Only Young's modulus moves, by a harmless |eps| in [5e-6, 1e-5].
-    const auto d = params_diff(in.reference, p.parts[k].plan.base);
-    ASSERT_EQ(d.size(), 1u);
-    EXPECT_EQ(d[0].parameter->field(), "material.youngs");
-    EXPECT_GE(std::abs(p.eps[k]), 5e-6);
-    EXPECT_LE(std::abs(p.eps[k]), 1e-5);
-  }
-  for (std::size_t c = 0; c < p.changes.size(); ++c) {
-    const PoolPart& part = p.parts[2 + c];
-    EXPECT_EQ(part.name, p.changes[c].name);
-    EXPECT_EQ(part.plan.seeds.size(), 2u);  // --change-seeds
+  const std::size_t F = p.families.size(), C = p.changes.size();
+  const std::size_t S = std::size(scan_fractions);
+  ASSERT_EQ(p.parts.size(), 2 * F + F * S + 2 * C);
+  // The first gate of every family, the scan, the second gates, then the ladder's realisations.
+  EXPECT_EQ(p.parts[0].name, "null-density-g01");
+  EXPECT_EQ(p.parts[F].kind, PartKind::scan);
+  EXPECT_EQ(p.parts[F + F * S].name, "null-density-g02");
+  EXPECT_EQ(p.parts[2 * F + F * S].name, "ladder-phi1_5.25-r1");
+  EXPECT_EQ(p.parts.back().name, "ladder-x0_33.66-r2");
+  std::set<double> eps;
+  for (const auto& part : p.parts) {
     const auto d = params_diff(in.reference, part.plan.base);
-    ASSERT_EQ(d.size(), 1u) << part.name;
-    EXPECT_EQ(d[0].parameter, p.changes[c].parameter);
-    EXPECT_EQ(std::get<double>(d[0].to), p.changes[c].value);
-    EXPECT_EQ(std::get<double>(d[0].from), p.changes[c].reference);  // the table's default
+    if (part.kind == PartKind::null_gate) {
+      // Only the family's parameter moves, by |eps| in [size, 2 size], on the null seeds.
+      EXPECT_EQ(part.plan.seeds.size(), 4u);
+      ASSERT_EQ(d.size(), 1u) << part.name;
+      const HarmlessFamily& f = p.families[part.index];
+      EXPECT_EQ(d[0].parameter, f.parameter);
+      EXPECT_GE(std::abs(part.eps), f.size);
+      EXPECT_LE(std::abs(part.eps), 2 * f.size);
+      EXPECT_TRUE(eps.insert(part.eps).second) << "two gates share eps " << part.eps;
+    } else if (part.kind == PartKind::scan) {
+      EXPECT_EQ(part.plan.seeds.size(), 1u);
+      ASSERT_EQ(d.size(), 1u) << part.name;
+      EXPECT_LT(std::abs(part.eps), p.families[part.index].size);
+    } else {
+      // The change and a harmless eps of Young's modulus, on the change seeds.
+      EXPECT_EQ(part.plan.seeds.size(), 2u);
+      ASSERT_EQ(d.size(), 2u) << part.name;
+      EXPECT_EQ(d[0].parameter->field(), "material.youngs");
+      EXPECT_EQ(d[1].parameter, p.changes[part.index].parameter);
+      EXPECT_EQ(std::get<double>(d[1].to), p.changes[part.index].value);
+      EXPECT_EQ(std::get<double>(d[1].from), p.changes[part.index].reference);  // the table's default
+      EXPECT_GE(std::abs(part.eps), ladder_youngs_size);
+    }
+  }
+}
+
+TEST_F(CalibrationRun, MoreGatesLaterKeepThePlanOfTheFirst) {
+  const CalibrationInputs in = calibration_inputs(request_);
+  const PoolPlan p = plan_pool(request_, in);
+  CalibrationRequest more = request_;
+  more.gates_per_family = 3;
+  more.realisations = 3;
+  const PoolPlan q = plan_pool(more, calibration_inputs(more));
+  for (const auto& part : p.parts) {
+    const auto it = std::find_if(q.parts.begin(), q.parts.end(), [&](const PoolPart& x) { return x.name == part.name; });
+    ASSERT_NE(it, q.parts.end()) << part.name;
+    EXPECT_TRUE(params_diff(part.plan.base, it->plan.base).empty()) << part.name;
   }
 }
 
 TEST_F(CalibrationRun, WithoutItsRunsThePoolIsRefusedUnlessNoRun) {
   const CalibrationInputs in = calibration_inputs(request_);
-  PoolPlan p = plan_pool(request_, in);
+  const PoolPlan p = plan_pool(request_, in);
   double wall = 0;
   std::size_t walls = 0;
   try {
@@ -114,7 +146,7 @@ TEST_F(CalibrationRun, WithoutItsRunsThePoolIsRefusedUnlessNoRun) {
   std::vector<std::string> said;
   try {
     read_pool(partial, in, p, wall, walls, [&](const std::string& line) { said.push_back(line); });
-    ADD_FAILURE() << "a pool with no harmless run was read";
+    ADD_FAILURE() << "a pool with no null gate was read";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field, "--pool");
     EXPECT_NE(std::string(e.what()).find("holds 0 of"), std::string::npos) << e.what();
@@ -124,8 +156,11 @@ TEST_F(CalibrationRun, WithoutItsRunsThePoolIsRefusedUnlessNoRun) {
 
 TEST_F(CalibrationRun, BadOptionsAreRefusedByName) {
   CalibrationRequest r = request_;
-  r.perturbations = 0;
-  EXPECT_EQ(refused(r), "--perturbations");
+  r.gates_per_family = 0;
+  EXPECT_EQ(refused(r), "--gates-per-family");
+  r = request_;
+  r.realisations = 17;
+  EXPECT_EQ(refused(r), "--realisations");
   r = request_;
   r.null_seeds = 5;  // the golden has 4
   EXPECT_EQ(refused(r), "--null-seeds");
@@ -133,16 +168,11 @@ TEST_F(CalibrationRun, BadOptionsAreRefusedByName) {
   r.change_seeds = 1;
   EXPECT_EQ(refused(r), "--change-seeds");
   r = request_;
-  r.trials = 39;
-  EXPECT_EQ(refused(r), "--trials");
+  r.scan_seeds = 0;
+  EXPECT_EQ(refused(r), "--scan-seeds");
   r = request_;
-  r.sizes = "2,5";
-  EXPECT_EQ(refused(r), "--sizes");
-  r.sizes = "2,3,2";  // computed twice into one key before
-  EXPECT_EQ(refused(r), "--sizes");
-  r = request_;
-  r.trials = 100001;  // 1e11 ran for days before
-  EXPECT_EQ(refused(r), "--trials");
+  r.batch = 4;  // a look of every null seed is no sequential gate
+  EXPECT_EQ(refused(r), "--batch");
   r = request_;
   r.base_file.clear();  // the golden was blessed with the small specimen, not the defaults
   EXPECT_EQ(refused(r).rfind("golden.base_parameters", 0), 0u);

@@ -1,6 +1,7 @@
-// The calibration on synthetic pools whose answer is known: exchangeable normal chaos gives a false
-// alarm rate at or below alpha, a shift of many chaos SDs is always detected, and the chaos and
-// field spreads come out as drawn. The harmless perturbations are seeded and in range.
+// The calibration on synthetic pools whose answer is known: independent null gates of exchangeable
+// normal chaos give false alarms at about alpha and certify equivalence, counted over the gates; a
+// shift of many chaos SDs is detected in every realisation; the chaos and field spreads come out as
+// drawn.
 #include <gtest/gtest.h>
 
 #include <gsl/gsl_randist.h>
@@ -17,64 +18,41 @@ namespace {
 
 using json = nlohmann::json;
 
-TEST(GateCalibration, HarmlessPerturbationsAreSeededAndSmall) {
-  const auto a = harmless_perturbations(8, 20201010), b = harmless_perturbations(8, 20201010);
-  EXPECT_EQ(a, b);
-  bool both_signs[2] = {false, false};
-  for (double e : a) {
-    EXPECT_GE(std::abs(e), 5e-6);
-    EXPECT_LE(std::abs(e), 1e-5);
-    both_signs[e > 0] = true;
-  }
-  EXPECT_TRUE(both_signs[0] && both_signs[1]);
-  EXPECT_NE(harmless_perturbations(1, 1), harmless_perturbations(1, 2));
-  // The first, as the committed pool's null1 folder was run with (youngs 25000233422.17234 Pa).
-  EXPECT_EQ(25e9 * (1.0 + a[0]), 25000233422.17234);
-}
-
-TEST(GateCalibration, DefaultChangesAreTheStudy) {
-  const auto c = default_changes();
-  ASSERT_EQ(c.size(), 5u);
-  EXPECT_EQ(change_config(c[0]), json::parse(R"({"material": {"phi1_deg": 6.0}})"));
-  EXPECT_NEAR(c[0].relative_change(), 0.2, 1e-15);
-  EXPECT_NEAR(c[4].relative_change(), 0.3 / 33, 1e-12);
-}
-
 class SyntheticPool : public ::testing::Test {
  protected:
-  // 16 fields x 3 realisations, one scheme; peak = field + chaos (sd 0.1); the change adds `shift`.
-  void build(double shift) {
+  // 16 fields, one scheme; peak = field + chaos (sd 0.1 MPa), AE = 700 + chaos (sd 10): the golden,
+  // `gates` null gates, and two realisations of a change that adds `shift` to the peak.
+  void build(double shift, std::size_t gates = 40) {
     std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> r(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
     gsl_rng_set(r.get(), 7);
     golden.schemes = {4};
     golden.members.assign(1, {});
-    pool.realisations.assign(1, {});
-    pool.changes.assign(1, std::vector<std::vector<EnsembleMember>>(1));
-    CalibrationChange c{"shift", find_parameter("material.youngs"), 1, 1, 16};
-    pool.change_list = {c};
-    for (std::uint64_t s = 1; s <= 16; ++s) {
-      golden.seeds.push_back(s);
-      const double field = 40 + gsl_ran_gaussian(r.get(), 2.0);
-      auto make = [&](double extra, const std::string& tag) {
-        EnsembleMember m;
-        m.seed = s;
-        m.fingerprint = tag + std::to_string(s);
-        m.metrics.assign(metric_table().size(), 1.0);
-        m.metrics[metric_index("peak_stress_MPa")] = field + extra + gsl_ran_gaussian(r.get(), 0.1);
-        m.metrics[metric_index("ae_total")] = 700 + gsl_ran_gaussian(r.get(), 10);
-        return m;
-      };
-      golden.members[0].push_back(make(0, "g"));
-      pool.realisations[0].push_back({golden.members[0].back(), make(0, "n1-"), make(0, "n2-")});
-      pool.changes[0][0].push_back(make(shift, "c"));
-    }
+    std::vector<double> field;
+    for (std::uint64_t s = 1; s <= 16; ++s) golden.seeds.push_back(s), field.push_back(40 + gsl_ran_gaussian(r.get(), 2.0));
+    auto make = [&](std::size_t i, double extra, const std::string& tag) {
+      EnsembleMember m;
+      m.seed = i + 1;
+      m.fingerprint = tag + std::to_string(i);
+      m.metrics.assign(metric_table().size(), 1.0);
+      m.metrics[metric_index("peak_stress_MPa")] = field[i] + extra + gsl_ran_gaussian(r.get(), 0.1);
+      m.metrics[metric_index("ae_total")] = 700 + gsl_ran_gaussian(r.get(), 10);
+      return m;
+    };
+    auto realisation = [&](const std::string& name, std::size_t index, double extra) {
+      Realisation x{name, index, 0, {{}}};
+      for (std::size_t i = 0; i < 16; ++i) x.runs[0].push_back(make(i, extra, name));
+      return x;
+    };
+    for (std::size_t i = 0; i < 16; ++i) golden.members[0].push_back(make(i, 0, "g"));
     pool.golden = &golden;
+    pool.families = harmless_families();
+    pool.changes = {dose_ladder()[2]};
+    for (std::size_t g = 0; g < gates; ++g) pool.nulls.push_back(realisation("n" + std::to_string(g), g % 4, 0));
+    pool.ladder = {realisation("c1", 0, shift), realisation("c2", 0, shift)};
     settings = gate_settings_from_json(json::parse(R"({"schema": "rocksph.gate/1", "alpha": 0.05,
       "elastic": {"tolerance": 1e-4, "why": "t"},
       "margins": [{"metric": "peak_stress_MPa", "kind": "relative", "value": 0.01, "why": "t"},
                   {"metric": "ae_total", "kind": "relative", "value": 0.05, "why": "t"}]})"));
-    cs.sizes = {8, 16};
-    cs.trials = 200;
     doc = json::parse(calibrate_gate(pool, settings, cs).dump());
   }
   GoldenEnsemble golden;
@@ -84,47 +62,63 @@ class SyntheticPool : public ::testing::Test {
   json doc;
 };
 
-// A size beyond the pool's seeds is refused, not left out (issue 24: --sizes 2,3,4 gave 2 and 3).
-TEST_F(SyntheticPool, ASizeBeyondThePoolsSeedsIsRefused) {
+TEST_F(SyntheticPool, NullGatesAreCountedOverIndependentRealisations) {
   build(2.0);
-  CalibrationSettings more = cs;
-  more.sizes.push_back(golden.seeds.size() + 1);
-  try {
-    calibrate_gate(pool, settings, more);
-    ADD_FAILURE() << "size " << more.sizes.back() << " accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field, "--sizes");
+  const auto& n = doc["null"];
+  EXPECT_EQ(n["independent_gates"], 40);
+  EXPECT_EQ(n["per_size"]["16"]["independent_realisations"], 40);
+  EXPECT_EQ(n["per_size"]["8"]["independent_realisations"], 80);  // the two halves of every gate
+  EXPECT_EQ(n["per_size"]["sequential"]["independent_realisations"], 40);
+  for (const char* k : {"8", "16", "sequential"}) {
+    const auto& c = n["per_size"][k]["changed"];
+    // At most alpha per gate: about 2 of 40 at the worst, and the exact interval over the gates.
+    EXPECT_LE(c["count"].get<int>(), 4) << k;
+    EXPECT_EQ(c["of"], n["per_size"][k]["independent_realisations"]);
+    EXPECT_LT(c["ci95"][1].get<double>(), 0.25) << k;
   }
-}
-
-TEST_F(SyntheticPool, NullTrialsFalseAlarmAtMostAlpha) {
-  build(2.0);
-  for (const char* n : {"8", "16", "sequential"}) {
-    const auto& t = doc["null"]["per_size"][n];
-    EXPECT_EQ(t["trials"], 200);
-    EXPECT_LE(t["changed"]["rate"].get<double>(), 0.05) << n;
-    EXPECT_LE(t["changed"]["ci95"][0].get<double>(), 0.05) << n;
-  }
-  // Chaos 0.1 MPa against a 0.4 MPa margin: equivalence is nearly always shown at 16 seeds.
-  EXPECT_GT(doc["null"]["per_size"]["16"]["equivalent"]["rate"].get<double>(), 0.9);
+  // Chaos 0.1 MPa against a 0.4 MPa margin: every gate is shown inside its margins at 16 seeds, and
+  // about alpha of them with a (false) detected shift, which is listed as such, not as equivalent.
+  const auto& g16 = n["per_size"]["16"];
+  EXPECT_EQ(g16["equivalent"]["count"].get<int>() + g16["shifted_within_margin"]["count"].get<int>(), 40);
+  EXPECT_GT(g16["equivalent"]["rate"].get<double>(), 0.8);
+  // The families' gates are dealt round, 10 each.
+  EXPECT_EQ(n["families"][1]["gates"], 10);
+  // The unadjusted p-values of a true null: about 5% below 0.05.
+  EXPECT_EQ(n["p_values"]["cells"], 80);
+  EXPECT_LT(n["p_values"]["share_below_0.05"].get<double>(), 0.15);
   const auto& spread = doc["chaos_vs_heterogeneity"]["per_scheme"]["scheme4"]["peak_stress_MPa"];
-  EXPECT_NEAR(spread["chaos_sd"].get<double>(), 0.1, 0.03);
+  EXPECT_NEAR(spread["chaos_sd"].get<double>(), 0.1, 0.015);
   EXPECT_NEAR(spread["field_sd"].get<double>(), 2.0, 0.9);
+  // The golden is one more draw of the same chaos: its rank among the realisations is uniform.
+  EXPECT_LT(std::abs(spread["golden_rank_z"].get<double>()), 3.0);
 }
 
-TEST_F(SyntheticPool, AShiftOfTwentyChaosSdIsAlwaysDetected) {
+TEST_F(SyntheticPool, AShiftOfTwentyChaosSdIsDetectedInEveryRealisation) {
   build(2.0);
   const auto& p = doc["power"]["changes"][0];
-  EXPECT_EQ(p["per_size"]["8"]["changed"]["rate"].get<double>(), 1.0);
-  EXPECT_EQ(p["per_size"]["16"]["changed"]["rate"].get<double>(), 1.0);
+  EXPECT_EQ(p["per_size"]["16"]["beyond_margin"]["count"], 2);  // 2 MPa against a 0.4 MPa margin
+  EXPECT_EQ(p["per_size"]["16"]["independent_realisations"], 2);
+  EXPECT_EQ(p["per_size"]["8"]["beyond_margin"]["count"], 4);
   EXPECT_NEAR(p["effect"]["scheme4"]["peak_stress_MPa"]["mean_difference"].get<double>(), 2.0, 0.1);
+  // The change's paired SD is the null's (no heterogeneity of the effect was drawn).
+  EXPECT_NEAR(p["effect"]["scheme4"]["peak_stress_MPa"]["paired_sd_over_null"].get<double>(), 1.0, 0.35);
+  EXPECT_FALSE(p["blind_at_16_seeds"].get<bool>());
+  EXPECT_LE(p["fewest_seeds_for_80_percent_power"]["seeds"].get<int>(), 4);
   // The minimal detectable effect lies far below the shift.
   EXPECT_LT(doc["minimal_detectable_effect"]["per_size"]["16"]["scheme4"]["peak_stress_MPa"]["effect"].get<double>(), 0.5);
 }
 
-TEST_F(SyntheticPool, NoShiftIsNotDetected) {
+TEST_F(SyntheticPool, NoShiftIsNotDetectedAndTheGateIsBlindToIt) {
   build(0.0);
-  EXPECT_LE(doc["power"]["changes"][0]["per_size"]["16"]["changed"]["rate"].get<double>(), 0.05);
+  const auto& p = doc["power"]["changes"][0];
+  EXPECT_EQ(p["per_size"]["16"]["changed"]["count"].get<int>() + p["per_size"]["16"]["beyond_margin"]["count"].get<int>(), 0);
+  EXPECT_TRUE(p["blind_at_16_seeds"].get<bool>());
+}
+
+TEST_F(SyntheticPool, APoolWithoutANullGateIsRefused) {
+  build(0.0, 1);
+  pool.nulls.clear();
+  EXPECT_THROW(calibrate_gate(pool, settings, cs), std::invalid_argument);
 }
 
 }  // namespace

@@ -75,7 +75,7 @@ TEST_F(GateRun, TheBuildItselfIsNoChangeAndPlansOneLookOfAllSeeds) {
   const EnsemblePlan plan = gate_look_plan(s, 0);
   ASSERT_EQ(plan.runs.size(), 3u);
   EXPECT_TRUE(params_diff(plan.runs[2].params, seed_params(3)).empty());
-  EXPECT_EQ(gate_look_alpha(s), 0.05);
+  EXPECT_EQ(gate_look_alpha(s, 0), 0.05);
 }
 
 TEST_F(GateRun, SequentialLooksAddSeedsPerLookUpToTheCapAndSpendAlphaOverThem) {
@@ -83,17 +83,21 @@ TEST_F(GateRun, SequentialLooksAddSeedsPerLookUpToTheCapAndSpendAlphaOverThem) {
   request_.seeds_per_look = 2;
   const GateSetup s = gate_setup(request_);
   EXPECT_EQ(s.looks, (std::vector<std::size_t>{2, 3}));
-  EXPECT_DOUBLE_EQ(gate_look_alpha(s), 0.025);
+  // O'Brien-Fleming at the fractions 2/3 and 1: alpha(2/3) = 2 Q(1.959964 sqrt(3/2)) = 0.0163747.
+  EXPECT_NEAR(gate_look_alpha(s, 0), 0.0163747, 1e-7);
+  EXPECT_NEAR(gate_look_alpha(s, 0) + gate_look_alpha(s, 1), 0.05, 1e-15);
   GateLook open;
-  open.cells.push_back(GateCell{});  // inconclusive
+  open.overall = CellVerdict::inconclusive;
   EXPECT_TRUE(gate_goes_on(s, 0, open));
   EXPECT_FALSE(gate_goes_on(s, 1, open));  // no look left
-  open.fingerprints_identical = true;
-  EXPECT_FALSE(gate_goes_on(s, 0, open));
-  GateLook settled;
-  settled.cells.push_back(GateCell{});
-  settled.cells[0].verdict = CellVerdict::equivalent;
-  EXPECT_FALSE(gate_goes_on(s, 0, settled));
+  // A look that detected a change stops there, inconclusive cells or not: more seeds could only
+  // un-detect it (issue 23).
+  for (CellVerdict v : {CellVerdict::identical, CellVerdict::equivalent, CellVerdict::changed, CellVerdict::beyond_margin,
+                        CellVerdict::shifted_within_margin}) {
+    GateLook settled;
+    settled.overall = v;
+    EXPECT_FALSE(gate_goes_on(s, 0, settled)) << cell_verdict_name(v);
+  }
 }
 
 TEST_F(GateRun, EveryTableKeyIsAChangeItNamesButThePerRunOnes) {
@@ -198,8 +202,8 @@ TEST_F(GateRun, TheGoldenAgainstItselfIsIdenticalAndTheRecordSaysSo) {
   const EnsemblePlan plan = gate_look_plan(s, 0);
   for (const auto& run : plan.runs) write_result(dir_ / "runs" / run.dir, run_specimen(run.params, 1), json::object());
   std::vector<std::vector<EnsembleMember>> members;
-  const GateLook look = judge_gate_look(s, plan, dir_ / "runs", members);
-  EXPECT_TRUE(look.fingerprints_identical);
+  const GateLook look = judge_gate_look(s, 0, plan, dir_ / "runs", members);
+  EXPECT_TRUE(look.runs_identical);
   EXPECT_EQ(look.overall, CellVerdict::identical);
   EXPECT_EQ(look.cells.size(), 2u);
   const GateRecord rec = gate_record(request_, s, {look});

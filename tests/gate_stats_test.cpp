@@ -1,5 +1,6 @@
 // The gate's statistics against hand-computed values: the paired t-test, the two one-sided tests,
-// Holm's step-down, the cell verdicts and the Clopper-Pearson interval.
+// the test beyond the margin, Holm's step-down, the cell verdicts, O'Brien-Fleming's levels and the
+// Clopper-Pearson interval.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,9 +21,11 @@ TEST(GateStats, PairedTestOfAKnownSample) {
   EXPECT_NEAR(t.se, std::sqrt(5.0 / 3.0) / 2, 1e-14);
   EXPECT_NEAR(t.p_difference, 0.030466, 2e-6);
   EXPECT_NEAR(t.p_equivalence, 0.051364, 2e-6);
-  // t_0.975,3 = 3.182446: the interval 2.5 -+ 3.182446 se.
-  EXPECT_NEAR(t.ci_lo, 2.5 - 3.182446 * t.se, 1e-5);
-  EXPECT_NEAR(t.ci_hi, 2.5 + 3.182446 * t.se, 1e-5);
+  // The interval that decides is the 1 - 2 alpha one: t_0.95,3 = 2.353363, 2.5 -+ 2.353363 se.
+  EXPECT_NEAR(t.ci_lo, 2.5 - 2.353363 * t.se, 1e-5);
+  EXPECT_NEAR(t.ci_hi, 2.5 + 2.353363 * t.se, 1e-5);
+  // Beyond the margin of 4: P(T > (2.5 - 4)/se) = 1 - 0.051364.
+  EXPECT_NEAR(t.p_beyond, 1 - 0.051364, 2e-6);
   EXPECT_FALSE(t.all_zero);
 }
 
@@ -45,7 +48,9 @@ TEST(GateStats, DegenerateSamples) {
   const PairedTest shift = paired_test({0.5, 0.5, 0.5}, 1.0, 0.05);
   EXPECT_EQ(shift.p_difference, 0.0);
   EXPECT_EQ(shift.p_equivalence, 0.0);
+  EXPECT_EQ(shift.p_beyond, 1.0);
   EXPECT_EQ(paired_test({2, 2, 2}, 1.0, 0.05).p_equivalence, 1.0);
+  EXPECT_EQ(paired_test({2, 2, 2}, 1.0, 0.05).p_beyond, 0.0);
   // One seed: nothing can be concluded.
   const PairedTest one = paired_test({3}, 1.0, 0.05);
   EXPECT_EQ(one.p_difference, 1.0);
@@ -66,13 +71,41 @@ TEST(GateStats, HolmStepDown) {
   EXPECT_TRUE(holm_adjust({}).empty());
 }
 
-TEST(GateStats, CellVerdicts) {
+TEST(GateStats, CellVerdictsSayWhatWasFound) {
+  // d = 1, 2, 3, 4: detected (p 0.030); its 90% interval [0.98, 4.02].
   PairedTest t = paired_test({1, 2, 3, 4}, 6.0, 0.05);
-  EXPECT_EQ(cell_verdict(t, t.p_difference, 0.05), CellVerdict::equivalent);  // detectable, inside the margin
-  t = paired_test({1, 2, 3, 4}, 1.0, 0.05);
+  EXPECT_EQ(cell_verdict(t, t.p_difference, 0.05), CellVerdict::shifted_within_margin);  // detected, inside 6
+  EXPECT_EQ(cell_verdict(t, 0.2, 0.05), CellVerdict::equivalent);  // Holm took the detection away: inside, nothing found
+  t = paired_test({1, 2, 3, 4}, 1.0, 0.05);  // the interval crosses 1
   EXPECT_EQ(cell_verdict(t, t.p_difference, 0.05), CellVerdict::changed);
-  EXPECT_EQ(cell_verdict(t, 0.2, 0.05), CellVerdict::inconclusive);  // Holm took the significance away
-  EXPECT_STREQ(cell_verdict_name(CellVerdict::changed), "changed");
+  EXPECT_EQ(cell_verdict(t, 0.2, 0.05), CellVerdict::inconclusive);
+  t = paired_test({1, 2, 3, 4}, 0.5, 0.05);  // the interval lies wholly above 0.5
+  EXPECT_LT(t.p_beyond, 0.05);
+  EXPECT_EQ(cell_verdict(t, t.p_difference, 0.05), CellVerdict::beyond_margin);
+  // Beyond needs the detection too: a shift not detected after Holm is inconclusive.
+  EXPECT_EQ(cell_verdict(t, 0.2, 0.05), CellVerdict::inconclusive);
+  EXPECT_STREQ(cell_verdict_name(CellVerdict::shifted_within_margin), "shifted_within_margin");
+  EXPECT_TRUE(detected(CellVerdict::shifted_within_margin) && detected(CellVerdict::beyond_margin) &&
+              detected(CellVerdict::changed));
+  EXPECT_FALSE(detected(CellVerdict::equivalent) || detected(CellVerdict::inconclusive) || detected(CellVerdict::identical));
+  EXPECT_TRUE(fails_unchanged(CellVerdict::beyond_margin) && fails_unchanged(CellVerdict::changed));
+  EXPECT_FALSE(fails_unchanged(CellVerdict::shifted_within_margin));
+}
+
+TEST(GateStats, OBrienFlemingLevels) {
+  // alpha(t) = 2 - 2 Phi(1.959964 / sqrt(t)): alpha(1/2) = 2 Q(2.771808) = 0.0055746.
+  const auto two = obrien_fleming_levels(0.05, {0.5, 1.0});
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_NEAR(two[0], 0.0055746, 1e-7);
+  EXPECT_NEAR(two[1], 0.05 - 0.0055746, 1e-7);
+  // Three looks at 1/3, 2/3, 1: 0.00068689, 0.0156878, 0.0336253; they spend alpha exactly.
+  const auto three = obrien_fleming_levels(0.05, {1.0 / 3, 2.0 / 3, 1.0});
+  EXPECT_NEAR(three[0], 0.00068689, 1e-8);
+  EXPECT_NEAR(three[1], 0.0156878, 1e-7);
+  EXPECT_NEAR(three[0] + three[1] + three[2], 0.05, 1e-15);
+  EXPECT_EQ(obrien_fleming_levels(0.05, {1.0}), std::vector<double>{0.05});
+  EXPECT_THROW(obrien_fleming_levels(0.05, {0.5}), std::invalid_argument);
+  EXPECT_THROW(obrien_fleming_levels(0.05, {0.5, 0.5, 1.0}), std::invalid_argument);
 }
 
 TEST(GateStats, ClopperPearson) {

@@ -1,5 +1,6 @@
-// The gate's judgement on synthetic paired samples: identical runs, a real shift of the peak, chaos
-// inside the margins, a moved elastic layer; the margins file's validation; the exit statuses.
+// The gate's judgement on synthetic paired samples: identical runs (and what identical needs), shifts
+// of the peak beyond, across and within the margin, chaos inside the margins, a moved elastic layer;
+// the margins file's validation; the exit statuses.
 #include <gtest/gtest.h>
 
 #include <gsl/gsl_randist.h>
@@ -78,7 +79,7 @@ class GateJudge : public ::testing::Test {
 
 TEST_F(GateJudge, TheSameRunsAreIdentical) {
   const GateLook l = judge_gate(sample(golden), settings, 0.05);
-  EXPECT_TRUE(l.fingerprints_identical);
+  EXPECT_TRUE(l.runs_identical);
   EXPECT_EQ(l.overall, CellVerdict::identical);
   EXPECT_EQ(l.elastic.at(0).verdict, CellVerdict::identical);
   EXPECT_EQ(gate_exit_status(l.overall, false), 0);
@@ -90,7 +91,7 @@ TEST_F(GateJudge, ChaosInsideTheMarginsIsEquivalent) {
   for (std::size_t i = 0; i < golden.size(); ++i)
     c.push_back(member(i + 1, field_peak[i] + chaos[i][0], 700 + chaos[i][1], 0.3 + chaos[i][2], 1 + 1e-6));
   const GateLook l = judge_gate(sample(c), settings, 0.05);
-  EXPECT_FALSE(l.fingerprints_identical);
+  EXPECT_FALSE(l.runs_identical);
   EXPECT_EQ(l.elastic.at(0).verdict, CellVerdict::equivalent);
   EXPECT_LT(l.elastic.at(0).max_difference, 1e-5);
   for (const auto& cell : l.cells) EXPECT_EQ(cell.verdict, CellVerdict::equivalent) << cell.metric;
@@ -98,31 +99,71 @@ TEST_F(GateJudge, ChaosInsideTheMarginsIsEquivalent) {
   EXPECT_EQ(gate_exit_status(l.overall, false), 0);
 }
 
-TEST_F(GateJudge, AShiftOfThePeakIsChangedAndNamed) {
-  // +4% of the peak (phi1 = 6 deg on scheme 4 moved it by about that), the rest chaos only.
-  std::vector<EnsembleMember> c;
-  for (std::size_t i = 0; i < golden.size(); ++i)
-    c.push_back(member(i + 1, field_peak[i] * 1.04 + chaos[i][0], 700 + chaos[i][1], 0.3 + chaos[i][2]));
+TEST_F(GateJudge, TheSameFinalStateWithAnotherRecordIsNotIdentical) {
+  // A change to what is recorded (here the AE count) that leaves the final state alone: the
+  // fingerprints agree, the runs do not (issue 23).
+  std::vector<EnsembleMember> c = golden;
+  c[3].metrics[metric_index("ae_total")] += 1;
   const GateLook l = judge_gate(sample(c), settings, 0.05);
-  EXPECT_EQ(l.overall, CellVerdict::changed);
+  EXPECT_FALSE(l.runs_identical);
+  EXPECT_NE(l.overall, CellVerdict::identical);
+  c = golden;
+  c[5].elastic_stress_MPa[4] += 1e-9;
+  EXPECT_FALSE(judge_gate(sample(c), settings, 0.05).runs_identical);
+}
+
+// The peak shifted by `relative` of itself, the rest chaos only.
+std::vector<EnsembleMember> shifted(const std::vector<double>& field, const std::vector<std::vector<double>>& chaos,
+                                    double relative) {
+  std::vector<EnsembleMember> c;
+  for (std::size_t i = 0; i < field.size(); ++i)
+    c.push_back(member(i + 1, field[i] * (1 + relative) + chaos[i][0], 700 + chaos[i][1], 0.3 + chaos[i][2]));
+  return c;
+}
+
+TEST_F(GateJudge, AShiftOfThePeakBeyondItsMarginIsNamed) {
+  // +4% of the peak against a 1% margin (phi1 = 6 deg on scheme 4 moved it by about that).
+  const GateLook l = judge_gate(sample(shifted(field_peak, chaos, 0.04)), settings, 0.05);
+  EXPECT_EQ(l.overall, CellVerdict::beyond_margin);
   ASSERT_EQ(l.cells.size(), 3u);
   EXPECT_EQ(l.cells[0].metric, "peak_stress_MPa");
-  EXPECT_EQ(l.cells[0].verdict, CellVerdict::changed);
-  EXPECT_GT(l.cells[0].test.ci_lo, 0.0);
+  EXPECT_EQ(l.cells[0].verdict, CellVerdict::beyond_margin);
+  EXPECT_GT(l.cells[0].test.ci_lo, l.cells[0].test.margin);
   EXPECT_NEAR(l.cells[0].test.mean, 0.04 * (l.cells[0].reference_mean), 0.1);
   EXPECT_EQ(l.cells[1].verdict, CellVerdict::equivalent);
   EXPECT_EQ(gate_exit_status(l.overall, false), 1);
   EXPECT_EQ(gate_exit_status(l.overall, true), 0);
 }
 
-TEST_F(GateJudge, AMovedElasticLayerIsChanged) {
+TEST_F(GateJudge, AShiftAtTheMarginIsChangedWithItsSizeUnresolved) {
+  // +1% of the peak, the margin itself: detected, its interval across the margin.
+  const GateLook l = judge_gate(sample(shifted(field_peak, chaos, 0.01)), settings, 0.05);
+  EXPECT_EQ(l.cells[0].verdict, CellVerdict::changed);
+  EXPECT_LT(l.cells[0].test.ci_lo, l.cells[0].test.margin);
+  EXPECT_GT(l.cells[0].test.ci_hi, l.cells[0].test.margin);
+  EXPECT_EQ(l.overall, CellVerdict::changed);
+  EXPECT_EQ(gate_exit_status(l.overall, false), 1);
+}
+
+TEST_F(GateJudge, ADetectedShiftInsideTheMarginIsShiftedWithinIt) {
+  // +0.4% of the peak: 0.16 MPa against a paired SD of about 0.14 over 16 seeds, detected, and inside
+  // the 1% margin. It is listed, not hidden under "equivalent" (issue 23), and it passes a gate that
+  // expects nothing to matter.
+  const GateLook l = judge_gate(sample(shifted(field_peak, chaos, 0.004)), settings, 0.05);
+  EXPECT_EQ(l.cells[0].verdict, CellVerdict::shifted_within_margin);
+  EXPECT_EQ(l.overall, CellVerdict::shifted_within_margin);
+  EXPECT_EQ(gate_exit_status(l.overall, false), 0);
+  EXPECT_EQ(gate_exit_status(l.overall, true), 0);
+}
+
+TEST_F(GateJudge, AMovedElasticLayerIsBeyondItsTolerance) {
   // Young's modulus 0.1% higher: the curve before the first AE event 0.1% higher, past 1e-4 of the peak.
   std::vector<EnsembleMember> c;
   for (std::size_t i = 0; i < golden.size(); ++i)
     c.push_back(member(i + 1, field_peak[i] + chaos[i][0], 700 + chaos[i][1], 0.3 + chaos[i][2], 1.001));
   const GateLook l = judge_gate(sample(c), settings, 0.05);
-  EXPECT_EQ(l.elastic.at(0).verdict, CellVerdict::changed);
-  EXPECT_EQ(l.overall, CellVerdict::changed);
+  EXPECT_EQ(l.elastic.at(0).verdict, CellVerdict::beyond_margin);
+  EXPECT_EQ(l.overall, CellVerdict::beyond_margin);
 }
 
 TEST_F(GateJudge, TooFewSeedsAreInconclusive) {

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # rocksph gate and gate-calibrate on a small specimen (12 x 24 particles, 300 steps, the platen ten
 # times faster, so that particles fail): a golden ensemble of 8 seeds blessed; the unchanged build is
-# identical; phi1 = 6 deg is changed with the peak stress named (exit 0 with --expect changed, 1
-# without); gate.json parses (jq), gate.junit.xml is well-formed (xmllint), gate.md names the verdict;
-# a sequential gate spends alpha over its looks; bad input is a one-line error naming the field,
-# exit 2; under mpirun (when built with MPI) the verdicts equal the local ones; gate-calibrate
-# writes its rates.
+# identical; phi1 = 6 deg is detected and fails, the peak stress named (exit 0 with --expect changed,
+# 1 without); gate.json parses (jq), gate.junit.xml is well-formed (xmllint), gate.md names the
+# verdict and lists every detected shift; a sequential gate spends alpha over its looks by
+# O'Brien-Fleming and reports every look; bad input is a one-line error naming the field, exit 2;
+# under mpirun (when built with MPI) the verdicts equal the local ones; gate-calibrate writes its
+# rates over independent null gates.
 set -u
 . "$(dirname "$0")/common.bash"
 fail=0
@@ -27,25 +28,29 @@ gate=("$ROCKSPH" gate --base small.json --golden ref/ensemble.json --seeds 8 --j
 [ "$(jq -r .verdict same/gate.json)" = identical ] || die "unchanged: verdict $(jq -r .verdict same/gate.json)"
 grep -q '^gate: run 32 of 32 done' same.err || die "no progress lines"
 
-# phi1 = 6 deg: changed, the peak stress among the changed cells.
+# phi1 = 6 deg: detected and failing (changed or beyond its margin), the peak stress among those cells.
+failing='.verdict == "changed" or .verdict == "beyond_margin"'
 "${gate[@]}" --config phi1_6.json --expect changed --out phi >phi.out 2>/dev/null; rc=$?
 [ $rc -eq 0 ] || die "phi1 = 6, --expect changed: exit $rc: $(tail -3 phi.out)"
-[ "$(jq -r .verdict phi/gate.json)" = changed ] || die "phi1 = 6: verdict $(jq -r .verdict phi/gate.json)"
-jq -e '[.cells[] | select(.verdict == "changed") | .metric] | index("peak_stress_MPa") != null' phi/gate.json >/dev/null ||
-  die "phi1 = 6: peak_stress_MPa not among the changed cells"
+jq -e "$failing" phi/gate.json >/dev/null || die "phi1 = 6: verdict $(jq -r .verdict phi/gate.json)"
+jq -e "[.cells[] | select($failing) | .metric] | index(\"peak_stress_MPa\") != null" phi/gate.json >/dev/null ||
+  die "phi1 = 6: peak_stress_MPa not among the failing cells"
+jq -e '.ci_level == 0.9 and (.cells[0] | has("p_beyond"))' phi/gate.json >/dev/null || die "the deciding interval's level"
 jq -e '.changed_parameters == ["material.phi1_deg: 5 -> 6"]' phi/gate.json >/dev/null || die "changed_parameters"
 jq -e '.cells[0] | has("ci") and has("ci_percent") and has("p_difference_holm") and has("p_equivalence")' phi/gate.json \
   >/dev/null || die "a cell lacks its interval or p-values"
-grep -q '^1 *peak_stress_MPa *changed' phi.out || die "the table does not show scheme 1's peak as changed"
+grep -Eq '^1 +peak_stress_MPa +(changed|beyond_margin)' phi.out || die "the table does not show scheme 1's peak as failing"
+grep -q 'difference \[90% CI\]' phi.out || die "the table does not label the interval that decides"
 xmllint --noout phi/gate.junit.xml || die "gate.junit.xml is not well-formed"
 grep -q '<testcase classname="gate.scheme1" name="peak_stress_MPa">' phi/gate.junit.xml || die "no test case per cell"
-grep -q 'rocksph gate: \*\*changed\*\*' phi/gate.md || die "gate.md lacks the verdict"
-grep -q 'What changed' phi/gate.md || die "gate.md lacks what changed"
+grep -Eq 'rocksph gate: \*\*(changed|beyond_margin)\*\*' phi/gate.md || die "gate.md lacks the verdict"
+grep -Eq '^\*\*(Beyond the margin|Changed, size unresolved)' phi/gate.md || die "gate.md lacks what was found"
+grep -q '^\*\*Looks:\*\* 8 seeds at alpha 0.05' phi/gate.md || die "gate.md lacks its looks"
 # The same change expected unchanged: exit 1, the runs kept (resumed, not redone).
 "${gate[@]}" --config phi1_6.json --out phi >phi2.out 2>phi2.err; rc=$?
 [ $rc -eq 1 ] || die "phi1 = 6 expected unchanged: exit $rc, expected 1"
 grep -q '32 runs complete, 0 to do' phi2.err || die "the second gate redid its runs"
-grep -q '<failure message="changed' phi/gate.junit.xml || die "junit: no failure for a changed cell"
+grep -Eq '<failure message="(changed|beyond_margin)' phi/gate.junit.xml || die "junit: no failure for a failing cell"
 
 # A change of a key the golden's file leaves out at its default (unilateral platens) is named.
 echo '{"loading": {"contact": "unilateral"}}' >unilateral.json
@@ -55,12 +60,13 @@ echo '{"loading": {"contact": "unilateral"}}' >unilateral.json
 jq -e '.changed_parameters == ["loading.contact: bilateral -> unilateral"]' uni/gate.json >/dev/null ||
   die "unilateral: changed_parameters $(jq -c .changed_parameters uni/gate.json)"
 
-# Sequential: looks of 4 up to 8 seeds, each at alpha / 2.
+# Sequential: looks of 4 up to 8 seeds at O'Brien-Fleming's levels (0.0056 then 0.0444), every look reported.
 "$ROCKSPH" gate --base small.json --golden ref/ensemble.json --max-seeds 8 --seeds-per-look 4 --jobs 2 --config harmless.json \
   --out seq >seq.out 2>/dev/null; rc=$?
 [ $rc -le 3 ] && [ $rc -ne 2 ] || die "sequential: exit $rc"
-jq -e '.looks_planned == 2 and .alpha_per_look == 0.025 and (.looks | length) >= 1' seq/gate.json >/dev/null ||
-  die "sequential: looks or alpha per look wrong: $(jq -c '{looks_planned, alpha_per_look}' seq/gate.json)"
+jq -e '.looks_planned == 2 and (.looks | length) >= 1 and (.looks[0].alpha * 1e7 | round) == 55746 and
+       ((.looks | length) == 1 or (.looks[1].alpha * 1e7 | round) == 444254) and .alpha_per_look == .looks[-1].alpha' \
+  seq/gate.json >/dev/null || die "sequential: looks or alpha per look wrong: $(jq -c '{looks_planned, looks}' seq/gate.json)"
 
 # Bad input: one line naming the field, exit 2.
 bad() {  # expected-field, then the gate's arguments
@@ -98,21 +104,24 @@ else
   skip_part "the MPI part (no MPI build or no mpirun)"
 fi
 
-# The calibration: null rates, power per change, chaos against heterogeneity.
-"$ROCKSPH" gate-calibrate --base small.json --golden ref/ensemble.json --pool pool --perturbations 2 --null-seeds 8 \
-  --change-seeds 8 --sizes 4,8 --trials 40 --jobs 2 >cal.out 2>&1 || die "gate-calibrate: exit $?: $(tail -3 cal.out)"
-jq -e '.null.per_size."8".trials == 40 and (.power.changes | length) == 5 and
-       (.chaos_vs_heterogeneity.per_scheme.scheme4.peak_stress_MPa | has("chaos_sd") and has("field_sd"))' \
+# The calibration: independent null gates (one per family here), the scan, one realisation per change.
+"$ROCKSPH" gate-calibrate --base small.json --golden ref/ensemble.json --pool pool --gates-per-family 1 --realisations 1 \
+  --null-seeds 8 --change-seeds 4 --scan-seeds 1 --batch 4 --jobs 2 >cal.out 2>&1 || die "gate-calibrate: exit $?: $(tail -3 cal.out)"
+jq -e '.null.independent_gates == 4 and .null.per_size."8".independent_realisations == 4 and
+       .null.per_size."4".independent_realisations == 8 and (.power.changes | length) == 8 and
+       (.power.changes[0].realisations | length) == 1 and (.scan.points | length) == 8 and
+       (.chaos_vs_heterogeneity.per_scheme.scheme4.peak_stress_MPa | has("chaos_sd") and has("golden_rank_z")) and
+       (.operating_characteristic.per_size."8" | length) == 28' \
   pool/gate_calibration.json >/dev/null || die "gate_calibration.json lacks its rates"
-grep -q "^gate-calibrate: pool read: 64 of 64 harmless runs (2 perturbations), 8 of 8 seeds perturbed" cal.out ||
-  die "the pool-read line does not say what was read: $(grep 'pool read' cal.out)"
+grep -q "^gate-calibrate: pool read: 288 of 288 runs; 4 of 4 null gates, 8 of 8 scan points, 8 of 8 change realisations whole" \
+  cal.out || die "the pool-read line does not say what was read: $(grep 'pool read' cal.out)"
 
 # gate-calibrate's refusals come before anything runs or says what it read (issue 24).
 mkdir -p emptypool
 touch afile
-cal=(--base small.json --golden ref/ensemble.json --null-seeds 8 --change-seeds 8 --sizes 4,8 --trials 40)
+cal=(--base small.json --golden ref/ensemble.json --gates-per-family 1 --realisations 1 --null-seeds 8 --change-seeds 4 --scan-seeds 1 --batch 4)
 BAD_CMD=gate-calibrate bad "--pool: missing is not a folder" "${cal[@]}" --no-run --pool missing
-BAD_CMD=gate-calibrate bad "--pool: emptypool holds 0 of 64 harmless runs" "${cal[@]}" --no-run --pool emptypool
+BAD_CMD=gate-calibrate bad "--pool: emptypool holds 0 of 288 planned runs complete and no whole null gate" "${cal[@]}" --no-run --pool emptypool
 BAD_CMD=gate-calibrate bad "--out" "${cal[@]}" --pool newpool --out afile/cal.json
 [ ! -e newpool ] || die "gate-calibrate with a bad --out ran its pool first"
 [ $fail -eq 0 ] && echo "PASS gate"

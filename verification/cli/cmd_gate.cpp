@@ -120,12 +120,11 @@ int gate_command(const GateOpts& o) {
       execute_ensemble(*todo, runs, exec, transport_of(comm));
       if (root) {
         runs_done += static_cast<long>(todo->size());
-        looks.push_back(judge_gate_look(setup, plan, runs, members));
+        looks.push_back(judge_gate_look(setup, look, plan, runs, members));
         const GateLook& l = looks.back();
         if (!o.quiet)
           say("look " + std::to_string(look + 1) + " on " + std::to_string(l.seeds) + " seeds: " +
-              cell_verdict_name(l.overall) + " (" + std::to_string(l.count(CellVerdict::changed)) + " changed, " +
-              std::to_string(l.count(CellVerdict::inconclusive)) + " inconclusive)");
+              cell_verdict_name(l.overall) + " (" + verdict_counts_text(l) + ")");
         go_on = gate_goes_on(setup, look, l);
       }
     } catch (const std::exception& e) {

@@ -1,9 +1,11 @@
-// rocksph gate-calibrate [--pool DIR] [--perturbations K] [--change-seeds N] [--sizes 8,16]
-//                        [--trials T] [--jobs J] [--no-run] [--out FILE] [--golden F] [--margins F]
+// rocksph gate-calibrate [--pool DIR] [--gates-per-family G] [--realisations R] [--null-seeds N]
+//                        [--change-seeds N] [--scan-seeds N] [--jobs J] [--no-run] [--out FILE]
+//                        [--golden F] [--margins F]
 // Measures the statistical gate's error rates (verification/gate/calibration_run.hpp): runs the pool
-// (K harmless realisations of every golden seed and the study's real changes, each an ensemble
-// folder under DIR, resumable), then resamples gate trials from it and writes the calibration
-// document (default DIR/gate_calibration.json; scripts/calibrate_gate.sh copies it to reference/).
+// (independent null gates of four harmless families, a bifurcation scan, the dose ladder's
+// realisations; each an ensemble folder under DIR, resumable), judges each realisation as the gate
+// does and writes the calibration document (default DIR/gate_calibration.json;
+// scripts/calibrate_gate.sh copies it to reference/).
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -42,21 +44,21 @@ int calibrate_command(const CalibrateOpts& o) {
 }
 
 const bool registered = register_command(
-    "gate-calibrate", "Measure the gate's false-alarm rate and power by resampling a pool of runs (long)",
+    "gate-calibrate", "Measure the gate's false-alarm rate and power over independent realisations (long)",
     [](CLI::App& sub) {
       auto opts = std::make_shared<CalibrateOpts>();
       CalibrateOpts* o = opts.get();
       CalibrationRequest* r = &opts->request;
       add_reference_option(sub);
       sub.add_option("--pool", o->pool, "Where the pool's ensembles go, resumable (default out/calibration)");
-      sub.add_option("--perturbations", r->perturbations, "Harmless realisations per seed (default 2)");
+      sub.add_option("--gates-per-family", r->gates_per_family, "Independent null gates per harmless family (default 8: "
+                     "32 gates)");
+      sub.add_option("--realisations", r->realisations, "Independent realisations per real change (default 2)");
       sub.add_option("--perturbation-seed", r->perturbation_seed, "Seed of the perturbations' draws");
-      sub.add_option("--change-seeds", r->change_seeds, "Seeds 1..N under every real change (default 16 for phi1 = 6 "
-                     "deg, 8 for the others)");
-      sub.add_option("--null-seeds", r->null_seeds, "Seeds 1..N with harmless realisations (default 16)");
-      sub.add_option("--sizes", r->sizes, "Gate sizes (seeds) to calibrate (default 8,16)")->type_name("LIST");
-      sub.add_option("--trials", r->trials, "Resampled trials per case (default 400)");
-      sub.add_option("--trial-seed", r->trial_seed, "Seed of the trials' draws");
+      sub.add_option("--null-seeds", r->null_seeds, "Seeds 1..N of every null gate: the gate calibrated (default 16)");
+      sub.add_option("--change-seeds", r->change_seeds, "Seeds 1..N of every change's realisation (default 16)");
+      sub.add_option("--scan-seeds", r->scan_seeds, "Seeds 1..N of the bifurcation scan (default 4)");
+      sub.add_option("--batch", r->batch, "Seeds per look of the sequential gate (default 8)");
       add_jobs_option(sub, r->jobs, "Runs at a time (default 2)");
       add_no_run_flag(sub, r->no_run, "Use the complete runs of the pool as it is, run nothing");
       add_out_option(sub, o->out, "The calibration document (default POOL/gate_calibration.json)");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include "verification/documents/config.hpp"
@@ -25,6 +26,11 @@ double positive(const json& j, const char* key, const std::string& field) {
   const double v = it->get<double>();
   if (!std::isfinite(v) || v <= 0) throw InputError(field + "." + key, "must be finite and > 0, not " + it->dump());
   return v;
+}
+
+// Bit for bit, so that a metric the golden lacks (NaN on both sides) compares equal.
+bool bitwise_equal(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
 }
 
 }  // namespace
@@ -95,7 +101,7 @@ std::size_t GateLook::count(CellVerdict v) const {
 GateLook judge_gate(const std::vector<SchemeSample>& samples, const GateSettings& settings, double alpha) {
   GateLook look;
   look.alpha = alpha;
-  look.fingerprints_identical = true;
+  look.runs_identical = true;
   for (const auto& s : samples) {
     if (s.reference.size() != s.candidate.size() || s.reference.empty())
       throw std::invalid_argument("judge_gate: a scheme's two sides must be paired and non-empty");
@@ -106,15 +112,18 @@ GateLook judge_gate(const std::vector<SchemeSample>& samples, const GateSettings
     for (std::size_t i = 0; i < s.reference.size(); ++i) {
       const EnsembleMember& g = *s.reference[i];
       const EnsembleMember& c = *s.candidate[i];
-      look.fingerprints_identical = look.fingerprints_identical && g.fingerprint == c.fingerprint;
       const ElasticDifference d = elastic_difference(g, c);
+      // Identical only when nothing recorded moved: a change to the AE bookkeeping or the curve's
+      // sampling leaves the final state alone (issue 23).
+      look.runs_identical = look.runs_identical && g.fingerprint == c.fingerprint && bitwise_equal(g.metrics, c.metrics) &&
+                            d.bitwise && g.elastic_step == c.elastic_step && g.first_ae_step == c.first_ae_step;
       bitwise = bitwise && d.bitwise;
       e.max_difference = std::max(e.max_difference, d.max_of_peak);
       e.samples += d.samples;
       e.max_first_ae_shift = std::max(e.max_first_ae_shift, std::abs(c.first_ae_step - g.first_ae_step));
     }
     e.verdict = bitwise ? CellVerdict::identical
-                        : e.max_difference <= settings.elastic_tolerance ? CellVerdict::equivalent : CellVerdict::changed;
+                        : e.max_difference <= settings.elastic_tolerance ? CellVerdict::equivalent : CellVerdict::beyond_margin;
     look.elastic.push_back(e);
 
     for (const auto& m : settings.margins) {
@@ -148,22 +157,24 @@ GateLook judge_gate(const std::vector<SchemeSample>& samples, const GateSettings
     look.cells[i].p_adjusted = adjusted[i];
     look.cells[i].verdict = cell_verdict(look.cells[i].test, adjusted[i], alpha);
   }
-  if (look.fingerprints_identical) {
+  look.overall = CellVerdict::equivalent;
+  if (look.runs_identical) {
     look.overall = CellVerdict::identical;
-  } else if (look.count(CellVerdict::changed) > 0) {
-    look.overall = CellVerdict::changed;
-  } else if (look.count(CellVerdict::inconclusive) > 0) {
-    look.overall = CellVerdict::inconclusive;
   } else {
-    look.overall = CellVerdict::equivalent;
+    for (CellVerdict v : {CellVerdict::beyond_margin, CellVerdict::changed, CellVerdict::inconclusive,
+                          CellVerdict::shifted_within_margin})
+      if (look.count(v) > 0) {
+        look.overall = v;
+        break;
+      }
   }
   return look;
 }
 
 int gate_exit_status(CellVerdict overall, bool expect_changed) {
   if (overall == CellVerdict::inconclusive) return 3;
-  const bool changed = overall == CellVerdict::changed;
-  return changed == expect_changed ? 0 : 1;
+  if (expect_changed) return detected(overall) ? 0 : 1;
+  return fails_unchanged(overall) ? 1 : 0;
 }
 
 }  // namespace rocksph

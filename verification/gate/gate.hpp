@@ -1,14 +1,17 @@
 #pragma once
 // The statistical gate for constitutive changes: a candidate build or parameter change, run on the
 // golden ensemble's seeds, judged per scheme and metric against the golden runs of the same seeds.
-//   - the fingerprints: all identical to the golden -> "identical", no statistics needed;
+//   - every run bitwise the golden's (final-state fingerprint, every recorded metric, the elastic
+//     curve) -> "identical", no statistics needed;
 //   - the elastic layer: the sigma_a curve before the first AE event of both runs is deterministic
 //     and smooth in the parameters, so it is compared tightly (max |difference| / golden peak);
 //   - the failure history is chaotic past a threshold: each metric is judged on the paired
-//     differences (verification/gate/gate_stats.hpp) against its reviewed margin (reference/gate.json).
-// Sequential use (seeds added in batches) spends alpha evenly over the planned looks (Bonferroni
-// over looks): each look tests at alpha / looks, so the chance of a false "changed" (or a false
-// "equivalent") anywhere in the sequence stays below alpha, whatever the stopping rule.
+//     differences (verification/gate/gate_stats.hpp) against its reviewed margin (reference/gate.json)
+//     and labelled by what was found (CellVerdict).
+// Sequential use (seeds added in batches) spends alpha over the planned looks by O'Brien-Fleming's
+// spending function (obrien_fleming_levels), so the chance of a false "changed" (or a false
+// "equivalent") anywhere in the sequence stays below alpha, whatever the stopping rule; the gate
+// stops at the first look whose overall verdict is not inconclusive.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -81,8 +84,8 @@ struct ElasticCell {
 
 struct GateLook {
   std::size_t seeds = 0;
-  double alpha = 0.05;              // this look's level (alpha / looks)
-  bool fingerprints_identical = false;
+  double alpha = 0.05;              // this look's level (its share of alpha)
+  bool runs_identical = false;      // every run bitwise its golden: fingerprint, metrics, elastic curve
   std::vector<ElasticCell> elastic;
   std::vector<GateCell> cells;      // scheme-major, margins order
   CellVerdict overall = CellVerdict::inconclusive;
@@ -92,8 +95,12 @@ struct GateLook {
 // Judges one look. Throws std::invalid_argument when a sample's two sides differ in length.
 GateLook judge_gate(const std::vector<SchemeSample>& samples, const GateSettings& settings, double alpha);
 
-// The overall verdict against what the user expects: 0 matches, 1 does not, 3 inconclusive.
-// expect_changed false: identical or equivalent match; true: changed matches.
+// The overall verdict of a look: identical when every run is; otherwise the first of beyond_margin,
+// changed, inconclusive, shifted_within_margin, equivalent that some cell (or elastic layer) has.
+// The exit status against what the user expects: 0 matches, 1 does not, 3 inconclusive.
+// Expecting nothing to matter (the default): identical, equivalent and shifted_within_margin pass
+// (every cell shown inside its margin), beyond_margin and changed fail. Expecting a change: a
+// detected shift passes (shifted_within_margin, beyond_margin, changed), identical and equivalent fail.
 int gate_exit_status(CellVerdict overall, bool expect_changed);
 
 }  // namespace rocksph

@@ -1,16 +1,18 @@
 #include "verification/gate/gate_calibration.hpp"
 
 #include <gsl/gsl_cdf.h>
+#include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
 #include <algorithm>
-#include <cmath>
-#include <functional>
+#include <array>
+#include <iterator>
 #include <memory>
+#include <cmath>
 #include <numeric>
 #include <stdexcept>
 
-#include "verification/ensemble/ensemble.hpp"
+#include "verification/ensemble/metrics.hpp"
 
 namespace rocksph {
 
@@ -18,29 +20,10 @@ namespace {
 
 using ojson = nlohmann::ordered_json;
 
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : r_(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free) {
-    gsl_rng_set(r_.get(), static_cast<unsigned long>(seed));
-  }
-  double uniform() { return gsl_rng_uniform(r_.get()); }
-  std::size_t below(std::size_t n) { return static_cast<std::size_t>(gsl_rng_uniform_int(r_.get(), n)); }
-  // n distinct indices of 0..N-1 in random order (partial Fisher-Yates).
-  std::vector<std::size_t> draw(std::size_t N, std::size_t n) {
-    std::vector<std::size_t> all(N);
-    std::iota(all.begin(), all.end(), 0);
-    for (std::size_t i = 0; i < n; ++i) std::swap(all[i], all[i + below(N - i)]);
-    all.resize(n);
-    return all;
-  }
-
- private:
-  std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> r_;
-};
-
+// An outcome counted over independent realisations, with its exact 95% interval.
 ojson rate_json(std::size_t k, std::size_t n) {
   const Interval iv = clopper_pearson(k, n);
-  return {{"count", k}, {"trials", n}, {"rate", n ? static_cast<double>(k) / static_cast<double>(n) : 0.0},
+  return {{"count", k}, {"of", n}, {"rate", n ? static_cast<double>(k) / static_cast<double>(n) : 0.0},
           {"ci95", {iv.lo, iv.hi}}};
 }
 
@@ -54,18 +37,18 @@ double sd_of(const std::vector<double>& x) {
   return std::sqrt(s / static_cast<double>(x.size() - 1));
 }
 
-// One trial's paired samples: per scheme, the given (reference, candidate) members of the seeds.
-using Pick = std::vector<std::vector<std::pair<const EnsembleMember*, const EnsembleMember*>>>;  // [scheme][seed]
+std::string scheme_key(int scheme) { return "scheme" + std::to_string(scheme); }
 
-std::vector<SchemeSample> samples_of(const CalibrationPool& pool, const Pick& pick, std::size_t n) {
+// The gate's samples: per scheme, the golden's runs of seeds [from, to) against the realisation's.
+std::vector<SchemeSample> samples_of(const CalibrationPool& pool, const Realisation& r, std::size_t from, std::size_t to) {
   const GoldenEnsemble& g = *pool.golden;
   std::vector<SchemeSample> out;
   for (std::size_t s = 0; s < g.schemes.size(); ++s) {
     SchemeSample x;
     x.scheme = g.schemes[s];
-    for (std::size_t i = 0; i < n; ++i) {
-      x.reference.push_back(pick[s][i].first);
-      x.candidate.push_back(pick[s][i].second);
+    for (std::size_t i = from; i < to; ++i) {
+      x.reference.push_back(&g.members[s][i]);
+      x.candidate.push_back(&r.runs[s][i]);
     }
     for (std::size_t m = 0; m < metric_table().size(); ++m) x.scale.push_back(golden_mean(g, s, m));
     out.push_back(std::move(x));
@@ -73,338 +56,475 @@ std::vector<SchemeSample> samples_of(const CalibrationPool& pool, const Pick& pi
   return out;
 }
 
-// Null: per scheme and drawn seed, an ordered pair of distinct realisations.
-Pick null_pick(const CalibrationPool& pool, const std::vector<std::size_t>& seeds, Rng& rng) {
-  Pick pick(pool.realisations.size());
-  for (std::size_t s = 0; s < pool.realisations.size(); ++s)
-    for (std::size_t k : seeds) {
-      const auto& r = pool.realisations[s][k];
-      const std::size_t a = rng.below(r.size());
-      std::size_t b = rng.below(r.size() - 1);
-      if (b >= a) ++b;
-      pick[s].push_back({&r[a], &r[b]});
-    }
-  return pick;
-}
+// One realisation judged as the gate judges: at cs.seeds in one look, on each half of them, and
+// sequentially (looks of cs.batch seeds at O'Brien-Fleming's levels, going on while the look is
+// inconclusive: gate_look_alpha's and gate_goes_on's rules).
+struct Judged {
+  GateLook fixed, sequential;
+  std::vector<GateLook> halves;
+  std::size_t sequential_seeds = 0;
+};
 
-// Power: per scheme and drawn seed, a realisation as the reference and the change's run.
-Pick change_pick(const CalibrationPool& pool, std::size_t c, const std::vector<std::size_t>& seeds, Rng& rng) {
-  Pick pick(pool.realisations.size());
-  for (std::size_t s = 0; s < pool.realisations.size(); ++s)
-    for (std::size_t k : seeds) {
-      const auto& r = pool.realisations[s][k];
-      pick[s].push_back({&r[rng.below(r.size())], &pool.changes[c][s][k]});
-    }
-  return pick;
-}
-
-// The gate on one trial: fixed (one look at alpha) or sequential (looks of `batch` seeds at
-// alpha / looks, stopping when nothing is inconclusive). Returns the final look.
-GateLook run_trial(const CalibrationPool& pool, const Pick& pick, std::size_t n, std::size_t batch,
-                   const GateSettings& settings, bool sequential, std::size_t* seeds_used) {
+Judged judge_realisation(const CalibrationPool& pool, const Realisation& r, const GateSettings& settings,
+                         const CalibrationSettings& cs) {
+  Judged j;
+  const std::size_t n = r.runs.front().size();  // the null seeds, or a change's
+  j.fixed = judge_gate(samples_of(pool, r, 0, n), settings, settings.alpha);
+  const std::size_t half = n / 2;
+  j.halves.push_back(judge_gate(samples_of(pool, r, 0, half), settings, settings.alpha));
+  j.halves.push_back(judge_gate(samples_of(pool, r, half, 2 * half), settings, settings.alpha));
   std::vector<std::size_t> looks;
-  if (sequential) {
-    for (std::size_t k = batch; k < n; k += batch) looks.push_back(k);
-  }
+  for (std::size_t k = cs.batch; k < n; k += cs.batch) looks.push_back(k);
   looks.push_back(n);
-  const double alpha = settings.alpha / static_cast<double>(looks.size());
-  GateLook look;
-  for (std::size_t k : looks) {
-    look = judge_gate(samples_of(pool, pick, k), settings, alpha);
-    *seeds_used = k;
-    if (look.count(CellVerdict::inconclusive) == 0 || look.fingerprints_identical) break;
+  std::vector<double> fractions;
+  for (std::size_t k : looks) fractions.push_back(static_cast<double>(k) / static_cast<double>(n));
+  const std::vector<double> levels = obrien_fleming_levels(settings.alpha, fractions);
+  for (std::size_t i = 0; i < looks.size(); ++i) {
+    j.sequential = judge_gate(samples_of(pool, r, 0, looks[i]), settings, levels[i]);
+    j.sequential_seeds = looks[i];
+    if (j.sequential.overall != CellVerdict::inconclusive) break;
   }
-  return look;
+  return j;
 }
 
-struct Tally {
-  std::size_t trials = 0, changed = 0, equivalent = 0, inconclusive = 0, identical = 0;
+// Outcomes of one kind of gate over independent realisations: the overall verdicts, per cell the
+// verdicts, and the cells' unadjusted p-values (uniform under a true null).
+constexpr CellVerdict verdicts[] = {CellVerdict::identical, CellVerdict::equivalent, CellVerdict::shifted_within_margin,
+                                    CellVerdict::beyond_margin, CellVerdict::changed, CellVerdict::inconclusive};
+
+struct Outcomes {
+  std::size_t n = 0;
+  std::size_t overall[std::size(verdicts)] = {};
   double seeds_used = 0;
-  std::vector<std::size_t> cell_changed;  // per cell of the look (scheme-major, margins order)
+  std::vector<std::array<std::size_t, std::size(verdicts)>> cells;
+  std::vector<double> p_values;
   void add(const GateLook& l, std::size_t used) {
-    ++trials;
+    ++n;
     seeds_used += static_cast<double>(used);
-    if (cell_changed.empty()) cell_changed.assign(l.cells.size(), 0);
-    switch (l.overall) {
-      case CellVerdict::changed: ++changed; break;
-      case CellVerdict::equivalent: ++equivalent; break;
-      case CellVerdict::inconclusive: ++inconclusive; break;
-      case CellVerdict::identical: ++identical; break;
+    if (cells.empty()) cells.assign(l.cells.size(), {});
+    ++overall[static_cast<int>(l.overall)];
+    for (std::size_t i = 0; i < l.cells.size(); ++i) {
+      ++cells[i][static_cast<int>(l.cells[i].verdict)];
+      p_values.push_back(l.cells[i].test.p_difference);
     }
-    for (std::size_t i = 0; i < l.cells.size(); ++i)
-      if (l.cells[i].verdict == CellVerdict::changed) ++cell_changed[i];
   }
   ojson json(const CalibrationPool& pool, const GateSettings& settings) const {
     ojson j;
-    j["trials"] = trials;
-    j["changed"] = rate_json(changed, trials);
-    j["equivalent"] = rate_json(equivalent, trials);
-    j["inconclusive"] = rate_json(inconclusive, trials);
-    j["identical"] = rate_json(identical, trials);
-    j["mean_seeds_used"] = trials ? seeds_used / static_cast<double>(trials) : 0.0;
-    ojson cells = ojson::object();
+    j["independent_realisations"] = n;
+    for (CellVerdict v : verdicts) j[cell_verdict_name(v)] = rate_json(overall[static_cast<int>(v)], n);
+    j["mean_seeds_used"] = n ? seeds_used / static_cast<double>(n) : 0.0;
+    ojson per = ojson::object();
     std::size_t i = 0;
     for (int scheme : pool.golden->schemes)
       for (const auto& m : settings.margins) {
-        cells["scheme" + std::to_string(scheme) + "." + m.metric] =
-            trials ? static_cast<double>(cell_changed.at(i)) / static_cast<double>(trials) : 0.0;
+        ojson c = ojson::object();
+        for (CellVerdict v : verdicts)
+          if (i < cells.size() && cells[i][static_cast<int>(v)]) c[cell_verdict_name(v)] = cells[i][static_cast<int>(v)];
+        per[scheme_key(scheme) + "." + m.metric] = c;
         ++i;
       }
-    j["cell_changed_rate"] = cells;
+    j["cells"] = per;
     return j;
   }
 };
 
-}  // namespace
-
-std::vector<double> harmless_perturbations(std::size_t k, std::uint64_t seed) {
-  Rng rng(seed);
-  std::vector<double> eps;
-  for (std::size_t i = 0; i < k; ++i) {
-    const double u = rng.uniform();
-    const double sign = rng.uniform() < 0.5 ? -1.0 : 1.0;
-    eps.push_back(sign * (5e-6 + 5e-6 * u));
+// The cells' p-values against the uniform law they follow under a true null: the share below 0.05
+// and the Kolmogorov-Smirnov distance (the cells of one gate are correlated, so its critical value
+// is only a guide).
+ojson p_value_check(std::vector<double> p) {
+  std::sort(p.begin(), p.end());
+  double d = 0;
+  std::size_t below = 0;
+  const double n = static_cast<double>(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    d = std::max({d, std::abs(static_cast<double>(i + 1) / n - p[i]), std::abs(p[i] - static_cast<double>(i) / n)});
+    if (p[i] < 0.05) ++below;
   }
-  return eps;
+  return {{"what", "every cell's unadjusted two-sided p of the 16-seed null gates; uniform under a true null"},
+          {"cells", p.size()},
+          {"below_0.05", below},
+          {"share_below_0.05", n > 0 ? static_cast<double>(below) / n : 0.0},
+          {"ks_distance", d},
+          {"ks_critical_0.05_if_independent", n > 0 ? 1.358 / std::sqrt(n) : 0.0}};
 }
 
-namespace {
-
-CalibrationChange change_of(const char* name, const char* field, double value, std::size_t seeds) {
-  const Parameter* p = find_parameter(field);
-  if (!p || p->kind() != ParamKind::number) throw std::logic_error(std::string("default_changes: no number ") + field);
-  return {name, p, value, std::get<double>(p->default_value()), seeds};
-}
-
-}  // namespace
-
-std::vector<CalibrationChange> default_changes() {
-  return {change_of("phi1_6", "material.phi1_deg", 6.0, 16), change_of("phi1_5.5", "material.phi1_deg", 5.5, 8),
-          change_of("k2_0.6", "material.k2", 0.6, 8), change_of("k2_0.55", "material.k2", 0.55, 8),
-          change_of("x0_33.3", "heterogeneity.weibull_x0", 33.3e6, 8)};
-}
-
-nlohmann::json change_config(const CalibrationChange& c) {
-  return {{std::string(c.parameter->group), {{std::string(c.parameter->key), c.value}}}};
-}
-
-std::vector<std::size_t> perturbed_seeds(const CalibrationPool& pool) {
-  std::vector<std::size_t> eligible;
-  for (std::size_t k = 0; k < pool.golden->seeds.size(); ++k) {
-    bool ok = true;
-    for (const auto& per_scheme : pool.realisations) ok = ok && per_scheme[k].size() >= 2;
-    if (ok) eligible.push_back(k);
-  }
-  return eligible;
-}
-
-namespace {
-
-ojson pool_json(const CalibrationPool& pool, std::size_t eligible) {
-  const GoldenEnsemble& g = *pool.golden;
-  const std::size_t nseeds = g.seeds.size();
-  const std::size_t ae_total = metric_index("ae_total");
-  std::size_t realisations = 0, decorrelated = 0, perturbed = 0;
+// Runs whose final-state fingerprint and final AE both differ from the golden run of their seed:
+// the histories the perturbation decorrelated.
+struct Decorrelation {
+  std::size_t runs = 0, decorrelated = 0;
   double elastic = 0;
-  for (std::size_t s = 0; s < g.schemes.size(); ++s)
-    for (std::size_t k = 0; k < nseeds; ++k) {
-      const auto& r = pool.realisations[s][k];
-      realisations += r.size();
-      for (std::size_t i = 1; i < r.size(); ++i) {
-        ++perturbed;
-        if (r[i].fingerprint != r[0].fingerprint && r[i].metrics[ae_total] != r[0].metrics[ae_total]) ++decorrelated;
-        elastic = std::max(elastic, elastic_difference(r[0], r[i]).max_of_peak);
+  void add(const CalibrationPool& pool, const Realisation& r) {
+    const std::size_t ae = metric_index("ae_total");
+    for (std::size_t s = 0; s < r.runs.size(); ++s)
+      for (std::size_t i = 0; i < r.runs[s].size(); ++i) {
+        const EnsembleMember& g = pool.golden->members[s][i];
+        ++runs;
+        if (r.runs[s][i].fingerprint != g.fingerprint && r.runs[s][i].metrics[ae] != g.metrics[ae]) ++decorrelated;
+        elastic = std::max(elastic, elastic_difference(g, r.runs[s][i]).max_of_peak);
       }
-    }
-  return {{"golden_seeds", nseeds},
-          {"perturbed_seeds", eligible},
-          {"schemes", g.schemes},
-          {"runs", realisations},
-          {"perturbed_runs", perturbed},
-          {"decorrelated",
-           {{"what", "perturbed runs whose final-state fingerprint and final AE both differ from the golden run of "
-                     "their seed"},
-            {"count", decorrelated},
-            {"share", perturbed ? static_cast<double>(decorrelated) / static_cast<double>(perturbed) : 0.0}}},
-          {"elastic_max_difference_of_peak", elastic}};
-}
-
-// Per scheme and metric: the spread over the golden fields against the pooled spread within a field.
-ojson chaos_spread(const CalibrationPool& pool, const std::vector<std::size_t>& eligible) {
-  const GoldenEnsemble& g = *pool.golden;
-  const auto& metrics = metric_table();
-  ojson spread = ojson::object();
-  for (std::size_t s = 0; s < g.schemes.size(); ++s) {
-    ojson per = ojson::object();
-    for (std::size_t m = 0; m < metrics.size(); ++m) {
-      std::vector<double> field;
-      double within = 0;
-      std::size_t dof = 0;
-      for (std::size_t k = 0; k < g.seeds.size(); ++k) field.push_back(pool.realisations[s][k][0].metrics[m]);
-      for (std::size_t k : eligible) {
-        const auto& r = pool.realisations[s][k];
-        std::vector<double> x;
-        for (const auto& e : r) x.push_back(e.metrics[m]);
-        const double mu = mean_of(x);
-        for (double v : x) within += (v - mu) * (v - mu);
-        dof += x.size() - 1;
-      }
-      const double chaos = dof ? std::sqrt(within / static_cast<double>(dof)) : NAN;
-      const double fsd = sd_of(field), mean = mean_of(field);
-      per[metrics[m].name] = {{"mean", mean},
-                              {"field_sd", fsd},
-                              {"chaos_sd", chaos},
-                              {"chaos_over_field", fsd > 0 ? chaos / fsd : NAN},
-                              {"field_sd_percent", mean != 0 ? 100 * fsd / std::abs(mean) : NAN},
-                              {"chaos_sd_percent", mean != 0 ? 100 * chaos / std::abs(mean) : NAN}};
-    }
-    spread["scheme" + std::to_string(g.schemes[s])] = per;
   }
-  return spread;
-}
-
-ojson minimal_detectable_effects(const GoldenEnsemble& g, const GateSettings& settings, const CalibrationSettings& cs,
-                                 const ojson& spread) {
-  const std::size_t family = g.schemes.size() * settings.margins.size();
-  ojson mde = ojson::object();
-  for (std::size_t n : cs.sizes) {
-    const double nu = static_cast<double>(n - 1);
-    const double z = gsl_cdf_tdist_Pinv(1 - settings.alpha / static_cast<double>(family) / 2, nu) +
-                     gsl_cdf_tdist_Pinv(0.8, nu);
-    ojson per = ojson::object();
-    for (std::size_t s = 0; s < g.schemes.size(); ++s) {
-      const std::string key = "scheme" + std::to_string(g.schemes[s]);
-      ojson cells = ojson::object();
-      for (const auto& mg : settings.margins) {
-        const double chaos = spread[key][mg.metric]["chaos_sd"].get<double>();
-        const double mean = spread[key][mg.metric]["mean"].get<double>();
-        const double d = z * std::sqrt(2.0) * chaos / std::sqrt(static_cast<double>(n));
-        cells[mg.metric] = {{"effect", d}, {"percent", mean != 0 ? 100 * d / std::abs(mean) : NAN}};
-      }
-      per[key] = cells;
-    }
-    mde[std::to_string(n)] = per;
-  }
-  return mde;
-}
-
-// cs.trials gate trials of n seeds, each on the pairs `draw` picks (fixed: one look; sequential: looks
-// of cs.sequential_batch seeds): the tally's document.
-struct Trials {
-  const CalibrationPool& pool;
-  const GateSettings& settings;
-  const CalibrationSettings& cs;
-  ojson operator()(std::size_t n, bool sequential, const std::function<Pick()>& draw) const {
-    Tally t;
-    for (std::size_t i = 0; i < cs.trials; ++i) {
-      std::size_t used = 0;
-      const GateLook look = run_trial(pool, draw(), n, cs.sequential_batch, settings, sequential, &used);
-      t.add(look, used);
-    }
-    return t.json(pool, settings);
+  ojson json() const {
+    return {{"runs", runs},
+            {"decorrelated", decorrelated},
+            {"share", runs ? static_cast<double>(decorrelated) / static_cast<double>(runs) : 0.0},
+            {"elastic_max_difference_of_peak", elastic}};
   }
 };
 
-// One real change: its paired effect against the golden runs, how far it moved the elastic part, and
-// the detection rate per ensemble size.
-ojson change_power(const Trials& trials, std::size_t c, std::size_t largest, Rng& rng) {
-  const CalibrationPool& pool = trials.pool;
+// Per scheme and metric over the null gates' seeds: the spread over the golden fields, the chaos
+// (pooled SD within a seed over its null realisations), and the golden's rank among them.
+struct Spread {
+  double mean = 0, field_sd = 0, chaos_sd = 0, golden_rank = 0, golden_rank_z = 0;
+};
+std::vector<std::vector<Spread>> chaos_spread(const CalibrationPool& pool, std::size_t seeds) {
   const GoldenEnsemble& g = *pool.golden;
-  const auto& ch = pool.change_list[c];
-  const std::size_t have = pool.changes[c].front().size();
-  ojson pj;
-  pj["name"] = ch.name;
-  pj["parameter"] = ch.parameter->field();
-  pj["value"] = ch.value;
-  pj["reference"] = ch.reference;
-  pj["relative_change"] = ch.relative_change();
-  pj["seeds"] = have;
+  std::vector<std::vector<Spread>> out(g.schemes.size(), std::vector<Spread>(metric_table().size()));
+  for (std::size_t s = 0; s < g.schemes.size(); ++s)
+    for (std::size_t m = 0; m < metric_table().size(); ++m) {
+      Spread& x = out[s][m];
+      std::vector<double> field;
+      double within = 0, rank = 0;
+      std::size_t dof = 0;
+      for (std::size_t i = 0; i < seeds; ++i) {
+        const double gv = g.members[s][i].metrics[m];
+        field.push_back(gv);
+        std::vector<double> v;
+        for (const auto& r : pool.nulls) v.push_back(r.runs[s][i].metrics[m]);
+        const double mu = mean_of(v);
+        for (double y : v) within += (y - mu) * (y - mu);
+        dof += v.size() - 1;
+        // The golden's mid-rank among its seed's realisations, in [0, 1]: uniform when exchangeable.
+        double below = 0;
+        for (double y : v) below += y < gv ? 1.0 : y == gv ? 0.5 : 0.0;
+        rank += below / static_cast<double>(v.size());
+      }
+      x.mean = mean_of(field);
+      x.field_sd = sd_of(field);
+      x.chaos_sd = dof ? std::sqrt(within / static_cast<double>(dof)) : NAN;
+      x.golden_rank = rank / static_cast<double>(seeds);
+      x.golden_rank_z = (x.golden_rank - 0.5) / std::sqrt(1.0 / 12.0 / static_cast<double>(seeds));
+    }
+  return out;
+}
+
+double margin_of(const GateMargin& m, double scale) { return m.relative ? std::max(m.value * std::abs(scale), m.floor) : m.value; }
+
+// Seeds for 80% power of the difference test at Holm's worst level against a shift `effect` with
+// paired SD `sd`; 0 when more than 1000 would be needed (or the effect is 0).
+std::size_t seeds_needed(double effect, double sd, double alpha, std::size_t family) {
+  if (!(std::abs(effect) > 0) || !(sd >= 0)) return 0;
+  for (std::size_t n = 2; n <= 1000; ++n) {
+    const double nu = static_cast<double>(n - 1);
+    const double z = gsl_cdf_tdist_Pinv(1 - alpha / static_cast<double>(family) / 2, nu) + gsl_cdf_tdist_Pinv(0.8, nu);
+    if (z * sd / std::sqrt(static_cast<double>(n)) <= std::abs(effect)) return n;
+  }
+  return 0;
+}
+
+struct Tallies {
+  Outcomes fixed, halves, sequential;
+  std::size_t seeds = 0;
+  void add(const Judged& j) {
+    seeds = j.fixed.seeds;
+    fixed.add(j.fixed, j.fixed.seeds);
+    for (const auto& h : j.halves) halves.add(h, h.seeds);
+    sequential.add(j.sequential, j.sequential_seeds);
+  }
+  ojson json(const CalibrationPool& pool, const GateSettings& settings) const {
+    return {{std::to_string(seeds), fixed.json(pool, settings)},
+            {std::to_string(seeds / 2), halves.json(pool, settings)},
+            {"sequential", sequential.json(pool, settings)}};
+  }
+};
+
+ojson null_section(const CalibrationPool& pool, const GateSettings& settings, const CalibrationSettings& cs) {
+  Tallies all;
+  std::vector<Tallies> per_family(pool.families.size());
+  std::vector<Decorrelation> dec(pool.families.size());
+  for (const auto& r : pool.nulls) {
+    const Judged j = judge_realisation(pool, r, settings, cs);
+    all.add(j);
+    per_family[r.index].add(j);
+    dec[r.index].add(pool, r);
+  }
+  ojson families = ojson::array();
+  for (std::size_t f = 0; f < pool.families.size(); ++f) {
+    const auto& fam = pool.families[f];
+    ojson eps = ojson::array();
+    for (const auto& r : pool.nulls)
+      if (r.index == f) eps.push_back(r.eps);
+    families.push_back({{"name", fam.name},
+                        {"parameter", fam.parameter->field()},
+                        {"size", fam.size},
+                        {"gates", per_family[f].fixed.n},
+                        {"eps", eps},
+                        {"decorrelated", dec[f].json()},
+                        {"per_size", per_family[f].json(pool, settings)}});
+  }
+  return {{"what", "independent null gates: each a fresh harmless realisation on seeds 1.." + std::to_string(cs.seeds) +
+                       " of every scheme, judged against the golden by the gate's own judge_gate; a 'changed' is a "
+                       "false alarm. Every rate is counted over independent realisations (the halves of a gate are "
+                       "two independent " + std::to_string(cs.seeds / 2) + "-seed gates); all share the golden, so "
+                       "they are the rates of the gate against this golden"},
+          {"sequential", "looks of " + std::to_string(cs.batch) + " seeds up to " + std::to_string(cs.seeds) +
+                             " at alpha / looks, going on while a cell is inconclusive"},
+          {"independent_gates", pool.nulls.size()},
+          {"families", families},
+          {"per_size", all.json(pool, settings)},
+          {"p_values", p_value_check(all.fixed.p_values)}};
+}
+
+ojson scan_section(const CalibrationPool& pool) {
+  ojson out = ojson::array();
+  for (const auto& r : pool.scan) {
+    Decorrelation d;
+    d.add(pool, r);
+    out.push_back({{"family", pool.families[r.index].name}, {"eps", r.eps}, {"seeds", r.runs.front().size()},
+                   {"decorrelated", d.json()}});
+  }
+  return {{"what", "each family at fractions of its size on the first seeds: where its failure histories begin to "
+                   "decorrelate from the golden's (at the size itself: the null gates' decorrelated share)"},
+          {"points", out}};
+}
+
+ojson spread_section(const CalibrationPool& pool, const std::vector<std::vector<Spread>>& spread, std::size_t seeds) {
+  const GoldenEnsemble& g = *pool.golden;
+  ojson per_scheme = ojson::object();
+  for (std::size_t s = 0; s < g.schemes.size(); ++s) {
+    ojson per = ojson::object();
+    for (std::size_t m = 0; m < metric_table().size(); ++m) {
+      const Spread& x = spread[s][m];
+      per[metric_table()[m].name] = {{"mean", x.mean},
+                                     {"field_sd", x.field_sd},
+                                     {"chaos_sd", x.chaos_sd},
+                                     {"chaos_over_field", x.field_sd > 0 ? x.chaos_sd / x.field_sd : NAN},
+                                     {"field_sd_percent", x.mean != 0 ? 100 * x.field_sd / std::abs(x.mean) : NAN},
+                                     {"chaos_sd_percent", x.mean != 0 ? 100 * x.chaos_sd / std::abs(x.mean) : NAN},
+                                     {"golden_rank", x.golden_rank},
+                                     {"golden_rank_z", x.golden_rank_z}};
+    }
+    per_scheme[scheme_key(g.schemes[s])] = per;
+  }
+  return {{"what", "over the golden's seeds 1.." + std::to_string(seeds) + ": field_sd, the SD over the golden fields; "
+                   "chaos_sd, the pooled SD within a seed over its " + std::to_string(pool.nulls.size()) +
+                   " null realisations (the spread a single-field number carries from the chaotic history alone); "
+                   "golden_rank, the golden's mean mid-rank among its seed's realisations (0.5 when it is exchangeable "
+                   "with them), and its z against the uniform law"},
+          {"per_scheme", per_scheme}};
+}
+
+ojson detectable_section(const CalibrationPool& pool, const GateSettings& settings, const CalibrationSettings& cs,
+                         const std::vector<std::vector<Spread>>& spread) {
+  const GoldenEnsemble& g = *pool.golden;
+  const std::size_t family = g.schemes.size() * settings.margins.size();
+  ojson out = ojson::object();
+  for (std::size_t n : {cs.seeds / 2, cs.seeds}) {
+    const double nu = static_cast<double>(n - 1);
+    const double z = gsl_cdf_tdist_Pinv(1 - settings.alpha / static_cast<double>(family) / 2, nu) + gsl_cdf_tdist_Pinv(0.8, nu);
+    ojson per = ojson::object();
+    for (std::size_t s = 0; s < g.schemes.size(); ++s) {
+      ojson cells = ojson::object();
+      for (const auto& mg : settings.margins) {
+        const Spread& x = spread[s][mg.index];
+        const double d = z * std::sqrt(2.0) * x.chaos_sd / std::sqrt(static_cast<double>(n));
+        const double margin = margin_of(mg, golden_mean(g, s, mg.index));
+        cells[mg.metric] = {{"effect", d}, {"percent", x.mean != 0 ? 100 * d / std::abs(x.mean) : NAN},
+                            {"over_margin", d / margin}};
+      }
+      per[scheme_key(g.schemes[s])] = cells;
+    }
+    out[std::to_string(n)] = per;
+  }
+  return {{"what", "the paired mean shift detected with 80% power by the difference test at the Bonferroni level "
+                   "alpha / (schemes x metrics), the worst case of Holm, with the null's paired SD sqrt(2) chaos_sd: "
+                   "(t(1 - alpha/(2 m), n-1) + t(0.8, n-1)) sqrt(2) chaos_sd / sqrt(n); over_margin: in units of the "
+                   "cell's margin"},
+          {"per_size", out}};
+}
+
+// One real change over its realisations: the outcome rates, and per cell the effect (mean paired
+// difference against the golden), the change's paired SD against the null's, and the seeds it needs.
+ojson change_section(const CalibrationPool& pool, std::size_t c, const GateSettings& settings, const CalibrationSettings& cs,
+                     const std::vector<std::vector<Spread>>& spread) {
+  const GoldenEnsemble& g = *pool.golden;
+  const CalibrationChange& ch = pool.changes[c];
+  Tallies t;
+  Decorrelation dec;
+  std::vector<const Realisation*> rs;
+  for (const auto& r : pool.ladder)
+    if (r.index == c) rs.push_back(&r);
+  ojson realisations = ojson::array();
+  for (const Realisation* r : rs) {
+    const Judged j = judge_realisation(pool, *r, settings, cs);
+    t.add(j);
+    dec.add(pool, *r);
+    realisations.push_back({{"name", r->name}, {"youngs_eps", r->eps},
+                            {"seeds", j.fixed.seeds},
+                            {"verdict", cell_verdict_name(j.fixed.overall)},
+                            {"verdict_sequential", cell_verdict_name(j.sequential.overall)},
+                            {"sequential_seeds", j.sequential_seeds}});
+  }
+  const std::size_t family = g.schemes.size() * settings.margins.size();
   ojson effect = ojson::object();
+  std::size_t best = 0;
+  std::string best_cell;
   for (std::size_t s = 0; s < g.schemes.size(); ++s) {
     ojson cells = ojson::object();
-    for (const auto& mg : trials.settings.margins) {
-      std::vector<double> d;
-      for (std::size_t k = 0; k < have; ++k)
-        d.push_back(pool.changes[c][s][k].metrics[mg.index] - pool.realisations[s][k][0].metrics[mg.index]);
-      const double scale = golden_mean(g, s, mg.index);
-      cells[mg.metric] = {{"mean_difference", mean_of(d)},
-                          {"percent", scale != 0 ? 100 * mean_of(d) / std::abs(scale) : NAN}};
+    for (const auto& mg : settings.margins) {
+      std::vector<double> all;
+      double within = 0;
+      std::size_t dof = 0;
+      for (const Realisation* r : rs) {
+        std::vector<double> d;
+        for (std::size_t i = 0; i < r->runs[s].size(); ++i)
+          d.push_back(r->runs[s][i].metrics[mg.index] - g.members[s][i].metrics[mg.index]);
+        const double mu = mean_of(d);
+        for (double v : d) within += (v - mu) * (v - mu), all.push_back(v);
+        dof += d.size() - 1;
+      }
+      const double scale = golden_mean(g, s, mg.index), margin = margin_of(mg, scale);
+      const double mean = mean_of(all), sd = dof ? std::sqrt(within / static_cast<double>(dof)) : NAN;
+      const double null_sd = std::sqrt(2.0) * spread[s][mg.index].chaos_sd;
+      const std::size_t need = seeds_needed(mean, sd, settings.alpha, family);
+      if (need && (!best || need < best)) best = need, best_cell = scheme_key(g.schemes[s]) + "." + mg.metric;
+      cells[mg.metric] = {{"mean_difference", mean},
+                          {"percent", scale != 0 ? 100 * mean / std::abs(scale) : NAN},
+                          {"over_margin", mean / margin},
+                          {"paired_sd", sd},
+                          {"paired_sd_over_null", null_sd > 0 ? sd / null_sd : NAN},
+                          {"seeds_for_80_percent_power", need}};
     }
-    effect["scheme" + std::to_string(g.schemes[s])] = cells;
+    effect[scheme_key(g.schemes[s])] = cells;
   }
-  pj["effect"] = effect;
-  double moved = 0;
-  for (std::size_t s = 0; s < g.schemes.size(); ++s)
-    for (std::size_t k = 0; k < have; ++k)
-      moved = std::max(moved, elastic_difference(pool.realisations[s][k][0], pool.changes[c][s][k]).max_of_peak);
-  pj["elastic_max_difference_of_peak"] = moved;
-  ojson rates = ojson::object();
-  for (std::size_t n : trials.cs.sizes)
-    if (n <= have) rates[std::to_string(n)] = trials(n, false, [&] { return change_pick(pool, c, rng.draw(have, n), rng); });
-  if (largest <= have)
-    rates["sequential"] = trials(largest, true, [&] { return change_pick(pool, c, rng.draw(have, largest), rng); });
-  pj["per_size"] = rates;
-  return pj;
+  return {{"name", ch.name},
+          {"parameter", ch.parameter->field()},
+          {"value", ch.value},
+          {"reference", ch.reference},
+          {"relative_change", ch.relative_change()},
+          {"realisations", realisations},
+          {"decorrelated", dec.json()},
+          {"per_size", t.json(pool, settings)},
+          {"effect", effect},
+          {"fewest_seeds_for_80_percent_power", {{"seeds", best}, {"cell", best_cell}}},
+          {"blind_at_" + std::to_string(cs.seeds) + "_seeds", !best || best > cs.seeds}};
+}
+
+// The operating characteristic per cell: P(each outcome) against the true shift in units of the
+// cell's margin, u = 0, 0.1, .., 2, at the calibrated sizes, from the normal model with the null's
+// paired SD sqrt(2) chaos_sd and the difference test at Bonferroni's level over the family (Holm's
+// worst case): 2000 simulated gates per point, from a seeded generator.
+ojson operating_characteristic(const CalibrationPool& pool, const GateSettings& settings, const CalibrationSettings& cs,
+                               const std::vector<std::vector<Spread>>& spread) {
+  const GoldenEnsemble& g = *pool.golden;
+  const std::size_t family = g.schemes.size() * settings.margins.size();
+  std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
+  gsl_rng_set(rng.get(), 20201223);
+  std::vector<double> u;
+  for (int k = 0; k <= 20; ++k) u.push_back(0.1 * k);
+  ojson out = ojson::object();
+  for (std::size_t n : {cs.seeds / 2, cs.seeds}) {
+    ojson per = ojson::object();
+    for (std::size_t s = 0; s < g.schemes.size(); ++s)
+      for (const auto& mg : settings.margins) {
+        const double margin = margin_of(mg, golden_mean(g, s, mg.index));
+        const double sd = std::sqrt(2.0) * spread[s][mg.index].chaos_sd;
+        ojson curves = {{"detected_failing", ojson::array()}, {"shifted_within_margin", ojson::array()},
+                        {"equivalent", ojson::array()}, {"inconclusive", ojson::array()}};
+        for (double x : u) {
+          std::size_t tally[std::size(verdicts)] = {};
+          const int reps = 2000;
+          std::vector<double> d(n);
+          for (int r = 0; r < reps; ++r) {
+            for (auto& v : d) v = x * margin + (sd > 0 ? gsl_ran_gaussian(rng.get(), sd) : 0.0);
+            const PairedTest t = paired_test(d, margin, settings.alpha);
+            ++tally[static_cast<int>(cell_verdict(t, std::min(1.0, static_cast<double>(family) * t.p_difference), settings.alpha))];
+          }
+          auto share = [&](std::size_t k) { return static_cast<double>(k) / reps; };
+          curves["detected_failing"].push_back(share(tally[static_cast<int>(CellVerdict::changed)] +
+                                                     tally[static_cast<int>(CellVerdict::beyond_margin)]));
+          curves["shifted_within_margin"].push_back(share(tally[static_cast<int>(CellVerdict::shifted_within_margin)]));
+          curves["equivalent"].push_back(share(tally[static_cast<int>(CellVerdict::equivalent)] +
+                                               tally[static_cast<int>(CellVerdict::identical)]));
+          curves["inconclusive"].push_back(share(tally[static_cast<int>(CellVerdict::inconclusive)]));
+        }
+        per[scheme_key(g.schemes[s]) + "." + mg.metric] = curves;
+      }
+    out[std::to_string(n)] = per;
+  }
+  return {{"what", "per cell, P(outcome) against the true shift in units of the cell's margin (shift_over_margin), "
+                   "from the normal model with the null's paired SD and the difference test at alpha / (schemes x "
+                   "metrics); detected_failing: changed or beyond_margin; 2000 simulated gates per point"},
+          {"shift_over_margin", u},
+          {"per_size", out}};
+}
+
+// Issue 23's question of more reference realisations per seed: with the candidate compared with the
+// mean of R reference runs of its seed, the paired SD is chaos_sd sqrt(1 + 1/R) instead of
+// chaos_sd sqrt(2). Per R, from the same normal model as the operating characteristic: the predicted
+// P(a harmless change passes every cell) at the calibrated size, the product over the cells of each
+// cell's P (cells of one scheme are positively correlated, so the product is a lower estimate), and
+// the smallest P(detected and failing) over the cells at a shift of one margin.
+ojson reference_spread(const CalibrationPool& pool, const GateSettings& settings, const CalibrationSettings& cs,
+                       const std::vector<std::vector<Spread>>& spread) {
+  const GoldenEnsemble& g = *pool.golden;
+  const std::size_t family = g.schemes.size() * settings.margins.size(), n = cs.seeds;
+  std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
+  gsl_rng_set(rng.get(), 20201224);
+  const int reps = 2000;
+  ojson out = ojson::array();
+  for (int R : {1, 2, 4}) {
+    double pass_all = 1, worst_power = 1;
+    for (std::size_t s = 0; s < g.schemes.size(); ++s)
+      for (const auto& mg : settings.margins) {
+        const double margin = margin_of(mg, golden_mean(g, s, mg.index));
+        const double sd = spread[s][mg.index].chaos_sd * std::sqrt(1.0 + 1.0 / R);
+        auto rate = [&](double shift, auto&& counts) {
+          std::vector<double> d(n);
+          int k = 0;
+          for (int r = 0; r < reps; ++r) {
+            for (auto& v : d) v = shift + (sd > 0 ? gsl_ran_gaussian(rng.get(), sd) : 0.0);
+            const PairedTest t = paired_test(d, margin, settings.alpha);
+            k += counts(cell_verdict(t, std::min(1.0, static_cast<double>(family) * t.p_difference), settings.alpha));
+          }
+          return static_cast<double>(k) / reps;
+        };
+        pass_all *= rate(0.0, [](CellVerdict v) { return !fails_unchanged(v) && v != CellVerdict::inconclusive; });
+        worst_power = std::min(worst_power, rate(margin, [](CellVerdict v) { return fails_unchanged(v); }));
+      }
+    out.push_back({{"reference_runs_per_seed", R},
+                   {"p_harmless_passes", pass_all},
+                   {"min_p_detected_failing_at_one_margin", worst_power}});
+  }
+  return {{"what", "predicted at " + std::to_string(n) + " seeds from the normal model with the measured chaos SDs, "
+                   "for R reference runs per seed (today's gate: R = 1, the golden): P(a harmless change passes every "
+                   "cell) as the product over the cells, and the smallest P(changed or beyond_margin) over the cells "
+                   "at a true shift of one margin"},
+          {"per_R", out}};
 }
 
 }  // namespace
 
 ojson calibrate_gate(const CalibrationPool& pool, const GateSettings& settings, const CalibrationSettings& cs) {
-  const std::vector<std::size_t> eligible = perturbed_seeds(pool);
-  if (eligible.size() < 2) throw std::invalid_argument("calibrate_gate: fewer than two seeds with harmless realisations");
-  // A size beyond the pool's seeds was left out without a word (--sizes 2,3,4 gave 2 and 3, exit 0).
-  for (std::size_t n : cs.sizes)
-    if (n > eligible.size())
-      throw InputError("--sizes", "size " + std::to_string(n) + " exceeds the " + std::to_string(eligible.size()) +
-                                      " seeds of the pool with harmless realisations (--null-seeds)");
+  if (pool.nulls.empty()) throw std::invalid_argument("calibrate_gate: the pool holds no null gate");
   ojson j;
   j["schema"] = gate_calibration_schema;
-  j["pool"] = pool_json(pool, eligible.size());
-  const ojson spread = chaos_spread(pool, eligible);
-  j["chaos_vs_heterogeneity"] = {
-      {"what", "field_sd: sample SD over the golden seeds (one run per cohesion field); chaos_sd: pooled SD within a "
-               "seed over its harmless realisations (golden + perturbed runs of one field), i.e. the spread a "
-               "single-field number carries from the chaotic failure history alone"},
-      {"per_scheme", spread}};
-  j["minimal_detectable_effect"] = {
-      {"what", "the paired mean shift detected with 80% power by the difference test at the Bonferroni level alpha / "
-               "(schemes x metrics), the worst case of Holm: (t(1 - alpha/(2 m), n-1) + t(0.8, n-1)) sqrt(2) chaos_sd / "
-               "sqrt(n)"},
-      {"per_size", minimal_detectable_effects(*pool.golden, settings, cs, spread)}};
-
-  // One generator for every trial, null trials first, then each change in order: the document is a
-  // function of cs.trial_seed.
-  Rng rng(cs.trial_seed);
-  const Trials trials{pool, settings, cs};
-  auto draw_eligible = [&](std::size_t n) {
-    std::vector<std::size_t> out;
-    for (std::size_t i : rng.draw(eligible.size(), n)) out.push_back(eligible[i]);
-    return out;
-  };
-  ojson null = ojson::object();
-  const std::size_t largest = *std::max_element(cs.sizes.begin(), cs.sizes.end());
-  for (std::size_t n : cs.sizes)
-    if (n <= eligible.size()) null[std::to_string(n)] = trials(n, false, [&] { return null_pick(pool, draw_eligible(n), rng); });
-  if (largest <= eligible.size())
-    null["sequential"] = trials(largest, true, [&] { return null_pick(pool, draw_eligible(largest), rng); });
-  j["null"] = {{"what", "gate trials on harmless realisations: per trial n seeds drawn without replacement from the "
-                        "perturbed seeds, and per scheme and seed an ordered pair of distinct realisations (reference, "
-                        "candidate); 'changed' is a false alarm"},
-               {"sequential", "looks of " + std::to_string(cs.sequential_batch) + " seeds up to " +
-                                  std::to_string(largest) + " at alpha / looks, stopping when nothing is inconclusive"},
-               {"per_size", null}};
-
+  const auto spread = chaos_spread(pool, cs.seeds);
+  j["null"] = null_section(pool, settings, cs);
+  j["scan"] = scan_section(pool);
+  j["chaos_vs_heterogeneity"] = spread_section(pool, spread, cs.seeds);
+  j["minimal_detectable_effect"] = detectable_section(pool, settings, cs, spread);
+  j["operating_characteristic"] = operating_characteristic(pool, settings, cs, spread);
+  j["reference_spread"] = reference_spread(pool, settings, cs, spread);
   ojson power = ojson::array();
-  for (std::size_t c = 0; c < pool.change_list.size(); ++c) power.push_back(change_power(trials, c, largest, rng));
-  j["power"] = {{"what", "gate trials of a real change: per trial n of the change's seeds drawn without replacement, "
-                         "per scheme and seed a harmless realisation as the reference and the change's run as the "
-                         "candidate; 'changed' is a detection"},
+  for (std::size_t c = 0; c < pool.changes.size(); ++c) {
+    bool any = false;
+    for (const auto& r : pool.ladder) any = any || r.index == c;
+    if (any) power.push_back(change_section(pool, c, settings, cs, spread));
+  }
+  j["power"] = {{"what", "the dose ladder: each real change in independent realisations (the change plus a harmless eps "
+                         "of E), each judged as a null gate is; rates over its realisations"},
                 {"changes", power}};
-  j["settings"] = {{"alpha", settings.alpha},
-                   {"sizes", cs.sizes},
-                   {"trials", cs.trials},
-                   {"trial_seed", cs.trial_seed},
-                   {"sequential_batch", cs.sequential_batch}};
+  j["settings"] = {{"alpha", settings.alpha}, {"seeds", cs.seeds}, {"batch", cs.batch}};
   return j;
 }
 

@@ -22,8 +22,20 @@ double percent(double v, double scale) { return scale != 0 ? 100 * v / std::abs(
 
 const char* procedure_text =
     "paired differences (candidate minus golden, same seed); per scheme and metric a two-sided t-test "
-    "(difference) and two one-sided t-tests against the margin (equivalence); Holm's step-down over all "
-    "schemes x metrics for the difference tests; alpha spent evenly over the planned looks (Bonferroni)";
+    "(difference), two one-sided t-tests against the margin (equivalence) and a one-sided test against it "
+    "(beyond); Holm's step-down over all schemes x metrics for the difference tests; the interval shown is the "
+    "1 - 2 alpha one these decide on; alpha spent over the planned looks by O'Brien-Fleming's spending function, "
+    "stopping at the first look that is not inconclusive";
+
+// The level of the interval that decides at a look of level alpha: 1 - 2 alpha, in %.
+std::string ci_label(double alpha) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g%% CI", 100 * (1 - 2 * alpha));
+  return b;
+}
+
+constexpr CellVerdict all_verdicts[] = {CellVerdict::beyond_margin, CellVerdict::changed, CellVerdict::shifted_within_margin,
+                                        CellVerdict::inconclusive, CellVerdict::equivalent, CellVerdict::identical};
 
 std::string elastic_text(const ElasticCell& e) {
   return std::string(cell_verdict_name(e.verdict)) + " (max |d sigma_a| / peak " + num(e.max_difference, "%.2e") +
@@ -32,6 +44,14 @@ std::string elastic_text(const ElasticCell& e) {
 }
 
 }  // namespace
+
+std::string verdict_counts_text(const GateLook& l) {
+  std::string out;
+  for (CellVerdict v : all_verdicts)
+    if (const std::size_t n = l.count(v))
+      out += (out.empty() ? "" : ", ") + std::to_string(n) + " " + cell_verdict_name(v);
+  return out.empty() ? "no cells" : out;
+}
 
 std::string effect_text(const GateCell& c) {
   const auto& t = c.test;
@@ -54,11 +74,11 @@ ojson gate_json(const GateRecord& r) {
   j["looks_planned"] = r.looks_planned;
   j["alpha_per_look"] = f.alpha;
   j["procedure"] = procedure_text;
-  j["fingerprints_identical"] = f.fingerprints_identical;
-  j["counts"] = {{"identical", f.count(CellVerdict::identical)},
-                 {"equivalent", f.count(CellVerdict::equivalent)},
-                 {"changed", f.count(CellVerdict::changed)},
-                 {"inconclusive", f.count(CellVerdict::inconclusive)}};
+  j["ci_level"] = 1 - 2 * f.alpha;
+  j["runs_identical"] = f.runs_identical;
+  ojson counts = ojson::object();
+  for (CellVerdict v : all_verdicts) counts[cell_verdict_name(v)] = f.count(v);
+  j["counts"] = counts;
   ojson elastic = ojson::array();
   for (const auto& e : f.elastic)
     elastic.push_back({{"scheme", e.scheme},
@@ -86,16 +106,16 @@ ojson gate_json(const GateRecord& r) {
                      {"margin_percent", number(percent(t.margin, c.scale))},
                      {"p_difference", t.p_difference},
                      {"p_difference_holm", c.p_adjusted},
-                     {"p_equivalence", t.p_equivalence}});
+                     {"p_equivalence", t.p_equivalence},
+                     {"p_beyond", t.p_beyond}});
   }
   j["cells"] = cells;
   ojson looks = ojson::array();
-  for (const auto& l : r.looks)
-    looks.push_back({{"seeds", l.seeds},
-                     {"verdict", cell_verdict_name(l.overall)},
-                     {"equivalent", l.count(CellVerdict::equivalent)},
-                     {"changed", l.count(CellVerdict::changed)},
-                     {"inconclusive", l.count(CellVerdict::inconclusive)}});
+  for (const auto& l : r.looks) {
+    ojson c = ojson::object();
+    for (CellVerdict v : all_verdicts) c[cell_verdict_name(v)] = l.count(v);
+    looks.push_back({{"seeds", l.seeds}, {"alpha", l.alpha}, {"verdict", cell_verdict_name(l.overall)}, {"counts", c}});
+  }
   j["looks"] = looks;
   j["golden"] = ojson::parse(r.golden.dump());
   j["margins_file"] = r.margins_file;
@@ -109,15 +129,16 @@ std::string gate_table(const GateRecord& r) {
   const GateLook& f = r.final_look;
   std::ostringstream os;
   char line[512];
-  std::snprintf(line, sizeof line, "%-7s %-20s %-12s %12s %12s %34s %9s %9s %9s\n", "scheme", "metric", "verdict",
-                "golden", "candidate", "difference [CI] = % [CI]", "margin%", "p_holm", "p_equiv");
+  const std::string head = "difference [" + ci_label(f.alpha) + "] = % [CI]";
+  std::snprintf(line, sizeof line, "%-7s %-20s %-21s %12s %12s %34s %9s %9s %9s\n", "scheme", "metric", "verdict",
+                "golden", "candidate", head.c_str(), "margin%", "p_holm", "p_equiv");
   os << line;
   for (const auto& e : f.elastic) {
     std::snprintf(line, sizeof line, "%-7d %-20s %s\n", e.scheme, "elastic layer", elastic_text(e).c_str());
     os << line;
   }
   for (const auto& c : f.cells) {
-    std::snprintf(line, sizeof line, "%-7d %-20s %-12s %12s %12s %34s %9s %9s %9s\n", c.scheme, c.metric.c_str(),
+    std::snprintf(line, sizeof line, "%-7d %-20s %-21s %12s %12s %34s %9s %9s %9s\n", c.scheme, c.metric.c_str(),
                   cell_verdict_name(c.verdict), num(c.reference_mean, "%.5g").c_str(),
                   num(c.candidate_mean, "%.5g").c_str(), effect_text(c).c_str(),
                   num(percent(c.test.margin, c.scale), "%.2f").c_str(), num(c.p_adjusted, "%.2g").c_str(),
@@ -126,9 +147,7 @@ std::string gate_table(const GateRecord& r) {
   }
   os << "gate: " << cell_verdict_name(f.overall) << " on " << f.seeds << " seeds (expected "
      << (r.expect_changed ? "changed" : "unchanged") << "; alpha " << r.settings.alpha << " over " << r.looks_planned
-     << " look(s)): " << f.count(CellVerdict::changed) << " changed, " << f.count(CellVerdict::equivalent)
-     << " equivalent, " << f.count(CellVerdict::inconclusive) << " inconclusive, " << f.count(CellVerdict::identical)
-     << " identical; exit " << r.exit_status << "\n";
+     << " look(s), this one at " << f.alpha << "): " << verdict_counts_text(f) << "; exit " << r.exit_status << "\n";
   return os.str();
 }
 
@@ -147,15 +166,18 @@ std::string gate_markdown(const GateRecord& r) {
   os << ". Judged on " << f.seeds << " paired seeds x " << f.elastic.size() << " schemes against the golden ensemble ("
      << r.golden.value("blessed_utc", "") << "), alpha " << r.settings.alpha << " over " << r.looks_planned
      << " look(s); expected: " << (r.expect_changed ? "changed" : "unchanged") << ".\n\n";
-  if (f.fingerprints_identical) {
-    os << "Every run is bitwise identical to its golden (fingerprints): nothing moved.\n";
+  if (f.runs_identical) {
+    os << "Every run is bitwise identical to its golden (final state, every metric, the elastic curve): nothing "
+          "moved.\n";
     return os.str();
   }
   auto list = [&](CellVerdict v, const char* heading) {
     bool any = false;
     for (const auto& c : f.cells) {
       if (c.verdict != v) continue;
-      if (!any) os << "**" << heading << "**\n\n| scheme | metric | golden mean | difference [95% CI] | in % | margin |\n|---|---|---|---|---|---|\n";
+      if (!any)
+        os << "**" << heading << "**\n\n| scheme | metric | golden mean | difference [" << ci_label(f.alpha)
+           << "] | in % | margin |\n|---|---|---|---|---|---|\n";
       any = true;
       os << "| " << c.scheme << " | " << c.metric << " | " << num(c.reference_mean, "%.5g") << " | "
          << num(c.test.mean, "%+.4g") << " [" << num(c.test.ci_lo, "%+.4g") << ", " << num(c.test.ci_hi, "%+.4g")
@@ -165,8 +187,10 @@ std::string gate_markdown(const GateRecord& r) {
     }
     if (any) os << "\n";
   };
-  list(CellVerdict::changed, "What changed (beyond chance; the interval is the effect):");
-  list(CellVerdict::inconclusive, "Inconclusive (neither shown equivalent nor changed: more seeds needed):");
+  list(CellVerdict::beyond_margin, "Beyond the margin (a detected shift whose interval lies wholly outside the margin):");
+  list(CellVerdict::changed, "Changed, size unresolved (a detected shift whose interval crosses the margin):");
+  list(CellVerdict::shifted_within_margin, "Shifted within the margin (a detected shift, shown inside its margin):");
+  list(CellVerdict::inconclusive, "Inconclusive (no shift detected, not shown inside the margin: more seeds needed):");
   std::size_t eq = 0;
   std::string names;
   for (const auto& c : f.cells)
@@ -174,8 +198,13 @@ std::string gate_markdown(const GateRecord& r) {
       ++eq;
       names += (names.empty() ? "" : ", ") + std::string("s") + std::to_string(c.scheme) + " " + c.metric;
     }
-  os << "**What stayed** (" << eq << " of " << f.cells.size() << " inside their margins): " << (names.empty() ? "none" : names)
-     << ".\n\n";
+  os << "**What stayed** (" << eq << " of " << f.cells.size() << " with no detected shift, inside their margins): "
+     << (names.empty() ? "none" : names) << ".\n\n";
+  os << "**Looks:**";
+  for (std::size_t i = 0; i < r.looks.size(); ++i)
+    os << (i ? ";" : "") << " " << r.looks[i].seeds << " seeds at alpha " << num(r.looks[i].alpha, "%.4g") << ": "
+       << cell_verdict_name(r.looks[i].overall);
+  os << " (" << r.looks.size() << " of " << r.looks_planned << " planned).\n\n";
   os << "**Elastic layer** (sigma_a before the first AE event, tolerance " << num(r.settings.elastic_tolerance, "%.0e")
      << " of the peak):\n\n";
   for (const auto& e : f.elastic) os << "- scheme " << e.scheme << ": " << elastic_text(e) << "\n";
@@ -204,12 +233,12 @@ std::string gate_junit(const GateRecord& r) {
   for (const auto& e : f.elastic) {
     const std::string t = elastic_text(e);
     add("gate.scheme" + std::to_string(e.scheme), "elastic_layer",
-        strict && e.verdict == CellVerdict::changed ? "changed: " + t : "", "", t);
+        strict && fails_unchanged(e.verdict) ? t : "", "", t);
   }
   for (const auto& c : f.cells) {
     const std::string t = std::string(cell_verdict_name(c.verdict)) + ": " + effect_text(c) + ", margin ±" +
                           num(percent(c.test.margin, c.scale), "%.2f") + "%";
-    add("gate.scheme" + std::to_string(c.scheme), c.metric, strict && c.verdict == CellVerdict::changed ? t : "",
+    add("gate.scheme" + std::to_string(c.scheme), c.metric, strict && fails_unchanged(c.verdict) ? t : "",
         c.verdict == CellVerdict::inconclusive ? t : "", t);
   }
   const std::string overall = std::string(cell_verdict_name(f.overall)) + " (expected " +

@@ -11,7 +11,7 @@
 
 namespace rocksph {
 
-inline constexpr const char* gate_result_schema = "rocksph.gate_result/1";
+inline constexpr const char* gate_result_schema = "rocksph.gate_result/2";
 
 struct GateRecord {
   GateLook final_look;
@@ -32,6 +32,9 @@ nlohmann::ordered_json gate_json(const GateRecord& r);
 std::string gate_markdown(const GateRecord& r);
 std::string gate_junit(const GateRecord& r);
 std::string gate_table(const GateRecord& r);
+
+// "2 beyond_margin, 1 changed, 25 equivalent": the look's non-zero verdict counts, worst first.
+std::string verdict_counts_text(const GateLook& look);
 
 // "+4.06% [+3.51, +4.61]" style text of a cell's effect, in the metric's unit and in %.
 std::string effect_text(const GateCell& c);

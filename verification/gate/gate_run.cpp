@@ -127,9 +127,13 @@ EnsemblePlan gate_look_plan(const GateSetup& s, std::size_t look) {
   return plan_ensemble(s.candidate, schemes, std::vector<std::uint64_t>(s.golden.seeds.begin(), s.golden.seeds.begin() + n));
 }
 
-double gate_look_alpha(const GateSetup& s) { return s.settings.alpha / static_cast<double>(s.looks.size()); }
+double gate_look_alpha(const GateSetup& s, std::size_t look) {
+  std::vector<double> fractions;
+  for (std::size_t n : s.looks) fractions.push_back(static_cast<double>(n) / static_cast<double>(s.looks.back()));
+  return obrien_fleming_levels(s.settings.alpha, fractions).at(look);
+}
 
-GateLook judge_gate_look(const GateSetup& s, const EnsemblePlan& plan, const fs::path& runs,
+GateLook judge_gate_look(const GateSetup& s, std::size_t look, const EnsemblePlan& plan, const fs::path& runs,
                          std::vector<std::vector<EnsembleMember>>& members) {
   const std::size_t n = plan.seeds.size();
   members.assign(s.scheme_index.size(), {});
@@ -147,11 +151,11 @@ GateLook judge_gate_look(const GateSetup& s, const EnsemblePlan& plan, const fs:
     for (std::size_t m = 0; m < metric_table().size(); ++m) sample.scale.push_back(golden_mean(s.golden, si, m));
     samples.push_back(std::move(sample));
   }
-  return judge_gate(samples, s.settings, gate_look_alpha(s));
+  return judge_gate(samples, s.settings, gate_look_alpha(s, look));
 }
 
 bool gate_goes_on(const GateSetup& s, std::size_t look, const GateLook& judged) {
-  return look + 1 < s.looks.size() && judged.count(CellVerdict::inconclusive) > 0 && !judged.fingerprints_identical;
+  return look + 1 < s.looks.size() && judged.overall == CellVerdict::inconclusive;
 }
 
 GateRecord gate_record(const GateRequest& r, const GateSetup& s, std::vector<GateLook> looks) {

@@ -67,15 +67,17 @@ GateSetup gate_setup(const GateRequest& request);
 // The ensemble of look `look` (0-based): the candidate on the schemes and the first looks[look] seeds.
 EnsemblePlan gate_look_plan(const GateSetup& setup, std::size_t look);
 
-// The level each look tests at: alpha spent evenly over the planned looks.
-double gate_look_alpha(const GateSetup& setup);
+// The level look `look` (0-based) tests at: its share of alpha by O'Brien-Fleming's spending function
+// over the planned looks (obrien_fleming_levels); alpha itself when one look is planned.
+double gate_look_alpha(const GateSetup& setup, std::size_t look);
 
 // Judges one look: the candidate's runs read back from runs/<dir>/result.json against the golden's
 // members of the same seeds. `members` keeps the candidate's members the samples point into.
-GateLook judge_gate_look(const GateSetup& setup, const EnsemblePlan& plan, const std::filesystem::path& runs,
+GateLook judge_gate_look(const GateSetup& setup, std::size_t look, const EnsemblePlan& plan, const std::filesystem::path& runs,
                          std::vector<std::vector<EnsembleMember>>& members);
 
-// Another look is due: one is planned, and this one left a cell inconclusive without being identical.
+// Another look is due: one is planned, and this one's overall verdict is inconclusive (a look that
+// detected a change stops the gate there: more seeds could only un-detect it).
 bool gate_goes_on(const GateSetup& setup, std::size_t look, const GateLook& judged);
 
 // The record of a finished gate (its looks judged): the verdict, the exit status, what changed.

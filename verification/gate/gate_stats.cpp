@@ -25,6 +25,7 @@ PairedTest paired_test(const std::vector<double>& d, double margin, double alpha
     t.mean = 0, t.sd = 0, t.se = 0, t.ci_lo = 0, t.ci_hi = 0;
     t.p_difference = 1;
     t.p_equivalence = 0;
+    t.p_beyond = 1;
     return t;
   }
   if (d.size() < 2) return t;
@@ -35,15 +36,17 @@ PairedTest paired_test(const std::vector<double>& d, double margin, double alpha
     t.ci_lo = t.ci_hi = t.mean;
     t.p_difference = 0;
     t.p_equivalence = std::abs(t.mean) < margin ? 0 : 1;
+    t.p_beyond = std::abs(t.mean) > margin ? 0 : 1;
     return t;
   }
-  const double q = gsl_cdf_tdist_Pinv(1 - alpha / 2, nu);
+  const double q = gsl_cdf_tdist_Pinv(1 - alpha, nu);
   t.ci_lo = t.mean - q * t.se;
   t.ci_hi = t.mean + q * t.se;
   t.p_difference = std::min(1.0, 2 * gsl_cdf_tdist_Q(std::abs(t.mean) / t.se, nu));
   const double p_above_lower = gsl_cdf_tdist_Q((t.mean + margin) / t.se, nu);  // H0: mean <= -margin
   const double p_below_upper = gsl_cdf_tdist_P((t.mean - margin) / t.se, nu);  // H0: mean >= +margin
   t.p_equivalence = std::max(p_above_lower, p_below_upper);
+  t.p_beyond = gsl_cdf_tdist_Q((std::abs(t.mean) - margin) / t.se, nu);
   return t;
 }
 
@@ -65,17 +68,44 @@ const char* cell_verdict_name(CellVerdict v) {
   switch (v) {
     case CellVerdict::identical: return "identical";
     case CellVerdict::equivalent: return "equivalent";
+    case CellVerdict::shifted_within_margin: return "shifted_within_margin";
+    case CellVerdict::beyond_margin: return "beyond_margin";
     case CellVerdict::changed: return "changed";
     case CellVerdict::inconclusive: return "inconclusive";
   }
   return "?";
 }
 
+bool detected(CellVerdict v) {
+  return v == CellVerdict::shifted_within_margin || v == CellVerdict::beyond_margin || v == CellVerdict::changed;
+}
+
+bool fails_unchanged(CellVerdict v) { return v == CellVerdict::beyond_margin || v == CellVerdict::changed; }
+
 CellVerdict cell_verdict(const PairedTest& t, double p_difference_adjusted, double alpha) {
   if (t.n > 0 && t.all_zero) return CellVerdict::identical;
-  if (t.p_equivalence < alpha) return CellVerdict::equivalent;
-  if (p_difference_adjusted < alpha) return CellVerdict::changed;
-  return CellVerdict::inconclusive;
+  const bool inside = t.p_equivalence < alpha;
+  if (p_difference_adjusted < alpha) {
+    if (inside) return CellVerdict::shifted_within_margin;
+    return t.p_beyond < alpha ? CellVerdict::beyond_margin : CellVerdict::changed;
+  }
+  return inside ? CellVerdict::equivalent : CellVerdict::inconclusive;
+}
+
+std::vector<double> obrien_fleming_levels(double alpha, const std::vector<double>& fractions) {
+  if (!(alpha > 0 && alpha < 1)) throw std::invalid_argument("obrien_fleming_levels: alpha must lie in (0, 1)");
+  if (fractions.empty() || fractions.back() != 1.0)
+    throw std::invalid_argument("obrien_fleming_levels: the last fraction must be 1");
+  const double z = gsl_cdf_ugaussian_Qinv(alpha / 2);
+  std::vector<double> levels;
+  double spent = 0, last = 0;
+  for (double t : fractions) {
+    if (!(t > last && t <= 1)) throw std::invalid_argument("obrien_fleming_levels: fractions must ascend in (0, 1]");
+    const double a = t == 1.0 ? alpha : 2 * gsl_cdf_ugaussian_Q(z / std::sqrt(t));
+    levels.push_back(a - spent);
+    spent = a, last = t;
+  }
+  return levels;
 }
 
 Interval clopper_pearson(std::size_t k, std::size_t n, double alpha) {

@@ -3,7 +3,8 @@
 // differences d_i = candidate_i - reference_i over seeds (the same cohesion field on both sides, so
 // the field-to-field spread cancels and only the chaotic spread of the failure history is left):
 //   - a two-sided t-test of mean(d) = 0 (is there a shift at all?);
-//   - two one-sided t-tests against -margin and +margin (TOST: is the shift inside the margin?).
+//   - two one-sided t-tests against -margin and +margin (TOST: is the shift inside the margin?);
+//   - one one-sided t-test against |margin| (is the shift beyond the margin?).
 // Across the family of difference tests (schemes x metrics) Holm's step-down keeps the chance of any
 // false "changed" at alpha. The equivalence tests need no correction: "every metric equivalent" is
 // an intersection-union test, false only if some TOST is, so each at alpha keeps it at alpha.
@@ -17,9 +18,12 @@ struct PairedTest {
   static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   std::size_t n = 0;
   double mean = nan, sd = nan, se = nan;  // of the differences; sd with n - 1
-  double ci_lo = nan, ci_hi = nan;        // two-sided 1 - alpha t-interval of the mean difference
+  // The 1 - 2 alpha t-interval of the mean difference: the one that decides (inside +-margin: the
+  // TOST rejects; wholly outside: beyond the margin), 90% at alpha 0.05.
+  double ci_lo = nan, ci_hi = nan;
   double p_difference = 1;                // two-sided, H0: mean = 0
   double p_equivalence = 1;               // TOST: the larger one-sided p against -margin and +margin
+  double p_beyond = 1;                    // one-sided, H0: |mean| <= margin
   double margin = nan;
   bool all_zero = false;                  // every difference exactly 0 (bitwise identical metric)
 };
@@ -33,13 +37,30 @@ PairedTest paired_test(const std::vector<double>& d, double margin, double alpha
 // (k = 0..m-1) becomes max over j <= k of min(1, (m - j) p_(j)).
 std::vector<double> holm_adjust(const std::vector<double>& p);
 
-enum class CellVerdict { identical, equivalent, changed, inconclusive };
+// What a cell's tests found (issue 23: a verdict says what was found, not only whether it matters):
+//   identical              every difference 0;
+//   equivalent             no shift detected, and the interval lies inside the margin;
+//   shifted_within_margin  a shift detected (Holm), and the interval lies inside the margin;
+//   beyond_margin          a shift detected, and the interval lies wholly outside the margin;
+//   changed                a shift detected whose size is unresolved (its interval crosses the margin);
+//   inconclusive           no shift detected, and not shown inside the margin: more seeds are needed.
+enum class CellVerdict { identical, equivalent, shifted_within_margin, beyond_margin, changed, inconclusive };
 const char* cell_verdict_name(CellVerdict v);
+// A shift was detected: shifted_within_margin, beyond_margin or changed.
+bool detected(CellVerdict v);
+// Fails a gate that expects nothing to matter: beyond_margin or changed (a detected shift not shown
+// inside its margin).
+bool fails_unchanged(CellVerdict v);
 
-// identical: every difference 0. equivalent: the TOST rejects at alpha (a detectable shift inside
-// the margin does not matter). changed: the Holm-adjusted difference p is below alpha and the shift
-// is not shown to lie inside the margin. Otherwise inconclusive: more seeds are needed.
 CellVerdict cell_verdict(const PairedTest& t, double p_difference_adjusted, double alpha);
+
+// The levels of K sequential looks at the information fractions t_k = n_k / n_K (ascending, the last
+// 1): the increments of the Lan-DeMets O'Brien-Fleming spending function
+// alpha(t) = 2 - 2 Phi(z(1 - alpha/2) / sqrt(t)). Each look tests at its increment, so by the union
+// bound the chance of any false claim over the looks stays below alpha whatever their correlation;
+// unlike equal (Bonferroni) shares, the last look keeps most of alpha (2 looks at 0.5 and 1:
+// 0.0056 and 0.0444 against 0.025 and 0.025).
+std::vector<double> obrien_fleming_levels(double alpha, const std::vector<double>& fractions);
 
 // Clopper-Pearson interval of a binomial proportion k/n at confidence 1 - alpha (GSL's beta
 // quantiles); {0, 1} when n = 0.
