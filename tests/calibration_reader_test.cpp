@@ -49,6 +49,10 @@ TEST(CalibrationReader, ReadsEveryPartBack) {
   for (const auto& o : c.power[0].outcomes)  // 1.2 MPa against 0.5: beyond in both (and in all four halves)
     EXPECT_EQ(o.beyond_margin.count, o.size == "4" ? 4 : 2) << o.size;
   EXPECT_FALSE(c.power[0].blind);
+  // 24 chaos SDs: the model predicts a failing gate, and both realisations failed.
+  EXPECT_GT(c.power[0].predicted_fail_null, 0.99);
+  EXPECT_GT(c.power[0].predicted_fail_own, 0.99);
+  EXPECT_EQ(c.power[0].observed_fail, 2);
   EXPECT_NEAR(c.power[0].peak_effect_percent.at("scheme1"), 100 * 1.2 / 30, 0.4);
   ASSERT_EQ(c.scan.size(), 1u);
   EXPECT_NEAR(c.spread_of("scheme1", "peak_stress_MPa")->chaos_sd_percent, 100 * 0.05 / 30, 0.05);
@@ -91,6 +95,8 @@ TEST(CalibrationReader, EachMalformedPartIsRefusedByField) {
             "gate_calibration.null.per_size.8.equivalent");  // the rate outside its interval
   EXPECT_EQ(refused_with([](json& d) { d["null"]["families"][1]["gates"] = -1; }), "gate_calibration.null.families[1].gates");
   EXPECT_EQ(refused_with([](json& d) { d["power"]["changes"][0]["value"] = "six"; }), "gate_calibration.power.changes[0].value");
+  EXPECT_EQ(refused_with([](json& d) { d["power"]["changes"][0]["predicted_fail"]["observed"] = 3; }),
+            "gate_calibration.power.changes[0].predicted_fail.observed");
   EXPECT_EQ(refused_with([](json& d) { d["power"]["changes"][0].erase("blind_at_8_seeds"); }),
             "gate_calibration.power.changes[0].blind_at_8_seeds");
   EXPECT_EQ(refused_with([](json& d) {

@@ -93,6 +93,12 @@ CalibratedChange change_of(const json& c, const std::string& at) {
   const json& fewest = need(c, "fewest_seeds_for_80_percent_power", at);
   x.fewest_seeds = count(fewest, "seeds", fat);
   x.fewest_cell = text(fewest, "cell", fat);
+  const std::string pat = at + ".predicted_fail";
+  const json& predicted = need(c, "predicted_fail", at);
+  x.predicted_fail_null = number(predicted, "with_null_sd", pat);
+  x.predicted_fail_own = number(predicted, "with_own_sd", pat);
+  x.observed_fail = count(predicted, "observed", pat);
+  if (x.observed_fail > count(predicted, "of", pat)) throw InputError(pat + ".observed", "more than its realisations");
   return x;
 }
 

@@ -50,6 +50,10 @@ struct CalibratedChange {
   long fewest_seeds = 0;                              // for 80% power in its most sensitive cell; 0: > 1000
   std::string fewest_cell;
   bool blind = true;                                  // at the calibrated size
+  // The normal model against the ladder: P(fail) at the calibrated size predicted with the null's SD
+  // and with the change's own, and the realisations that failed.
+  double predicted_fail_null = 0, predicted_fail_own = 0;
+  long observed_fail = 0;
 };
 
 // A metric's spread in one scheme, in % of its mean (NaN where the document has null).

@@ -342,6 +342,36 @@ ojson detectable_section(const CalibrationPool& pool, const GateSettings& settin
           {"per_size", out}};
 }
 
+// The normal model of one cell: its paired differences N(shift, sd^2) over n seeds, the difference
+// test at Bonferroni's level over `family` cells (Holm's worst case): the share of `reps` simulated
+// gates ending in each verdict, indexed as CellVerdict.
+using VerdictShares = std::array<double, std::size(verdicts)>;
+VerdictShares simulate_cell(double shift, double sd, double margin, std::size_t n, std::size_t family, double alpha,
+                            int reps, gsl_rng* rng) {
+  std::array<std::size_t, std::size(verdicts)> tally{};
+  std::vector<double> d(n);
+  for (int r = 0; r < reps; ++r) {
+    for (auto& v : d) v = shift + (sd > 0 ? gsl_ran_gaussian(rng, sd) : 0.0);
+    const PairedTest t = paired_test(d, margin, alpha);
+    ++tally[static_cast<int>(cell_verdict(t, std::min(1.0, static_cast<double>(family) * t.p_difference), alpha))];
+  }
+  VerdictShares out{};
+  for (std::size_t k = 0; k < out.size(); ++k) out[k] = static_cast<double>(tally[k]) / reps;
+  return out;
+}
+double share_of(const VerdictShares& v, std::initializer_list<CellVerdict> which) {
+  double s = 0;
+  for (CellVerdict w : which) s += v[static_cast<int>(w)];
+  return s;
+}
+
+using Generator = std::unique_ptr<gsl_rng, void (*)(gsl_rng*)>;
+Generator generator(unsigned long seed) {
+  Generator g(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
+  gsl_rng_set(g.get(), seed);
+  return g;
+}
+
 // One real change over its realisations: the outcome rates, and per cell the effect (mean paired
 // difference against the golden), the change's paired SD against the null's, and the seeds it needs.
 ojson change_section(const CalibrationPool& pool, std::size_t c, const GateSettings& settings, const CalibrationSettings& cs,
@@ -368,6 +398,11 @@ ojson change_section(const CalibrationPool& pool, std::size_t c, const GateSetti
   ojson effect = ojson::object();
   std::size_t best = 0;
   std::string best_cell;
+  // The normal model checked against the ladder: P(the gate fails at cs.seeds) predicted from each
+  // cell's measured effect, with the null's paired SD and with the change's own, the cells taken as
+  // independent: 1 - prod(1 - P(cell fails)).
+  const Generator rng = generator(20201225 + c);
+  double pass_null = 1, pass_own = 1;
   for (std::size_t s = 0; s < g.schemes.size(); ++s) {
     ojson cells = ojson::object();
     for (const auto& mg : settings.margins) {
@@ -386,6 +421,10 @@ ojson change_section(const CalibrationPool& pool, std::size_t c, const GateSetti
       const double mean = mean_of(all), sd = dof ? std::sqrt(within / static_cast<double>(dof)) : NAN;
       const double null_sd = std::sqrt(2.0) * spread[s][mg.index].chaos_sd;
       const std::size_t need = seeds_needed(mean, sd, settings.alpha, family);
+      const std::initializer_list<CellVerdict> fails = {CellVerdict::changed, CellVerdict::beyond_margin};
+      pass_null *= 1 - share_of(simulate_cell(mean, null_sd, margin, cs.seeds, family, settings.alpha, 1000, rng.get()), fails);
+      if (std::isfinite(sd))
+        pass_own *= 1 - share_of(simulate_cell(mean, sd, margin, cs.seeds, family, settings.alpha, 1000, rng.get()), fails);
       if (need && (!best || need < best)) best = need, best_cell = scheme_key(g.schemes[s]) + "." + mg.metric;
       cells[mg.metric] = {{"mean_difference", mean},
                           {"percent", scale != 0 ? 100 * mean / std::abs(scale) : NAN},
@@ -406,6 +445,13 @@ ojson change_section(const CalibrationPool& pool, std::size_t c, const GateSetti
           {"per_size", t.json(pool, settings)},
           {"effect", effect},
           {"fewest_seeds_for_80_percent_power", {{"seeds", best}, {"cell", best_cell}}},
+          {"predicted_fail",
+           {{"seeds", cs.seeds},
+            {"with_null_sd", 1 - pass_null},
+            {"with_own_sd", 1 - pass_own},
+            {"observed", t.fixed.overall[static_cast<int>(CellVerdict::changed)] +
+                             t.fixed.overall[static_cast<int>(CellVerdict::beyond_margin)]},
+            {"of", t.fixed.n}}},
           {"blind_at_" + std::to_string(cs.seeds) + "_seeds", !best || best > cs.seeds}};
 }
 
@@ -417,8 +463,7 @@ ojson operating_characteristic(const CalibrationPool& pool, const GateSettings& 
                                const std::vector<std::vector<Spread>>& spread) {
   const GoldenEnsemble& g = *pool.golden;
   const std::size_t family = g.schemes.size() * settings.margins.size();
-  std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
-  gsl_rng_set(rng.get(), 20201223);
+  const Generator rng = generator(20201223);
   std::vector<double> u;
   for (int k = 0; k <= 20; ++k) u.push_back(0.1 * k);
   ojson out = ojson::object();
@@ -431,21 +476,11 @@ ojson operating_characteristic(const CalibrationPool& pool, const GateSettings& 
         ojson curves = {{"detected_failing", ojson::array()}, {"shifted_within_margin", ojson::array()},
                         {"equivalent", ojson::array()}, {"inconclusive", ojson::array()}};
         for (double x : u) {
-          std::size_t tally[std::size(verdicts)] = {};
-          const int reps = 2000;
-          std::vector<double> d(n);
-          for (int r = 0; r < reps; ++r) {
-            for (auto& v : d) v = x * margin + (sd > 0 ? gsl_ran_gaussian(rng.get(), sd) : 0.0);
-            const PairedTest t = paired_test(d, margin, settings.alpha);
-            ++tally[static_cast<int>(cell_verdict(t, std::min(1.0, static_cast<double>(family) * t.p_difference), settings.alpha))];
-          }
-          auto share = [&](std::size_t k) { return static_cast<double>(k) / reps; };
-          curves["detected_failing"].push_back(share(tally[static_cast<int>(CellVerdict::changed)] +
-                                                     tally[static_cast<int>(CellVerdict::beyond_margin)]));
-          curves["shifted_within_margin"].push_back(share(tally[static_cast<int>(CellVerdict::shifted_within_margin)]));
-          curves["equivalent"].push_back(share(tally[static_cast<int>(CellVerdict::equivalent)] +
-                                               tally[static_cast<int>(CellVerdict::identical)]));
-          curves["inconclusive"].push_back(share(tally[static_cast<int>(CellVerdict::inconclusive)]));
+          const VerdictShares v = simulate_cell(x * margin, sd, margin, n, family, settings.alpha, 2000, rng.get());
+          curves["detected_failing"].push_back(share_of(v, {CellVerdict::changed, CellVerdict::beyond_margin}));
+          curves["shifted_within_margin"].push_back(share_of(v, {CellVerdict::shifted_within_margin}));
+          curves["equivalent"].push_back(share_of(v, {CellVerdict::equivalent, CellVerdict::identical}));
+          curves["inconclusive"].push_back(share_of(v, {CellVerdict::inconclusive}));
         }
         per[scheme_key(g.schemes[s]) + "." + mg.metric] = curves;
       }
@@ -468,9 +503,7 @@ ojson reference_spread(const CalibrationPool& pool, const GateSettings& settings
                        const std::vector<std::vector<Spread>>& spread) {
   const GoldenEnsemble& g = *pool.golden;
   const std::size_t family = g.schemes.size() * settings.margins.size(), n = cs.seeds;
-  std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
-  gsl_rng_set(rng.get(), 20201224);
-  const int reps = 2000;
+  const Generator rng = generator(20201224);
   ojson out = ojson::array();
   for (int R : {1, 2, 4}) {
     double pass_all = 1, worst_power = 1;
@@ -478,18 +511,10 @@ ojson reference_spread(const CalibrationPool& pool, const GateSettings& settings
       for (const auto& mg : settings.margins) {
         const double margin = margin_of(mg, golden_mean(g, s, mg.index));
         const double sd = spread[s][mg.index].chaos_sd * std::sqrt(1.0 + 1.0 / R);
-        auto rate = [&](double shift, auto&& counts) {
-          std::vector<double> d(n);
-          int k = 0;
-          for (int r = 0; r < reps; ++r) {
-            for (auto& v : d) v = shift + (sd > 0 ? gsl_ran_gaussian(rng.get(), sd) : 0.0);
-            const PairedTest t = paired_test(d, margin, settings.alpha);
-            k += counts(cell_verdict(t, std::min(1.0, static_cast<double>(family) * t.p_difference), settings.alpha));
-          }
-          return static_cast<double>(k) / reps;
-        };
-        pass_all *= rate(0.0, [](CellVerdict v) { return !fails_unchanged(v) && v != CellVerdict::inconclusive; });
-        worst_power = std::min(worst_power, rate(margin, [](CellVerdict v) { return fails_unchanged(v); }));
+        pass_all *= share_of(simulate_cell(0.0, sd, margin, n, family, settings.alpha, 2000, rng.get()),
+                             {CellVerdict::identical, CellVerdict::equivalent, CellVerdict::shifted_within_margin});
+        worst_power = std::min(worst_power, share_of(simulate_cell(margin, sd, margin, n, family, settings.alpha, 2000, rng.get()),
+                                                     {CellVerdict::changed, CellVerdict::beyond_margin}));
       }
     out.push_back({{"reference_runs_per_seed", R},
                    {"p_harmless_passes", pass_all},

@@ -128,8 +128,8 @@ std::string power_table(const Calibration& c) {
   std::ostringstream md;
   md << "\n**Power** (the dose ladder: each real change in independent realisations, judged as a null gate is; "
         "every outcome counted):\n\n";
-  md << "| change | peak σ_c effect, scheme 1 / 4 | " << c.seeds << " seeds | sequential | seeds for 80% power (cell) |\n"
-        "|---|---|---|---|---|\n";
+  md << "| change | peak σ_c effect, scheme 1 / 4 | " << c.seeds << " seeds | sequential | P(fail) predicted, null SD / own SD "
+        "| seeds for 80% power (cell) |\n|---|---|---|---|---|---|\n";
   for (const auto& ch : c.power) {
     md << "| " << ch.parameter << " = " << f(ch.value, "%g") << " | " << f(peak_effect(ch, "scheme1"), "%+.2f") << "% / "
        << f(peak_effect(ch, "scheme4"), "%+.2f") << "% |";
@@ -139,12 +139,16 @@ std::string power_table(const Calibration& c) {
         if (o.size == (std::string(size) == "16" ? std::to_string(c.seeds) : std::string(size))) cell = " " + outcome_counts(o);
       md << cell << " |";
     }
+    md << " " << f(ch.predicted_fail_null, "%.2f") << " / " << f(ch.predicted_fail_own, "%.2f") << " (observed "
+       << ch.observed_fail << " of " << ch.realisations << ") |";
     md << " " << (ch.fewest_seeds ? std::to_string(ch.fewest_seeds) + " (" + ch.fewest_cell + ")" : "> 1000")
        << (ch.blind ? ": **blind at " + std::to_string(c.seeds) + " seeds**" : "") << " |\n";
   }
-  md << "\nThe seeds for 80% power are those of the change's most sensitive cell, from its measured effect and its own "
-        "paired SD, at Holm's worst level; a change is *blind* at " << c.seeds << " seeds when no cell reaches that "
-        "power there.\n";
+  md << "\nP(fail) is the normal model's prediction of a `changed` or `beyond_margin` verdict at " << c.seeds
+     << " seeds from each cell's measured effect, with the null's paired SD and with the change's own (the cells taken "
+        "as independent), beside what the realisations did. The seeds for 80% power are those of the change's most "
+        "sensitive cell, from its measured effect and its own paired SD, at Holm's worst level; a change is *blind* at "
+     << c.seeds << " seeds when no cell reaches that power there.\n";
   return md.str();
 }
 
