@@ -1,6 +1,5 @@
 #include "verification/documents/provenance.hpp"
 
-#include <openssl/evp.h>
 #include <sys/utsname.h>
 
 #include <array>
@@ -17,6 +16,7 @@
 #include "rocksph/build_info.hpp"
 #include "solver/params.hpp"
 #include "verification/documents/reference_dir.hpp"
+#include "verification/documents/sha256.hpp"
 
 namespace rocksph {
 
@@ -88,17 +88,6 @@ const char* rounding_name() {
     case FE_TOWARDZERO: return "FE_TOWARDZERO";
     default: return "unknown";
   }
-}
-
-std::string to_hex(const unsigned char* md, unsigned int len) {
-  static const char* hex = "0123456789abcdef";
-  std::string out;
-  out.reserve(2 * len);
-  for (unsigned int i = 0; i < len; ++i) {
-    out += hex[md[i] >> 4];
-    out += hex[md[i] & 15];
-  }
-  return out;
 }
 
 }  // namespace
@@ -282,30 +271,19 @@ nlohmann::json provenance(int threads, const std::string& command_line) {
 }
 
 std::string sha256_hex(std::string_view bytes) {
-  unsigned char md[EVP_MAX_MD_SIZE];
-  unsigned int len = 0;
-  if (EVP_Digest(bytes.data(), bytes.size(), md, &len, EVP_sha256(), nullptr) != 1)
-    throw std::runtime_error("sha256: OpenSSL EVP_Digest failed");
-  return to_hex(md, len);
+  Sha256 h;
+  h.update(bytes);
+  return h.hex();
 }
 
 std::string sha256_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("file", "cannot read " + path.string());
-  std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), &EVP_MD_CTX_free);
-  if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1)
-    throw std::runtime_error("sha256: OpenSSL EVP_DigestInit_ex failed");
-  std::array<char, 1 << 16> buf;
-  while (in) {
-    in.read(buf.data(), buf.size());
-    if (in.gcount() > 0 && EVP_DigestUpdate(ctx.get(), buf.data(), static_cast<std::size_t>(in.gcount())) != 1)
-      throw std::runtime_error("sha256: OpenSSL EVP_DigestUpdate failed");
-  }
-  if (in.bad()) throw InputError("file", "failed reading " + path.string());
-  unsigned char md[EVP_MAX_MD_SIZE];
-  unsigned int len = 0;
-  if (EVP_DigestFinal_ex(ctx.get(), md, &len) != 1) throw std::runtime_error("sha256: EVP_DigestFinal_ex failed");
-  return to_hex(md, len);
+  Sha256 h;
+  bool ok = true;
+  h.update(in, ok);
+  if (!ok) throw InputError("file", "failed reading " + path.string());
+  return h.hex();
 }
 
 }  // namespace rocksph

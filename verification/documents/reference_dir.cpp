@@ -6,7 +6,6 @@
 #include <cstdlib>
 #include <map>
 #include <mutex>
-#include <openssl/evp.h>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -15,6 +14,7 @@
 #include "rocksph/build_info.hpp"
 #include "solver/params.hpp"
 #include "verification/documents/atomic_file.hpp"
+#include "verification/documents/sha256.hpp"
 
 namespace rocksph {
 
@@ -97,40 +97,19 @@ std::string reference_digest(const fs::path& dir) {
   for (const auto& e : fs::recursive_directory_iterator(dir))
     if (e.is_regular_file()) files.push_back(e.path().lexically_relative(dir).generic_string());
   std::sort(files.begin(), files.end());
-  std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), &EVP_MD_CTX_free);
-  if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1)
-    throw std::runtime_error("sha256: OpenSSL EVP_DigestInit_ex failed");
-  auto update = [&](const std::string& s) {
-    if (EVP_DigestUpdate(ctx.get(), s.data(), s.size()) != 1) throw std::runtime_error("sha256: EVP_DigestUpdate failed");
-  };
+  Sha256 h;
   // Each file is streamed, so that one of any size is digested (read whole, a file over the 256 MiB
   // read bound once left the folder "unknown" and the run unverifiable).
-  std::array<char, 1 << 16> buf;
   for (const auto& f : files) {
     const fs::path file = dir / f;
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError("reference", "cannot read " + file.string());
     const std::uintmax_t size = fs::file_size(file);
-    update(f + '\0' + std::to_string(size) + '\0');
-    std::uintmax_t read = 0;
-    while (in) {
-      in.read(buf.data(), buf.size());
-      const auto n = static_cast<std::size_t>(in.gcount());
-      if (n > 0 && EVP_DigestUpdate(ctx.get(), buf.data(), n) != 1) throw std::runtime_error("sha256: EVP_DigestUpdate failed");
-      read += n;
-    }
-    if (in.bad() || read != size) throw InputError("reference", file.string() + " changed or failed while it was read");
+    h.update(f + '\0' + std::to_string(size) + '\0');
+    bool ok = true;
+    if (h.update(in, ok) != size || !ok) throw InputError("reference", file.string() + " changed or failed while it was read");
   }
-  unsigned char md[EVP_MAX_MD_SIZE];
-  unsigned int len = 0;
-  if (EVP_DigestFinal_ex(ctx.get(), md, &len) != 1) throw std::runtime_error("sha256: EVP_DigestFinal_ex failed");
-  static const char* hex = "0123456789abcdef";
-  std::string out;
-  for (unsigned int i = 0; i < len; ++i) {
-    out += hex[md[i] >> 4];
-    out += hex[md[i] & 15];
-  }
-  return out;
+  return h.hex();
 }
 
 nlohmann::json reference_provenance() {
