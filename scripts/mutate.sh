@@ -99,6 +99,7 @@ mutants=(
   'verification/gate/gate_run.cpp|  return look + 1 < s.looks.size() && judged.overall == CellVerdict::inconclusive;|  return look + 1 < s.looks.size() && judged.overall != CellVerdict::identical;|killed'
   'verification/gate/calibration_reader.cpp|  if (r.count > r.of \|\| !(r.lo <= r.rate && r.rate <= r.hi))|  if (false)|killed'
   'verification/gate/calibration_reader.cpp|  if (x.observed_fail > count(predicted, "of", pat))|  if (false)|killed'
+  'verification/documents/atomic_file.cpp|  ec.clear();|  ;|killed'
   'verification/gate/calibration_run.cpp|  if (o.no_run && !fs::is_directory(o.pool, ec))|  if (false)|killed|gate'
   'verification/cli/cmd_gate_calibrate.cpp|  if (!o.out.empty()) check_can_write_file(out, "--out");|  if (false) check_can_write_file(out, "--out");|killed|gate'
   'verification/documents/atomic_file.cpp|  if (fs::is_directory(path, ec)) throw InputError(field,|  if (false) throw InputError(field,|killed'

@@ -104,6 +104,12 @@ TEST(AtomicFile, AnOutputThatCannotBeWrittenIsRefusedBeforehand) {
   check_can_write_file(d / "new" / "out.json", "--out");
   EXPECT_FALSE(fs::exists(d / "new" / "out.json"));
   EXPECT_TRUE(fs::is_empty(d / "new"));
+  // A bare file name, in the working folder, that does not exist yet.
+  const fs::path here = fs::current_path();
+  fs::current_path(d);
+  EXPECT_NO_THROW(check_can_write_file("bare.json", "--out"));
+  fs::current_path(here);
+  EXPECT_FALSE(fs::exists(d / "bare.json"));
   fs::remove_all(d);
 }
 

@@ -79,6 +79,9 @@ void check_can_write_file(const std::filesystem::path& path, const char* field) 
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw InputError(field, path.string() + " is a folder, not a file");
+  // The error of a path that does not exist yet is no error here (a bare "cal.json" was refused with
+  // "No such file or directory").
+  ec.clear();
   if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
   if (ec) throw InputError(field, "cannot write " + path.string() + ": " + ec.message());
   fs::path tmp;
