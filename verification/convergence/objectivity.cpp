@@ -82,14 +82,10 @@ const std::vector<std::string>& objectivity_quantities() {
   return q;
 }
 
-ojson objectivity_document(const std::vector<RuleStudy>& studies) {
-  ojson doc = {{"schema", objectivity_schema},
-               {"criterion",
-                "objective: the Richardson sequence of the three finest levels' seed means monotone with a GCI of the "
-                "finest below 10%, and the paired change over the last refinement not resolved beyond 10% of the "
-                "finest mean (its 95% interval over the seeds not wholly beyond +-10%); not objective otherwise"},
-               {"quantities", objectivity_quantities()},
-               {"rules", ojson::array()}};
+namespace {
+
+// Each study a convergence study with a failure part, one per rule.
+void check_studies(const std::vector<RuleStudy>& studies) {
   std::set<std::string> seen;
   for (const RuleStudy& r : studies) {
     if (!r.study.is_object() || r.study.value("schema", "") != convergence_schema)
@@ -99,24 +95,28 @@ ojson objectivity_document(const std::vector<RuleStudy>& studies) {
     const std::string rule = read_document(r.source, "--study", [&] { return rule_of(r.study); });
     if (!seen.insert(rule).second) throw InputError("--study", r.source + ": a second study of the rule " + rule);
   }
-  // The levels every study has, per path: the rules are judged on the same lattices.
-  auto common_levels = [&](bool fixed_h) {
-    std::vector<double> common;
-    bool first = true;
-    for (const RuleStudy& r : studies) {
-      if (fixed_h && !r.study.contains("failure_fixed_h")) continue;
-      const std::vector<double> mine = read_document(r.source, "--study", [&] {
-        return level_dx(fixed_h ? r.study.at("failure_fixed_h").at("schemes") : r.study.at("failure"));
-      });
-      if (first) common = mine;
-      else
-        std::erase_if(common, [&](double d) { return std::none_of(mine.begin(), mine.end(), [&](double e) { return std::abs(d - e) < 1e-9; }); });
-      first = false;
-    }
-    return common;
-  };
-  const std::vector<double> common_ratio = common_levels(false), common_h = common_levels(true);
-  for (const RuleStudy& r : studies) read_document(r.source, "--study", [&] {
+}
+
+// The levels every study has on one path: the rules are judged on the same lattices.
+std::vector<double> common_levels(const std::vector<RuleStudy>& studies, bool fixed_h) {
+  std::vector<double> common;
+  bool first = true;
+  for (const RuleStudy& r : studies) {
+    if (fixed_h && !r.study.contains("failure_fixed_h")) continue;
+    const std::vector<double> mine = read_document(r.source, "--study", [&] {
+      return level_dx(fixed_h ? r.study.at("failure_fixed_h").at("schemes") : r.study.at("failure"));
+    });
+    if (first) common = mine;
+    else
+      std::erase_if(common, [&](double d) { return std::none_of(mine.begin(), mine.end(), [&](double e) { return std::abs(d - e) < 1e-9; }); });
+    first = false;
+  }
+  return common;
+}
+
+// One rule's verdicts on both paths.
+ojson rule_entry(const RuleStudy& r, const std::vector<double>& common_ratio, const std::vector<double>& common_h) {
+  return read_document(r.source, "--study", [&] {
     ojson entry = {{"rule", rule_of(r.study)}, {"source", r.source}, {"paths", ojson::array()}};
     ojson fixed_ratio = path_json("fixed h/dx", r.study.at("failure"), common_ratio, r.source);
     fixed_ratio["h_over_dx"] = r.study.at("settings").at("base_parameters").at("geometry").value("h_over_dx", 1.2);
@@ -126,56 +126,59 @@ ojson objectivity_document(const std::vector<RuleStudy>& studies) {
       fixed_h["h_mm"] = r.study.at("failure_fixed_h").at("h_mm");
       entry["paths"].push_back(fixed_h);
     }
-    doc["rules"].push_back(entry);
+    return entry;
   });
-  // The negative control: the paper's rule's AE count per area at fixed h/dx, in every scheme.
+}
+
+// The negative control: the paper's rule's AE count per area at fixed h/dx, in every scheme.
+ojson negative_control(const ojson& rules) {
   ojson control = {{"rule", "shu2020"}, {"path", "fixed h/dx"}, {"quantity", "ae_total_per_cm2"}};
   const ojson* paper = nullptr;
-  for (const auto& r : doc["rules"])
+  for (const auto& r : rules)
     if (r.at("rule") == "shu2020") paper = &r;
   if (!paper) {
     control["passed"] = nullptr;
     control["statement"] = "no study of the paper's rule: the control cannot be run";
-  } else {
-    bool all_not = true;
-    std::string detail;
-    for (const auto& s : paper->at("paths").at(0).at("schemes")) {
-      const ojson* q = find_verdict(*paper, "fixed h/dx", s.at("scheme").get<int>(), "ae_total_per_cm2");
-      all_not = all_not && q && !q->at("objective").get<bool>();
-      detail += std::string(detail.empty() ? "" : "; ") + "scheme " + s.at("scheme").dump() + ": " + (q ? q->at("why").get<std::string>() : "missing");
-    }
-    control["passed"] = all_not;
-    control["statement"] = std::string(all_not ? "passed: the paper's AE count per area is not objective in every scheme, as measured before ("
-                                               : "FAILED: the study finds the paper's AE count per area objective somewhere; it cannot tell a "
-                                                 "lattice count from a property of the rock (") +
-                           detail + ")";
+    return control;
   }
-  doc["negative_control"] = control;
-  // Power: per path, scheme and quantity, whether the rules' verdicts differ.
+  bool all_not = true;
+  std::string detail;
+  for (const auto& s : paper->at("paths").at(0).at("schemes")) {
+    const ojson* q = find_verdict(*paper, "fixed h/dx", s.at("scheme").get<int>(), "ae_total_per_cm2");
+    all_not = all_not && q && !q->at("objective").get<bool>();
+    detail += std::string(detail.empty() ? "" : "; ") + "scheme " + s.at("scheme").dump() + ": " + (q ? q->at("why").get<std::string>() : "missing");
+  }
+  control["passed"] = all_not;
+  control["statement"] = std::string(all_not ? "passed: the paper's AE count per area is not objective in every scheme, as measured before ("
+                                             : "FAILED: the study finds the paper's AE count per area objective somewhere; it cannot tell a "
+                                               "lattice count from a property of the rock (") +
+                         detail + ")";
+  return control;
+}
+
+// Power: per path, scheme and quantity, the verdicts of the first rule and another that differ.
+ojson verdicts_that_differ(const ojson& rules) {
   ojson differ = ojson::array();
-  if (doc["rules"].size() >= 2) {
-    const ojson& a = doc["rules"][0];
-    for (std::size_t k = 1; k < doc["rules"].size(); ++k) {
-      const ojson& b = doc["rules"][k];
-      for (const auto& p : a.at("paths"))
-        for (const auto& s : p.at("schemes"))
-          for (const auto& q : s.at("quantities")) {
-            const ojson* other = find_verdict(b, p.at("path"), s.at("scheme").get<int>(), q.at("quantity"));
-            if (other && other->at("objective") != q.at("objective"))
-              differ.push_back({{"path", p.at("path")}, {"scheme", s.at("scheme")}, {"quantity", q.at("quantity")},
-                                {a.at("rule").get<std::string>(), q.at("objective")}, {b.at("rule").get<std::string>(), other->at("objective")}});
-          }
-    }
+  if (rules.size() < 2) return differ;
+  const ojson& a = rules[0];
+  for (std::size_t k = 1; k < rules.size(); ++k) {
+    const ojson& b = rules[k];
+    for (const auto& p : a.at("paths"))
+      for (const auto& s : p.at("schemes"))
+        for (const auto& q : s.at("quantities")) {
+          const ojson* other = find_verdict(b, p.at("path"), s.at("scheme").get<int>(), q.at("quantity"));
+          if (other && other->at("objective") != q.at("objective"))
+            differ.push_back({{"path", p.at("path")}, {"scheme", s.at("scheme")}, {"quantity", q.at("quantity")},
+                              {a.at("rule").get<std::string>(), q.at("objective")}, {b.at("rule").get<std::string>(), other->at("objective")}});
+        }
   }
-  doc["verdicts_that_differ"] = differ;
-  doc["power"] = doc["rules"].size() < 2
-                     ? "one rule: nothing to tell apart"
-                     : differ.empty() ? "the study gives every rule the same verdict on every path, scheme and quantity: it cannot tell "
-                                        "the rules apart (no power to distinguish them at these levels and seeds)"
-                                      : std::to_string(differ.size()) + " verdicts differ between the rules: the study tells them apart";
-  // The summary: per rule and path, which quantities are objective in every scheme.
+  return differ;
+}
+
+// Per rule and path, which quantities are objective in every scheme.
+ojson summary_of(const ojson& rules) {
   ojson summary = ojson::array();
-  for (const auto& r : doc["rules"])
+  for (const auto& r : rules)
     for (const auto& p : r.at("paths")) {
       std::string yes, no;
       for (const std::string& name : objectivity_quantities()) {
@@ -188,7 +191,31 @@ ojson objectivity_document(const std::vector<RuleStudy>& studies) {
       summary.push_back(r.at("rule").get<std::string>() + ", " + p.at("path").get<std::string>() +
                         ": objective in every scheme: " + (yes.empty() ? "none" : yes) + "; not: " + (no.empty() ? "none" : no));
     }
-  doc["summary"] = summary;
+  return summary;
+}
+
+}  // namespace
+
+ojson objectivity_document(const std::vector<RuleStudy>& studies) {
+  ojson doc = {{"schema", objectivity_schema},
+               {"criterion",
+                "objective: the Richardson sequence of the three finest levels' seed means monotone with a GCI of the "
+                "finest below 10%, and the paired change over the last refinement not resolved beyond 10% of the "
+                "finest mean (its 95% interval over the seeds not wholly beyond +-10%); not objective otherwise"},
+               {"quantities", objectivity_quantities()},
+               {"rules", ojson::array()}};
+  check_studies(studies);
+  const std::vector<double> common_ratio = common_levels(studies, false), common_h = common_levels(studies, true);
+  for (const RuleStudy& r : studies) doc["rules"].push_back(rule_entry(r, common_ratio, common_h));
+  doc["negative_control"] = negative_control(doc["rules"]);
+  const ojson differ = verdicts_that_differ(doc["rules"]);
+  doc["verdicts_that_differ"] = differ;
+  doc["power"] = doc["rules"].size() < 2
+                     ? "one rule: nothing to tell apart"
+                     : differ.empty() ? "the study gives every rule the same verdict on every path, scheme and quantity: it cannot tell "
+                                        "the rules apart (no power to distinguish them at these levels and seeds)"
+                                      : std::to_string(differ.size()) + " verdicts differ between the rules: the study tells them apart";
+  doc["summary"] = summary_of(doc["rules"]);
   return doc;
 }
 

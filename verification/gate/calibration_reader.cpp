@@ -130,17 +130,9 @@ std::optional<double> Calibration::worst_detectable(std::size_t size_index, cons
   return worst;
 }
 
-Calibration calibration_from_json(const json& j) {
-  const std::string at = "gate_calibration";
-  Calibration c;
-  if (!j.is_object()) throw InputError(at, "not a JSON object");
-  const json& schema = need(j, "schema", at);
-  if (!schema.is_string() || schema.get<std::string>() != gate_calibration_schema)
-    throw InputError(at + ".schema", std::string("expected \"") + gate_calibration_schema + "\"");
-  const json& settings = need(j, "settings", at);
-  c.alpha = number(settings, "alpha", at + ".settings");
-  c.seeds = count(settings, "seeds", at + ".settings");
+namespace {
 
+void read_null(const json& j, const std::string& at, Calibration& c) {
   const std::string nat = at + ".null";
   const json& null = need(j, "null", at);
   c.independent_gates = count(null, "independent_gates", nat);
@@ -158,7 +150,9 @@ Calibration calibration_from_json(const json& j) {
   const json& p = need(null, "p_values", nat);
   c.p_values = count(p, "cells", nat + ".p_values");
   c.p_below_005 = count(p, "below_0.05", nat + ".p_values");
+}
 
+void read_scan(const json& j, const std::string& at, Calibration& c) {
   const json& points = need(need(j, "scan", at), "points", at + ".scan");
   if (!points.is_array()) throw InputError(at + ".scan.points", "not an array");
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -167,7 +161,9 @@ Calibration calibration_from_json(const json& j) {
                       number(need(points[i], "decorrelated", sat), "share", sat + ".decorrelated"),
                       count(points[i], "seeds", sat)});
   }
+}
 
+void read_spread(const json& j, const std::string& at, Calibration& c) {
   const json& spread = need(need(j, "chaos_vs_heterogeneity", at), "per_scheme", at + ".chaos_vs_heterogeneity");
   for (const auto& [scheme, metrics] : spread.items())
     for (const auto& [metric, x] : metrics.items()) {
@@ -175,7 +171,9 @@ Calibration calibration_from_json(const json& j) {
       c.spread[scheme][metric] = {number_or_nan(x, "field_sd_percent", mat), number_or_nan(x, "chaos_sd_percent", mat),
                                   number_or_nan(x, "golden_rank_z", mat)};
     }
+}
 
+void read_power(const json& j, const std::string& at, Calibration& c) {
   const json& changes = need(need(j, "power", at), "changes", at + ".power");
   if (!changes.is_array()) throw InputError(at + ".power.changes", "not an array");
   const std::string blind_key = "blind_at_" + std::to_string(c.seeds) + "_seeds";
@@ -186,7 +184,9 @@ Calibration calibration_from_json(const json& j) {
     if (!blind.is_boolean()) throw InputError(cat + "." + blind_key, "not a boolean");
     c.power.back().blind = blind.get<bool>();
   }
+}
 
+void read_detectable(const json& j, const std::string& at, Calibration& c) {
   const json& mde = need(need(j, "minimal_detectable_effect", at), "per_size", at + ".minimal_detectable_effect");
   if (!mde.is_object()) throw InputError(at + ".minimal_detectable_effect.per_size", "not an object");
   for (const auto& [size, per_scheme] : mde.items()) {
@@ -197,7 +197,9 @@ Calibration calibration_from_json(const json& j) {
                                                                scheme + "." + metric);
     c.detectable.emplace_back(size, std::move(cells));
   }
+}
 
+void read_operating_characteristic(const json& j, const std::string& at, Calibration& c) {
   const std::string oat = at + ".operating_characteristic";
   const json& oc = need(j, "operating_characteristic", at);
   c.oc_shift = numbers(need(oc, "shift_over_margin", oat), oat + ".shift_over_margin");
@@ -216,7 +218,9 @@ Calibration calibration_from_json(const json& j) {
     }
     c.oc.emplace_back(size, std::move(curves));
   }
+}
 
+void read_reference_spread(const json& j, const std::string& at, Calibration& c) {
   const std::string rat = at + ".reference_spread.per_R";
   const json& per_r = need(need(j, "reference_spread", at), "per_R", at + ".reference_spread");
   if (!per_r.is_array()) throw InputError(rat, "not an array");
@@ -225,7 +229,27 @@ Calibration calibration_from_json(const json& j) {
     c.reference_spread.push_back({count(per_r[i], "reference_runs_per_seed", iat), number(per_r[i], "p_harmless_passes", iat),
                                   number(per_r[i], "min_p_detected_failing_at_one_margin", iat)});
   }
+}
 
+}  // namespace
+
+Calibration calibration_from_json(const json& j) {
+  const std::string at = "gate_calibration";
+  Calibration c;
+  if (!j.is_object()) throw InputError(at, "not a JSON object");
+  const json& schema = need(j, "schema", at);
+  if (!schema.is_string() || schema.get<std::string>() != gate_calibration_schema)
+    throw InputError(at + ".schema", std::string("expected \"") + gate_calibration_schema + "\"");
+  const json& settings = need(j, "settings", at);
+  c.alpha = number(settings, "alpha", at + ".settings");
+  c.seeds = count(settings, "seeds", at + ".settings");
+  read_null(j, at, c);
+  read_scan(j, at, c);
+  read_spread(j, at, c);
+  read_power(j, at, c);
+  read_detectable(j, at, c);
+  read_operating_characteristic(j, at, c);
+  read_reference_spread(j, at, c);
   if (j.contains("cost") && j["cost"].is_object() && j["cost"].contains("measured_gate_16_seeds")) {
     const json& m = j["cost"]["measured_gate_16_seeds"];
     c.gate_seconds = number(m, "wall_seconds", at + ".cost.measured_gate_16_seeds");
