@@ -4,7 +4,8 @@
 // if one is given, runs the golden ensemble's seeds through the ensemble runner (local jobs,
 // resumable, MPI ranks under mpirun) and is judged per scheme and metric against the golden runs of
 // the same seeds. Writes DIR/gate.json, DIR/gate.md and DIR/gate.junit.xml; the runs go to DIR/runs.
-// Exit: 0 the verdict matches --expect, 1 it does not, 3 inconclusive at the cap, 2 bad input.
+// Exit: 0 the verdict matches --expect, 1 it does not, 3 inconclusive at the cap, 2 bad input (the
+// verdicts and the policy: verification/gate/gate.hpp, gate_exit_status).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -164,7 +165,9 @@ const bool registered = register_command(
       sub.add_option("--batch", o->old_batch, "")->group("");  // the old name, refused with a pointer
       sub.add_option("--schemes", o->schemes, "The schemes to judge, e.g. 1,4 (default: all of the golden's)")
           ->type_name("LIST");
-      sub.add_option("--expect", o->expect, "unchanged (default) or changed: what exit status 0 means");
+      sub.add_option("--expect", o->expect,
+                     "unchanged (default: identical, equivalent and shifted_within_margin pass; beyond_margin and "
+                     "changed fail) or changed (a detected shift passes): what exit status 0 means");
       add_golden_margins_options(sub, o->golden, o->margins,
                                  "The reviewed margins (default gate.json of the reference folder)");
       add_jobs_option(sub, o->jobs, "Runs at a time (local default: all cores; under mpirun: per rank, 1)");
