@@ -193,10 +193,11 @@ std::vector<std::vector<Spread>> chaos_spread(const CalibrationPool& pool, std::
         const double mu = mean_of(v);
         for (double y : v) within += (y - mu) * (y - mu);
         dof += v.size() - 1;
-        // The golden's mid-rank among its seed's realisations, in [0, 1]: uniform when exchangeable.
+        // The golden's mid-rank among its seed's realisations, in [0, 1]: uniform when exchangeable
+        // (NaN for a metric the golden was blessed without).
         double below = 0;
         for (double y : v) below += y < gv ? 1.0 : y == gv ? 0.5 : 0.0;
-        rank += below / static_cast<double>(v.size());
+        rank += std::isfinite(gv) ? below / static_cast<double>(v.size()) : NAN;
       }
       x.mean = mean_of(field);
       x.field_sd = sd_of(field);
