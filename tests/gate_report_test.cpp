@@ -44,6 +44,11 @@ TEST(GateReport, SectionFromACalibration) {
   EXPECT_NE(partial.markdown.find("| ae_total | not calibrated | not calibrated | not calibrated | not calibrated |"),
             std::string::npos) << partial.markdown;
   EXPECT_NE(partial.markdown.find("| ae_total | 8% | not calibrated |"), std::string::npos) << partial.markdown;
+  // A pool whose dose ladder has not run yet says so instead of an empty table.
+  json no_ladder = doc;
+  no_ladder["power"]["changes"] = json::array();
+  EXPECT_NE(gate_calibration_section(no_ladder, margins, dir).markdown.find("No realisation of a change is complete yet"),
+            std::string::npos);
   ASSERT_EQ(sec.figures.size(), 1u);
   EXPECT_TRUE(fs::exists(sec.figures[0]));
   EXPECT_GT(fs::file_size(sec.figures[0]), 1000u);

@@ -128,6 +128,10 @@ std::string power_table(const Calibration& c) {
   std::ostringstream md;
   md << "\n**Power** (the dose ladder: each real change in independent realisations, judged as a null gate is; "
         "every outcome counted):\n\n";
+  if (c.power.empty()) {
+    md << "No realisation of a change is complete yet: the pool runs the dose ladder after its null gates.\n";
+    return md.str();
+  }
   md << "| change | peak σ_c effect, scheme 1 / 4 | " << c.seeds << " seeds | sequential | P(fail) predicted, null SD / own SD "
         "| seeds for 80% power (cell) |\n|---|---|---|---|---|---|\n";
   for (const auto& ch : c.power) {
