@@ -1,26 +1,19 @@
 # gate_operating_characteristic: the gate section of rocksph's report (verification/report/gate_report.cpp).
 # Re-run: gnuplot gate_operating_characteristic.gp
 if (!exists('out')) out = 'gate_operating_characteristic.png'
-set terminal pngcairo size 1000,600 enhanced font 'Sans,11'
+set terminal pngcairo size 1000,700 enhanced font 'Sans,11'
 set encoding utf8
 set output out
-set title 'Operating characteristic of rocksph gate: rate of "changed" against the size of the change'
-set xlabel 'relative change of the parameter (%)'
-set ylabel 'rate of "changed"'
+set title 'rocksph gate at 16 seeds: P(outcome) per cell against the true shift'
+set xlabel 'true shift / the cell''s margin'
+set ylabel 'probability'
 set termoption noenhanced
-set yrange [-0.05:1.05]
-set logscale x
+set yrange [-0.02:1.02]
+set xrange [0:2]
 set grid lc rgb '#dddddd'
-set key bottom right box opaque
-plot 'gate_oc.dat' index 0 using 1:2:3:4 with yerrorbars pt 7 ps 1.5 title 'material.phi1_deg = 6, 16 seeds', \
-     'gate_oc.dat' index 1 using 1:2:3:4 with yerrorbars pt 6 ps 1.5 title 'material.phi1_deg = 6, 8 seeds', \
-     'gate_oc.dat' index 2 using 1:2:3:4 with yerrorbars pt 7 ps 1.5 title 'material.phi1_deg = 5.5, 16 seeds', \
-     'gate_oc.dat' index 3 using 1:2:3:4 with yerrorbars pt 6 ps 1.5 title 'material.phi1_deg = 5.5, 8 seeds', \
-     'gate_oc.dat' index 4 using 1:2:3:4 with yerrorbars pt 7 ps 1.5 title 'material.k2 = 0.6, 16 seeds', \
-     'gate_oc.dat' index 5 using 1:2:3:4 with yerrorbars pt 6 ps 1.5 title 'material.k2 = 0.6, 8 seeds', \
-     'gate_oc.dat' index 6 using 1:2:3:4 with yerrorbars pt 7 ps 1.5 title 'material.k2 = 0.55, 16 seeds', \
-     'gate_oc.dat' index 7 using 1:2:3:4 with yerrorbars pt 6 ps 1.5 title 'material.k2 = 0.55, 8 seeds', \
-     'gate_oc.dat' index 8 using 1:2:3:4 with yerrorbars pt 7 ps 1.5 title 'heterogeneity.weibull_x0 = 3.33e+07, 16 seeds', \
-     'gate_oc.dat' index 9 using 1:2:3:4 with yerrorbars pt 6 ps 1.5 title 'heterogeneity.weibull_x0 = 3.33e+07, 8 seeds'
+set key below box
+plot for [i=0:27] 'gate_oc.dat' index i using 1:2 with lines lc rgb '#c0392b' lw 1 title (i == 0 ? 'detected, failing (changed or beyond_margin): each of the 28 cells' : ''), \
+     for [i=0:27] 'gate_oc.dat' index i using 1:4 with lines lc rgb '#2471a3' lw 1 title (i == 0 ? 'equivalent: each cell' : ''), \
+     for [i=0:27] 'gate_oc.dat' index i using 1:3 with lines lc rgb '#7d8c8d' dt 2 lw 1 title (i == 0 ? 'shifted_within_margin: each cell' : '')
 
 unset output
