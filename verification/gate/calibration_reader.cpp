@@ -58,7 +58,8 @@ std::string text(const json& j, const char* key, const std::string& at) {
 std::vector<CalibratedOutcomes> outcomes_of(const json& per_size, const std::string& at) {
   if (!per_size.is_object() || per_size.empty()) throw InputError(at, "must hold the outcomes per size");
   std::vector<CalibratedOutcomes> out;
-  for (const auto& [size, t] : per_size.items()) {
+  for (const auto& [size, outcomes] : per_size.items()) {
+    const json& t = outcomes;  // a lambda may not capture a structured binding under clang 14
     const std::string tat = at + "." + size;
     CalibratedOutcomes x;
     x.size = size;
@@ -207,7 +208,8 @@ void read_operating_characteristic(const json& j, const std::string& at, Calibra
   if (!oc_sizes.is_object()) throw InputError(oat + ".per_size", "not an object");
   for (const auto& [size, cells] : oc_sizes.items()) {
     std::map<std::string, CalibratedCurve> curves;
-    for (const auto& [cell, x] : cells.items()) {
+    for (const auto& [cell, curves_of_cell] : cells.items()) {
+      const json& x = curves_of_cell;  // a lambda may not capture a structured binding under clang 14
       const std::string cl = oat + ".per_size." + size + "." + cell;
       auto curve = [&](const char* key) {
         std::vector<double> v = numbers(need(x, key, cl), cl + "." + key);
