@@ -142,7 +142,7 @@ GateLook judge_gate(const std::vector<SchemeSample>& samples, const GateSettings
       }
       cell.reference_mean = rsum / static_cast<double>(d.size());
       cell.candidate_mean = csum / static_cast<double>(d.size());
-      const double margin = m.relative ? std::max(m.value * std::abs(cell.scale), m.floor) : m.value;
+      const double margin = m.in_unit(cell.scale);
       if (!(margin > 0))
         throw InputError("margins." + m.metric, "a relative margin of a metric whose golden mean is 0 (scheme " +
                                                     std::to_string(s.scheme) + ") needs a floor > 0");

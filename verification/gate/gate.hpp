@@ -12,6 +12,8 @@
 // spending function (obrien_fleming_levels), so the chance of a false "changed" (or a false
 // "equivalent") anywhere in the sequence stays below alpha, whatever the stopping rule; the gate
 // stops at the first look whose overall verdict is not inconclusive.
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -32,6 +34,8 @@ struct GateMargin {
   double value = 0;
   double floor = 0;       // relative: the smallest margin, in the metric's unit (a golden mean near 0)
   std::string why;
+  // The margin in the metric's unit for a scheme whose golden mean is `scale`.
+  double in_unit(double scale) const { return relative ? std::max(value * std::abs(scale), floor) : value; }
 };
 
 struct GateSettings {

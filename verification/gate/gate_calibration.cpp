@@ -208,8 +208,6 @@ std::vector<std::vector<Spread>> chaos_spread(const CalibrationPool& pool, std::
   return out;
 }
 
-double margin_of(const GateMargin& m, double scale) { return m.relative ? std::max(m.value * std::abs(scale), m.floor) : m.value; }
-
 // Seeds for 80% power of the difference test at Holm's worst level against a shift `effect` with
 // paired SD `sd`; 0 when more than 1000 would be needed (or the effect is 0).
 std::size_t seeds_needed(double effect, double sd, double alpha, std::size_t family) {
@@ -328,7 +326,7 @@ ojson detectable_section(const CalibrationPool& pool, const GateSettings& settin
       for (const auto& mg : settings.margins) {
         const Spread& x = spread[s][mg.index];
         const double d = z * std::sqrt(2.0) * x.chaos_sd / std::sqrt(static_cast<double>(n));
-        const double margin = margin_of(mg, golden_mean(g, s, mg.index));
+        const double margin = mg.in_unit(golden_mean(g, s, mg.index));
         cells[mg.metric] = {{"effect", d}, {"percent", x.mean != 0 ? 100 * d / std::abs(x.mean) : NAN},
                             {"over_margin", d / margin}};
       }
@@ -418,7 +416,7 @@ ojson change_section(const CalibrationPool& pool, std::size_t c, const GateSetti
         for (double v : d) within += (v - mu) * (v - mu), all.push_back(v);
         dof += d.size() - 1;
       }
-      const double scale = golden_mean(g, s, mg.index), margin = margin_of(mg, scale);
+      const double scale = golden_mean(g, s, mg.index), margin = mg.in_unit(scale);
       const double mean = mean_of(all), sd = dof ? std::sqrt(within / static_cast<double>(dof)) : NAN;
       const double null_sd = std::sqrt(2.0) * spread[s][mg.index].chaos_sd;
       const std::size_t need = seeds_needed(mean, sd, settings.alpha, family);
@@ -472,7 +470,7 @@ ojson operating_characteristic(const CalibrationPool& pool, const GateSettings& 
     ojson per = ojson::object();
     for (std::size_t s = 0; s < g.schemes.size(); ++s)
       for (const auto& mg : settings.margins) {
-        const double margin = margin_of(mg, golden_mean(g, s, mg.index));
+        const double margin = mg.in_unit(golden_mean(g, s, mg.index));
         const double sd = std::sqrt(2.0) * spread[s][mg.index].chaos_sd;
         ojson curves = {{"detected_failing", ojson::array()}, {"shifted_within_margin", ojson::array()},
                         {"equivalent", ojson::array()}, {"inconclusive", ojson::array()}};
@@ -510,7 +508,7 @@ ojson reference_spread(const CalibrationPool& pool, const GateSettings& settings
     double pass_all = 1, worst_power = 1;
     for (std::size_t s = 0; s < g.schemes.size(); ++s)
       for (const auto& mg : settings.margins) {
-        const double margin = margin_of(mg, golden_mean(g, s, mg.index));
+        const double margin = mg.in_unit(golden_mean(g, s, mg.index));
         const double sd = spread[s][mg.index].chaos_sd * std::sqrt(1.0 + 1.0 / R);
         pass_all *= share_of(simulate_cell(0.0, sd, margin, n, family, settings.alpha, 2000, rng.get()),
                              {CellVerdict::identical, CellVerdict::equivalent, CellVerdict::shifted_within_margin});
