@@ -108,6 +108,9 @@ mutants=(
   'verification/documents/reference_dir.cpp|  if (!valid_utf8(value))|  if (false)|killed'
   'verification/documents/config.cpp|{ return s.size() <= 40 ? s : s.substr(0, 40) + "..."; }|{ return s; }|killed'
   'verification/ensemble/ensemble.cpp|    if (!todo.empty()) fs::remove(out / "ensemble.json", ec);|    if (false) fs::remove(out / "ensemble.json", ec);|killed|ensemble'
+  'verification/gate/calibration_archive.cpp|  if (!d.empty())|  if (false)|killed'
+  'verification/gate/calibration_archive.cpp|  if (g.seeds != plan.seeds) return|  if (false) return|killed'
+  'verification/gate/calibration_archive.cpp|    if (!golden_has_metric(g, k))|    if (false)|killed'
 )
 
 # Replaces the one occurrence of $2 in file $1 by $3; 1 if absent, 2 if not unique.
@@ -125,11 +128,13 @@ mkdir -p "$log"
 if [ -n "${ROCKSPH_MUTATE_IN_PLACE_BUILD:-}" ]; then
   # In place, for a machine too loaded for a second full build: the mutants go into the working
   # tree itself, built in its existing build folder; the file is restored after each mutant and on
-  # any exit (trap), and the folder is left to rebuild the restored files.
+  # any exit (trap), and the folder is rebuilt from the restored files on the way out (it once kept
+  # the last mutant's binaries, which the next test run, or a study, then used).
   src=$root
   build=$ROCKSPH_MUTATE_IN_PLACE_BUILD
   restore() { [ -n "${current:-}" ] && cp "$work/original" "$src/$current" && current=""; }
-  trap restore EXIT
+  trap 'restore; echo "mutate: rebuilding $build from the restored tree" >&2; build_it "$log/rebuild.log" ||
+    echo "mutate: the restored tree did not rebuild: $log/rebuild.log" >&2' EXIT
   trap 'exit 130' INT TERM
   echo "mutate: in place in $root, building in $build" >&2
 else

@@ -93,6 +93,10 @@ struct HoldSigma3Everywhere {
   }
 };
 
+// Trials per broken rule's property: with counterexamples 1 case in 300, 10,000 trials miss one
+// with probability e^-33 (tests/failure_rule_suite.hpp, property_holds).
+constexpr int caught = 10000;
+
 const RuleProperty& named(std::string_view name) {
   for (const RuleProperty& p : rule_properties())
     if (p.name == name) return p;
@@ -101,28 +105,28 @@ const RuleProperty& named(std::string_view name) {
 
 TEST(BrokenRules, HalfWayFailsAdmissibilityAndIdempotence) {
   const FailureRuleInfo info = broken<HalfWay>("half_way");
-  EXPECT_FALSE(property_holds(named("admissible_after"), info));
-  EXPECT_FALSE(property_holds(named("idempotent"), info));
+  EXPECT_FALSE(property_holds(named("admissible_after"), info, caught));
+  EXPECT_FALSE(property_holds(named("idempotent"), info, caught));
 }
 
 TEST(BrokenRules, AxisBoundFailsFrameInvariance) {
-  EXPECT_FALSE(property_holds(named("frame_invariant"), broken<AxisBound>("axis_bound")));
+  EXPECT_FALSE(property_holds(named("frame_invariant"), broken<AxisBound>("axis_bound"), caught));
 }
 
 TEST(BrokenRules, SqueezingFailsDissipationAndItsOwnInvariant) {
   const FailureRuleInfo info = broken<Squeezing>("squeezing");
-  EXPECT_FALSE(property_holds(named("dissipative"), info));
-  EXPECT_FALSE(property_holds(named("own_invariant"), info));
+  EXPECT_FALSE(property_holds(named("dissipative"), info, caught));
+  EXPECT_FALSE(property_holds(named("own_invariant"), info, caught));
 }
 
 TEST(BrokenRules, HoldingATensileSigma3FailsDissipation) {
-  EXPECT_FALSE(property_holds(named("dissipative"), broken<HoldSigma3Everywhere>("hold_sigma3_everywhere")));
+  EXPECT_FALSE(property_holds(named("dissipative"), broken<HoldSigma3Everywhere>("hold_sigma3_everywhere"), caught));
 }
 
-TEST(BrokenRules, ImpureFailsPurity) { EXPECT_FALSE(property_holds(named("pure"), broken<Impure>("impure"))); }
+TEST(BrokenRules, ImpureFailsPurity) { EXPECT_FALSE(property_holds(named("pure"), broken<Impure>("impure"), caught)); }
 
 TEST(BrokenRules, OffsetFailsHomogeneity) {
-  EXPECT_FALSE(property_holds(named("homogeneous"), broken<Offset>("offset")));
+  EXPECT_FALSE(property_holds(named("homogeneous"), broken<Offset>("offset"), caught));
 }
 
 }  // namespace

@@ -19,6 +19,8 @@
 #include "solver/run.hpp"
 #include "verification/documents/config.hpp"
 #include "verification/documents/result_io.hpp"
+#include "verification/ensemble/ensemble.hpp"
+#include "verification/gate/calibration_archive.hpp"
 #include "refused_field.hpp"
 
 namespace rocksph {
@@ -154,6 +156,73 @@ TEST_F(CalibrationRun, WithoutItsRunsThePoolIsRefusedUnlessNoRun) {
   for (const auto& line : said) EXPECT_EQ(line.find("pool read"), std::string::npos) << line;
 }
 
+// The archive (verification/gate/calibration_archive.hpp): a whole part read from the pool's folder
+// is archived; with its folder gone it reads back the same; an archived part of another plan, of
+// other seeds, or lacking a metric of this build is refused naming the file, never mixed in.
+TEST_F(CalibrationRun, TheArchiveCarriesWholePartsAndRefusesAnotherPlans) {
+  CalibrationRequest r = request_;
+  r.archive = dir_ / "archive";
+  r.no_run = true;
+  const CalibrationInputs in = calibration_inputs(r);
+  const PoolPlan p = plan_pool(r, in);
+  const PoolPart& part = p.parts[0];
+  run_local_ensemble(part.plan, r.pool / part.name, 2, json::object());
+  double wall = 0;
+  std::size_t walls = 0;
+  const CalibrationPool from_runs = read_pool(r, in, p, wall, walls, {});
+  const fs::path file = archived_part_file(r.archive, part.name);
+  ASSERT_TRUE(fs::exists(file));
+  EXPECT_EQ(walls, part.plan.runs.size());
+  fs::remove_all(r.pool / part.name);
+  double wall2 = 0;
+  std::size_t walls2 = 0;
+  const CalibrationPool from_archive = read_pool(r, in, p, wall2, walls2, {});
+  EXPECT_EQ(walls2, walls);
+  EXPECT_EQ(wall2, wall);
+  ASSERT_EQ(from_archive.nulls.size(), 1u);
+  ASSERT_EQ(from_runs.nulls.size(), 1u);
+  const auto& a = from_archive.nulls[0].runs;
+  const auto& b = from_runs.nulls[0].runs;
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t s = 0; s < a.size(); ++s) {
+    ASSERT_EQ(a[s].size(), b[s].size());
+    for (std::size_t k = 0; k < a[s].size(); ++k) {
+      EXPECT_EQ(a[s][k].seed, b[s][k].seed);
+      EXPECT_EQ(a[s][k].fingerprint, b[s][k].fingerprint);
+      EXPECT_EQ(a[s][k].first_ae_step, b[s][k].first_ae_step);
+      EXPECT_EQ(a[s][k].metrics, b[s][k].metrics);
+      EXPECT_EQ(a[s][k].elastic_stress_MPa, b[s][k].elastic_stress_MPa);
+    }
+  }
+  auto refusal = [&](const json& doc, const std::string& as_part) {
+    std::ofstream(archived_part_file(r.archive, as_part)) << doc.dump();
+    std::string what;
+    try {
+      read_pool(r, in, p, wall, walls, {});
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field, "--archive");
+      what = e.reason;
+    }
+    fs::remove(archived_part_file(r.archive, as_part));
+    return what;
+  };
+  json doc;
+  std::ifstream(file) >> doc;
+  // The first gate's runs filed as the second's: another eps of the density.
+  EXPECT_NE(refusal(doc, p.parts[1].name).find("its parameters are not the plan's (planned -> archived: material.density"),
+            std::string::npos);
+  json fewer = doc;
+  fewer["seeds"] = {1, 2, 3};
+  for (auto& [key, list] : fewer["runs"].items()) list.erase(list.size() - 1);
+  EXPECT_NE(refusal(fewer, part.name).find("its seeds are not the plan's"), std::string::npos);
+  json older = doc;
+  older["metrics"].erase(older["metrics"].size() - 1);
+  EXPECT_NE(refusal(older, part.name).find("it lacks the metric"), std::string::npos);
+  json broken = doc;
+  broken.erase("runs");
+  EXPECT_NE(refusal(broken, part.name).find(file.string()), std::string::npos);
+}
+
 TEST_F(CalibrationRun, BadOptionsAreRefusedByName) {
   CalibrationRequest r = request_;
   r.gates_per_family = 0;
@@ -173,6 +242,9 @@ TEST_F(CalibrationRun, BadOptionsAreRefusedByName) {
   r = request_;
   r.batch = 4;  // a look of every null seed is no sequential gate
   EXPECT_EQ(refused(r), "--batch");
+  r = request_;
+  r.archive = dir_ / "golden.json";  // a file, not a folder
+  EXPECT_EQ(refused(r), "--archive");
   r = request_;
   r.base_file.clear();  // the golden was blessed with the small specimen, not the defaults
   EXPECT_EQ(refused(r).rfind("golden.base_parameters", 0), 0u);

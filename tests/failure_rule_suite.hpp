@@ -218,9 +218,21 @@ inline std::span<const RuleProperty> rule_properties() {
   return properties;
 }
 
-// Runs one property of one rule under RapidCheck; true when it held on every case.
-inline bool property_holds(const RuleProperty& property, const FailureRuleInfo& info) {
-  return rc::check(std::string(info.name) + " " + std::string(property.name), [&] { property.check(info); });
+// Runs one property of one rule under RapidCheck (RC_PARAMS's seed and trials, at least min_trials
+// of them); true when it held on every case. The broken rules' tests ask for many trials: a broken
+// rule must be caught whatever the seed, and some are caught rarely (hold_sigma3_everywhere's
+// counterexamples are about 1 case in 300: 100 trials missed it for 43 of 60 seeds).
+inline bool property_holds(const RuleProperty& property, const FailureRuleInfo& info, int min_trials = 0) {
+  const std::string description = std::string(info.name) + " " + std::string(property.name);
+  rc::detail::TestParams params = rc::detail::configuration().testParams;
+  params.maxSuccess = std::max(params.maxSuccess, min_trials);
+  rc::detail::TestMetadata metadata;
+  metadata.id = metadata.description = description;
+  std::cerr << "\n- " << description << "\n";
+  const auto result = rc::detail::checkTestable([&] { property.check(info); }, metadata, params);
+  rc::detail::printResultMessage(result, std::cerr);
+  std::cerr << "\n";
+  return result.template is<rc::detail::SuccessResult>();
 }
 
 }  // namespace rocksph::rule_suite

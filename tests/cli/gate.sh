@@ -106,7 +106,8 @@ fi
 
 # The calibration: independent null gates (one per family here), the scan, one realisation per change.
 "$ROCKSPH" gate-calibrate --base small.json --golden ref/ensemble.json --pool pool --gates-per-family 1 --realisations 1 \
-  --null-seeds 8 --change-seeds 4 --scan-seeds 1 --batch 4 --jobs 2 >cal.out 2>&1 || die "gate-calibrate: exit $?: $(tail -3 cal.out)"
+  --null-seeds 8 --change-seeds 4 --scan-seeds 1 --batch 4 --jobs 2 --archive archive >cal.out 2>&1 ||
+  die "gate-calibrate: exit $?: $(tail -3 cal.out)"
 jq -e '.null.independent_gates == 4 and .null.per_size."8".independent_realisations == 4 and
        .null.per_size."4".independent_realisations == 8 and (.power.changes | length) == 8 and
        (.power.changes[0].realisations | length) == 1 and (.scan.points | length) == 8 and
@@ -115,6 +116,19 @@ jq -e '.null.independent_gates == 4 and .null.per_size."8".independent_realisati
   pool/gate_calibration.json >/dev/null || die "gate_calibration.json lacks its rates"
 grep -q "^gate-calibrate: pool read: 288 of 288 runs; 4 of 4 null gates, 8 of 8 scan points, 8 of 8 change realisations whole" \
   cal.out || die "the pool-read line does not say what was read: $(grep 'pool read' cal.out)"
+
+# The archive alone (its 20 parts, one file each) is the pool: the same calibration, nothing run.
+[ "$(ls archive | wc -l)" = 20 ] || die "the archive holds $(ls archive | wc -l) parts, not 20"
+mkdir -p nopool
+"$ROCKSPH" gate-calibrate --base small.json --golden ref/ensemble.json --pool nopool --gates-per-family 1 --realisations 1 \
+  --null-seeds 8 --change-seeds 4 --scan-seeds 1 --batch 4 --archive archive >arch.out 2>&1 ||
+  die "gate-calibrate from the archive: exit $?: $(tail -3 arch.out)"
+grep -q "^gate-calibrate: pool read: 288 of 288 runs" arch.out || die "the archive was not read whole: $(grep 'pool read' arch.out)"
+! grep -q "runs done" arch.out || die "gate-calibrate ran parts the archive holds"
+[ "$(ls nopool)" = gate_calibration.json ] || die "gate-calibrate from the archive wrote runs: $(ls nopool)"
+strip='del(.wall_seconds, .commands)'
+[ "$(jq -cS "$strip" pool/gate_calibration.json)" = "$(jq -cS "$strip" nopool/gate_calibration.json)" ] ||
+  die "the calibration from the archive differs from the one from the runs"
 
 # gate-calibrate's refusals come before anything runs or says what it read (issue 24).
 mkdir -p emptypool

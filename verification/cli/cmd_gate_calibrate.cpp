@@ -1,4 +1,4 @@
-// rocksph gate-calibrate [--pool DIR] [--gates-per-family G] [--realisations R] [--null-seeds N]
+// rocksph gate-calibrate [--pool DIR] [--archive DIR] [--gates-per-family G] [--realisations R] [--null-seeds N]
 //                        [--change-seeds N] [--scan-seeds N] [--jobs J] [--no-run] [--out FILE]
 //                        [--golden F] [--margins F]
 // Measures the statistical gate's error rates (verification/gate/calibration_run.hpp): runs the pool
@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 
 struct CalibrateOpts {
   CalibrationRequest request;
-  std::string golden, margins, pool = "out/calibration", out;
+  std::string golden, margins, pool = "out/calibration", out, archive;
 };
 
 void say(const std::string& line) { std::cerr << "gate-calibrate: " << line << "\n" << std::flush; }
@@ -35,6 +35,7 @@ int calibrate_command(const CalibrateOpts& o) {
   r.reviewed_margins_file = reference_dir().path / "gate.json";
   r.margins_file = o.margins.empty() ? r.reviewed_margins_file : fs::path(o.margins);
   r.pool = o.pool;
+  r.archive = o.archive;
   const fs::path out = o.out.empty() ? fs::path(o.pool) / "gate_calibration.json" : fs::path(o.out);
   if (!o.out.empty()) check_can_write_file(out, "--out");  // before the runs and trials, not after
   const nlohmann::ordered_json doc = run_calibration(r, say);
@@ -51,6 +52,9 @@ const bool registered = register_command(
       CalibrationRequest* r = &opts->request;
       add_reference_option(sub);
       sub.add_option("--pool", o->pool, "Where the pool's ensembles go, resumable (default out/calibration)");
+      sub.add_option("--archive", o->archive, "The parts' summaries, read before the pool and written as each part "
+                     "completes: a committed archive carries a pool across machines (scripts/calibrate_gate.sh: "
+                     "reference/gate_pool)");
       sub.add_option("--gates-per-family", r->gates_per_family, "Independent null gates per harmless family (default 8: "
                      "32 gates)");
       sub.add_option("--realisations", r->realisations, "Independent realisations per real change (default 2)");

@@ -8,6 +8,7 @@
 #include "verification/documents/provenance.hpp"
 #include "verification/documents/result_io.hpp"
 #include "verification/ensemble/ensemble.hpp"
+#include "verification/gate/calibration_archive.hpp"
 
 namespace rocksph {
 
@@ -22,21 +23,55 @@ void tell(const Say& say, const std::string& line) {
 
 // Per scheme, per seed of the plan: the complete run's member, or nothing (a pool still being run:
 // with --no-run the calibration uses what is complete, and says how much that is). Each result is
-// read once; the single-threaded runs' wall times are summed into wall / walls on the way.
+// read once; the single-threaded runs' wall times are summed into wall / walls on the way, and the
+// first run's provenance kept (the archive's record of what made the runs).
 using Found = std::vector<std::vector<std::optional<EnsembleMember>>>;
-Found read_complete(const EnsemblePlan& plan, const fs::path& dir, bool require_all, double& wall, std::size_t& walls) {
+Found read_complete(const EnsemblePlan& plan, const fs::path& dir, bool require_all, ArchivedPart& record) {
   Found out(plan.schemes.size());
   for (const auto& r : plan.runs) {
     const fs::path file = dir / r.dir / "result.json";
     const ExistingRun e = check_existing_run(file, r.params);
     if (!e.keep && require_all) throw InputError("--pool", file.string() + ": " + e.reason);
     if (e.keep && e.result.at("performance").value("threads", 0) == 1) {
-      wall += e.result.at("performance").at("wall_seconds").get<double>();
-      ++walls;
+      record.wall_seconds += e.result.at("performance").at("wall_seconds").get<double>();
+      ++record.timed_runs;
     }
+    if (e.keep && record.provenance.is_null()) record.provenance = e.result.value("provenance", nlohmann::json::object());
     out[r.scheme_index].push_back(e.keep ? std::optional(member_of_result(e.result)) : std::nullopt);
   }
   return out;
+}
+
+bool whole(const Found& found) {
+  for (const auto& per_scheme : found)
+    for (const auto& m : per_scheme)
+      if (!m) return false;
+  return true;
+}
+
+// A part's runs: from the archive when it holds the part, else from the pool's folder (and then
+// archived, when whole and an archive is named).
+Found read_part(const CalibrationRequest& o, const PoolPart& part, double& wall, std::size_t& walls) {
+  if (!o.archive.empty())
+    if (auto a = read_archived_part(o.archive, part.name, part.plan)) {
+      wall += a->wall_seconds;
+      walls += a->timed_runs;
+      Found found;
+      for (auto& per_scheme : a->members) found.emplace_back(per_scheme.begin(), per_scheme.end());
+      return found;
+    }
+  ArchivedPart record;
+  Found found = read_complete(part.plan, fs::path(o.pool) / part.name, !o.no_run, record);
+  wall += record.wall_seconds;
+  walls += record.timed_runs;
+  if (!o.archive.empty() && whole(found)) {
+    for (const auto& per_scheme : found) {
+      record.members.emplace_back();
+      for (const auto& m : per_scheme) record.members.back().push_back(*m);
+    }
+    archive_part(o.archive, part.name, part.plan, record);
+  }
+  return found;
 }
 
 }  // namespace
@@ -55,6 +90,9 @@ CalibrationInputs calibration_inputs(const CalibrationRequest& o) {
   seeds("--change-seeds", o.change_seeds, 2);
   seeds("--scan-seeds", o.scan_seeds, 1);
   if (o.batch < 1 || o.batch >= o.null_seeds) throw InputError("--batch", "must lie in 1..--null-seeds - 1");
+  std::error_code ec;
+  if (!o.archive.empty() && fs::exists(o.archive, ec) && !fs::is_directory(o.archive, ec))
+    throw InputError("--archive", o.archive.string() + " is not a folder");
   in.cs.seeds = static_cast<std::size_t>(o.null_seeds);
   in.cs.batch = static_cast<std::size_t>(o.batch);
   for (int s : in.golden.schemes) in.scheme_list += (in.scheme_list.empty() ? "" : ",") + std::to_string(s);
@@ -121,7 +159,7 @@ CalibrationPool read_pool(const CalibrationRequest& o, const CalibrationInputs& 
   std::size_t complete_runs = 0, planned_runs = 0;
   std::size_t planned[3] = {0, 0, 0};
   for (const auto& part : p.parts) {
-    const Found found = read_complete(part.plan, fs::path(o.pool) / part.name, !o.no_run, wall, walls);
+    const Found found = read_part(o, part, wall, walls);
     planned_runs += part.plan.runs.size();
     ++planned[static_cast<int>(part.kind)];
     Realisation r{part.name, part.index, part.eps, {}};
@@ -163,8 +201,19 @@ nlohmann::ordered_json run_calibration(const CalibrationRequest& o, const Say& s
   if (!o.no_run) {
     std::size_t done = 0;
     for (const auto& part : p.parts) {
-      tell(say, part.name + " (part " + std::to_string(++done) + " of " + std::to_string(p.parts.size()) + "):");
+      const std::string head = part.name + " (part " + std::to_string(++done) + " of " + std::to_string(p.parts.size()) + ")";
+      if (!o.archive.empty() && read_archived_part(o.archive, part.name, part.plan)) {
+        tell(say, head + ": in the archive " + archived_part_file(o.archive, part.name).string());
+        continue;
+      }
+      tell(say, head + ":");
       run_local_ensemble(part.plan, fs::path(o.pool) / part.name, o.jobs, prov, say, "--pool");
+      if (!o.archive.empty()) {
+        double wall = 0;
+        std::size_t walls = 0;
+        read_part(o, part, wall, walls);
+        tell(say, part.name + ": archived in " + archived_part_file(o.archive, part.name).string());
+      }
     }
   }
 

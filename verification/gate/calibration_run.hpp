@@ -26,6 +26,7 @@ struct CalibrationRequest {
   std::filesystem::path reviewed_margins_file;  // as GateRequest's
   std::string base_file;              // the reference parameters over the defaults ("" none)
   std::filesystem::path pool = "out/calibration";
+  std::filesystem::path archive;      // "" none; the parts' summaries, committed (calibration_archive.hpp)
   long gates_per_family = 8;          // independent null gates per harmless family
   long realisations = 2;              // independent realisations per real change
   long null_seeds = 16, change_seeds = 16, scan_seeds = 4;  // seeds 1..N of the golden
@@ -61,8 +62,9 @@ struct PoolPlan {
 PoolPlan plan_pool(const CalibrationRequest& request, const CalibrationInputs& inputs);
 
 // The pool in memory: every part whose runs are all complete (a null gate or realisation is used
-// whole or not at all). Without --no-run every planned run must be complete. wall / walls: the
-// single-threaded runs' wall times, summed.
+// whole or not at all), from the archive where it holds the part, else from the pool's folders
+// (archiving each whole part, when an archive is named). Without --no-run every planned run must be
+// complete. wall / walls: the single-threaded runs' wall times, summed.
 CalibrationPool read_pool(const CalibrationRequest& request, const CalibrationInputs& inputs, const PoolPlan& plan,
                           double& wall, std::size_t& walls, const Say& say);
 
