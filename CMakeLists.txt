@@ -58,6 +58,18 @@ function(rocksph_harness_target target)
   endif()
 endfunction()
 
+# Unity builds: the harness, the command line and the tests are compiled eight source files to a
+# translation unit, so nlohmann-json's, CLI11's and GoogleTest's templates are instantiated and
+# compiled once per batch instead of once per file (scripts/test.sh builds four times). The solver
+# is not (solver/CMakeLists.txt): its files are compiled one by one, as the goldens were blessed.
+# Every file still compiles alone (-DROCKSPH_UNITY=OFF), so names local to a file are unique in
+# its folder.
+option(ROCKSPH_UNITY "Unity builds of the harness, the command line and the tests" ON)
+if(ROCKSPH_UNITY)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
+
 include(cmake/dependencies.cmake)
 include(cmake/provenance.cmake)
 include(cmake/precompiled_headers.cmake)

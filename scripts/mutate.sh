@@ -76,7 +76,7 @@ mutants=(
   'solver/sph.cpp|      viscous_work_[i] = -w * (vis_x * mean_vx + vis_y * mean_vy);|      viscous_work_[i] = 0.0;|killed'
   'solver/b_value.cpp|  if (n < needed \|\| !(mean_excess > 0)) return out;|  if (!(mean_excess > 0)) return out;|killed'
   'solver/ae_catalogue.cpp|failures[f].time - failures[oldest].time > window.duration) ++oldest;|failures[f].time - failures[oldest].time > 1e300) ++oldest;|killed'
-  'verification/documents/ae_catalogue_json.cpp|    if (!(m[i].is_number() \|\| m[i].is_null())) bad(|    if (false) bad(|killed'
+  'verification/documents/ae_catalogue_json.cpp|    if (!(m[i].is_number() \|\| m[i].is_null())) refuse_result(|    if (false) refuse_result(|killed'
   'verification/documents/result_io.cpp|    if (summary.contains(k)) need_number(path, summary, "summary.", k);|    (void)k;|killed'
   'verification/report/ae_report.cpp|  if (d < -2 * s) return|  if (d < 0) return|killed'
   'verification/convergence/convergence.cpp|  const bool gci_ok = monotone && std::isfinite(gci) && gci < gci_limit;|  const bool gci_ok = monotone && std::isfinite(gci);|killed'
@@ -111,6 +111,7 @@ mutants=(
   'verification/gate/calibration_archive.cpp|  if (!d.empty())|  if (false)|killed'
   'verification/gate/calibration_archive.cpp|  if (g.seeds != plan.seeds) return|  if (false) return|killed'
   'verification/gate/calibration_archive.cpp|    if (!golden_has_metric(g, k))|    if (false)|killed'
+  'tests/cli/file_local_names.sh|if (n[k] > 1) print|if (n[k] > 99) print|killed|file_local_names'
 )
 
 # Replaces the one occurrence of $2 in file $1 by $3; 1 if absent, 2 if not unique.

@@ -7,3 +7,6 @@ file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/layers/solver)
 file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/layers/solver/solver SYMBOLIC)
 target_include_directories(rocksph_solver PUBLIC ${CMAKE_BINARY_DIR}/layers/solver ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(rocksph_solver PUBLIC Eigen3::Eigen GSL::gsl OpenMP::OpenMP_CXX)
+# The solver's files are compiled one by one, never as a unity build (CMakeLists.txt, ROCKSPH_UNITY):
+# what the compiler sees of each is what it saw when the goldens were blessed.
+set_target_properties(rocksph_solver PROPERTIES UNITY_BUILD OFF)

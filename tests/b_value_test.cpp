@@ -107,11 +107,11 @@ class Uniform {
 };
 
 // Gutenberg-Richter above m0: M = m0 + Exp(b ln 10), by the inverse CDF M = m0 - ln(u) / (b ln 10).
-double gutenberg_richter(Uniform& u, double m0, double b) { return m0 - std::log(u()) / (b * std::numbers::ln10); }
+double gutenberg_richter_b_value(Uniform& u, double m0, double b) { return m0 - std::log(u()) / (b * std::numbers::ln10); }
 
 std::vector<double> gr_sample(Uniform& u, int n, double m0, double b) {
   std::vector<double> m(n);
-  for (double& x : m) x = gutenberg_richter(u, m0, b);
+  for (double& x : m) x = gutenberg_richter_b_value(u, m0, b);
   return m;
 }
 
@@ -189,7 +189,7 @@ TEST(BValue, MaximumCurvatureSkipsAnIncompleteLowEnd) {
   Uniform u(2005);
   std::vector<double> m;
   while (m.size() < 3000) {
-    const double x = gutenberg_richter(u, 0.0, 1.0);
+    const double x = gutenberg_richter_b_value(u, 0.0, 1.0);
     const double detect = std::clamp((x - 0.7) / 0.3, 0.0, 1.0);
     if (u() < detect) m.push_back(x);
   }

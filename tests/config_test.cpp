@@ -16,7 +16,7 @@ namespace rocksph {
 namespace {
 
 // The field that a config throws on, or "" if it is accepted.
-std::string field_of(const std::string& json_text) {
+std::string field_of_config(const std::string& json_text) {
   try {
     params_from_json(nlohmann::json::parse(json_text));
     return "";
@@ -136,29 +136,29 @@ TEST(Config, UnknownKeysAreNamed) {
     EXPECT_EQ(e.field, "material.phii0");
     EXPECT_EQ(std::string(e.what()).rfind("material.phii0: unknown key", 0), 0u) << e.what();
   }
-  EXPECT_EQ(field_of(R"({"numerix":{}})"), "numerix");
-  EXPECT_EQ(field_of(R"({"loading":{"velocity":0.1}})"), "loading.velocity");
+  EXPECT_EQ(field_of_config(R"({"numerix":{}})"), "numerix");
+  EXPECT_EQ(field_of_config(R"({"loading":{"velocity":0.1}})"), "loading.velocity");
 }
 
 TEST(Config, WrongTypesAreNamed) {
-  EXPECT_EQ(field_of(R"({"numerics":{"steps":1.5}})"), "numerics.steps");
-  EXPECT_EQ(field_of(R"({"numerics":{"steps":"100"}})"), "numerics.steps");
-  EXPECT_EQ(field_of(R"({"numerics":{"steps":1e12}})"), "numerics.steps");
-  EXPECT_EQ(field_of(R"({"numerics":{"steps":99999999999}})"), "numerics.steps");
-  EXPECT_EQ(field_of(R"({"geometry":{"dx":"1mm"}})"), "geometry.dx");
-  EXPECT_EQ(field_of(R"({"material":{"failure":1}})"), "material.failure");
-  EXPECT_EQ(field_of(R"({"heterogeneity":{"seed":-1}})"), "heterogeneity.seed");
-  EXPECT_EQ(field_of(R"({"heterogeneity":{"seed":2.5}})"), "heterogeneity.seed");
-  EXPECT_EQ(field_of(R"({"geometry":[1,2]})"), "geometry");
-  EXPECT_EQ(field_of(R"([1,2])"), "config");
+  EXPECT_EQ(field_of_config(R"({"numerics":{"steps":1.5}})"), "numerics.steps");
+  EXPECT_EQ(field_of_config(R"({"numerics":{"steps":"100"}})"), "numerics.steps");
+  EXPECT_EQ(field_of_config(R"({"numerics":{"steps":1e12}})"), "numerics.steps");
+  EXPECT_EQ(field_of_config(R"({"numerics":{"steps":99999999999}})"), "numerics.steps");
+  EXPECT_EQ(field_of_config(R"({"geometry":{"dx":"1mm"}})"), "geometry.dx");
+  EXPECT_EQ(field_of_config(R"({"material":{"failure":1}})"), "material.failure");
+  EXPECT_EQ(field_of_config(R"({"heterogeneity":{"seed":-1}})"), "heterogeneity.seed");
+  EXPECT_EQ(field_of_config(R"({"heterogeneity":{"seed":2.5}})"), "heterogeneity.seed");
+  EXPECT_EQ(field_of_config(R"({"geometry":[1,2]})"), "geometry");
+  EXPECT_EQ(field_of_config(R"([1,2])"), "config");
 }
 
 TEST(Config, OutOfRangeValuesAreNamedByValidate) {
-  EXPECT_EQ(field_of(R"({"geometry":{"dx":-1}})"), "geometry.dx");
-  EXPECT_EQ(field_of(R"({"numerics":{"dt":1e-6}})"), "numerics.dt");
-  EXPECT_EQ(field_of(R"({"numerics":{"steps":-5}})"), "numerics.steps");
-  EXPECT_EQ(field_of(R"({"material":{"poisson":0.5}})"), "material.poisson");
-  EXPECT_EQ(field_of(R"({"heterogeneity":{"weibull_m":0}})"), "heterogeneity.weibull_m");
+  EXPECT_EQ(field_of_config(R"({"geometry":{"dx":-1}})"), "geometry.dx");
+  EXPECT_EQ(field_of_config(R"({"numerics":{"dt":1e-6}})"), "numerics.dt");
+  EXPECT_EQ(field_of_config(R"({"numerics":{"steps":-5}})"), "numerics.steps");
+  EXPECT_EQ(field_of_config(R"({"material":{"poisson":0.5}})"), "material.poisson");
+  EXPECT_EQ(field_of_config(R"({"heterogeneity":{"weibull_m":0}})"), "heterogeneity.weibull_m");
 }
 
 // read_params reads and type-checks only: the caller validates what it runs, once, after its own
@@ -168,14 +168,14 @@ TEST(Config, ReadParamsLeavesTheRangesToTheCaller) {
   const RunParams p = read_params(j);
   EXPECT_EQ(p.geometry.dx, -1);
   EXPECT_EQ(p.numerics.steps, -5);
-  EXPECT_EQ(field_of(j.dump()), "geometry.dx");
+  EXPECT_EQ(field_of_config(j.dump()), "geometry.dx");
   EXPECT_THROW(read_params(nlohmann::json::parse(R"({"numerics":{"steps":"many"}})")), InputError);
   EXPECT_THROW(read_params(nlohmann::json::parse(R"({"material":{"phii0":30}})")), InputError);
 }
 
 TEST(Config, PlatenMustBeNamed) {
-  EXPECT_EQ(field_of(R"({"loading":{"platen":"glued"}})"), "loading.platen");
-  EXPECT_EQ(field_of(R"({"loading":{"platen":1}})"), "loading.platen");
+  EXPECT_EQ(field_of_config(R"({"loading":{"platen":"glued"}})"), "loading.platen");
+  EXPECT_EQ(field_of_config(R"({"loading":{"platen":1}})"), "loading.platen");
   EXPECT_EQ(params_from_json(nlohmann::json::parse(R"({"loading":{"platen":"bonded"}})")).loading.platen,
             Platen::bonded);
 }
@@ -202,8 +202,8 @@ TEST(Config, ContactKeysOnlyWhenUnilateral) {
   // Naming the default explicitly is the default.
   EXPECT_TRUE(params_equal(params_from_json(nlohmann::json::parse(R"({"loading":{"contact":"bilateral"}})")),
                            RunParams{}));
-  EXPECT_EQ(field_of(R"({"loading":{"contact":"sticky"}})"), "loading.contact");
-  EXPECT_EQ(field_of(R"({"loading":{"bottom_contact":true}})"), "loading.bottom_contact");
+  EXPECT_EQ(field_of_config(R"({"loading":{"contact":"sticky"}})"), "loading.contact");
+  EXPECT_EQ(field_of_config(R"({"loading":{"bottom_contact":true}})"), "loading.bottom_contact");
 }
 
 TEST(Config, FilesMissingOrMalformed) {
@@ -240,7 +240,7 @@ TEST(Config, FilesMissingOrMalformed) {
 namespace rocksph {
 namespace {
 
-std::string field_of(const std::function<void()>& f) {
+std::string field_of_config(const std::function<void()>& f) {
   try {
     f();
   } catch (const InputError& e) {
@@ -252,7 +252,7 @@ std::string field_of(const std::function<void()>& f) {
 TEST(Config, DeepNestingIsRefusedNamingTheKey) {
   const std::string deep = std::string(100000, '[') + std::string(100000, ']');
   const std::string text = "{\"geometry\": {\"width\": " + deep + "}}";
-  const std::string got = field_of([&] { parse_json(text, "config"); });
+  const std::string got = field_of_config([&] { parse_json(text, "config"); });
   EXPECT_EQ(got.rfind("geometry.width | ", 0), 0u) << got.substr(0, 300);
   EXPECT_NE(got.find("nested deeper than 64 levels"), std::string::npos) << got.substr(0, 300);
   EXPECT_LT(got.size(), 300u);
@@ -262,21 +262,21 @@ TEST(Config, DeepNestingIsRefusedNamingTheKey) {
 }
 
 TEST(Config, DuplicatedKeysAreRefusedNamingTheKey) {
-  EXPECT_EQ(field_of([] { parse_json(R"({"numerics": {"steps": 3, "steps": 4}})", "config"); })
+  EXPECT_EQ(field_of_config([] { parse_json(R"({"numerics": {"steps": 3, "steps": 4}})", "config"); })
                 .rfind("numerics.steps | ", 0),
             0u);
-  EXPECT_EQ(field_of([] { parse_json(R"({"a": 1, "b": {"a": 2}, "a": 3})", "config"); }).rfind("a | ", 0), 0u);
+  EXPECT_EQ(field_of_config([] { parse_json(R"({"a": 1, "b": {"a": 2}, "a": 3})", "config"); }).rfind("a | ", 0), 0u);
   // The same key in sibling objects is no duplicate.
   EXPECT_NO_THROW(parse_json(R"({"x": [{"a": 1}, {"a": 2}], "y": {"a": 3}})", "config"));
 }
 
 TEST(Config, NulBytesAndHugeNumbersAreRefused) {
   const std::string nul = std::string(R"({"sx": 1})") + '\0' + R"({"junk": 1})";
-  EXPECT_NE(field_of([&] { parse_json(nul, "line"); }).find("NUL byte at byte 9"), std::string::npos);
-  const std::string big = field_of([] { parse_json(R"({"sx": 1e400})", "line"); });
+  EXPECT_NE(field_of_config([&] { parse_json(nul, "line"); }).find("NUL byte at byte 9"), std::string::npos);
+  const std::string big = field_of_config([] { parse_json(R"({"sx": 1e400})", "line"); });
   EXPECT_EQ(big.rfind("sx | ", 0), 0u) << big;
   // Invalid UTF-8: a parse error whose message is valid UTF-8 (it is echoed into JSON lines).
-  const std::string utf = field_of([] { parse_json("{\"s\": \"\xff\"}", "line"); });
+  const std::string utf = field_of_config([] { parse_json("{\"s\": \"\xff\"}", "line"); });
   EXPECT_NE(utf.find("malformed JSON"), std::string::npos) << utf;
   EXPECT_NO_THROW(nlohmann::json(utf).dump());
 }
@@ -294,7 +294,7 @@ TEST(Config, DuplicatedKeyInAConfigFileNamesIt) {
   namespace fs = std::filesystem;
   const fs::path f = fs::temp_directory_path() / ("rocksph_dup." + std::to_string(::getpid()) + ".json");
   { std::ofstream(f) << R"({"material": {"phi0_deg": 30, "phi0_deg": 40}})"; }
-  const std::string got = field_of([&] { load_config(f); });
+  const std::string got = field_of_config([&] { load_config(f); });
   EXPECT_EQ(got.rfind("material.phi0_deg | ", 0), 0u) << got;
   EXPECT_NE(got.find("duplicated key"), std::string::npos) << got;
   fs::remove(f);

@@ -13,10 +13,10 @@ namespace {
 
 using json = nlohmann::json;
 
-RunParams small(std::uint64_t seed, double m) { return small_specimen(seed, m); }
+RunParams small_golden_ensemble(std::uint64_t seed, double m) { return small_specimen(seed, m); }
 
 TEST(GoldenEnsemble, AMemberIsTheRunUpToItsFirstEvent) {
-  const json r = result_to_json(run_specimen(small(3, 5), 1), json::object());
+  const json r = result_to_json(run_specimen(small_golden_ensemble(3, 5), 1), json::object());
   const EnsembleMember m = member_of_result(r);
   EXPECT_EQ(m.seed, 3u);
   EXPECT_EQ(m.fingerprint, r["summary"]["fingerprint"]);
@@ -36,14 +36,14 @@ TEST(GoldenEnsemble, AMemberIsTheRunUpToItsFirstEvent) {
 
 GoldenEnsemble two_by_two() {
   GoldenEnsemble g;
-  g.base = small(0, 3);
+  g.base = small_golden_ensemble(0, 3);
   g.schemes = {1, 4};
   g.seeds = {1, 2};
   g.reason = "test";
   g.blessed_utc = "2026-12-15T00:00:00Z";
   for (double m : {2.5, 5.0}) {
     std::vector<EnsembleMember> list;
-    for (std::uint64_t s : g.seeds) list.push_back(member_of_result(result_to_json(run_specimen(small(s, m), 1), json::object())));
+    for (std::uint64_t s : g.seeds) list.push_back(member_of_result(result_to_json(run_specimen(small_golden_ensemble(s, m), 1), json::object())));
     g.members.push_back(list);
   }
   return g;
@@ -67,7 +67,7 @@ TEST(GoldenEnsemble, RoundTrip) {
   EXPECT_DOUBLE_EQ(golden_mean(back, 1, peak), (g.members[1][0].metrics[peak] + g.members[1][1].metrics[peak]) / 2);
 }
 
-void expect_field(const json& doc, const std::string& field) {
+void expect_field_golden_ensemble(const json& doc, const std::string& field) {
   try {
     golden_ensemble_from_json(doc);
     ADD_FAILURE() << "accepted; expected an error naming " << field;
@@ -80,22 +80,22 @@ TEST(GoldenEnsemble, BadDocumentsNameTheirField) {
   const json good = json::parse(golden_ensemble_json(two_by_two()).dump());
   json d = good;
   d["schema"] = "rocksph.golden/1";
-  expect_field(d, "golden.schema");
+  expect_field_golden_ensemble(d, "golden.schema");
   d = good;
   d["runs"]["scheme4"][1]["seed"] = 7;
-  expect_field(d, "golden.runs.scheme4[1].seed");
+  expect_field_golden_ensemble(d, "golden.runs.scheme4[1].seed");
   d = good;
   d["runs"]["scheme1"][0]["metrics"].erase("ae_total");
-  expect_field(d, "golden.runs.scheme1[0].metrics.ae_total");
+  expect_field_golden_ensemble(d, "golden.runs.scheme1[0].metrics.ae_total");
   d = good;
   d["runs"]["scheme1"].erase(1);
-  expect_field(d, "golden.runs.scheme1");
+  expect_field_golden_ensemble(d, "golden.runs.scheme1");
   d = good;
   d["runs"].erase("scheme4");
-  expect_field(d, "golden.runs.scheme4");
+  expect_field_golden_ensemble(d, "golden.runs.scheme4");
   d = good;
   d["seeds"] = {2, 1};
-  expect_field(d, "golden.seeds[1]");
+  expect_field_golden_ensemble(d, "golden.seeds[1]");
   d = good;
   d["base_parameters"]["geometry"]["dx"] = -1;
   try {

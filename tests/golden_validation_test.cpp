@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string field_of(void (*validate)(const json&), const json& doc) {
+std::string field_of_golden_validation(void (*validate)(const json&), const json& doc) {
   try {
     validate(doc);
   } catch (const InputError& e) {
@@ -28,12 +28,12 @@ std::string field_of(void (*validate)(const json&), const json& doc) {
 }
 
 TEST(GoldenValidation, EachCheckNamesTheField) {
-  EXPECT_EQ(field_of(validate_result_json, json::array()), "schema");
-  EXPECT_EQ(field_of(validate_result_json, {{"schema", "rocksph.golden/1"}}), "schema");
-  EXPECT_EQ(field_of(validate_result_json, {{"schema", "rocksph.result/1"}}), "summary");
-  EXPECT_EQ(field_of(validate_golden_json, {{"schema", "rocksph.golden/1"}}), "scheme");
-  EXPECT_EQ(field_of(validate_tolerances_json, {{"schema", "rocksph.tolerances/1"}}), "rules");
-  EXPECT_EQ(field_of(validate_tolerances_json, {{"schema", "rocksph.tolerances/1"}, {"rules", {{{"metric", 3}}}}}),
+  EXPECT_EQ(field_of_golden_validation(validate_result_json, json::array()), "schema");
+  EXPECT_EQ(field_of_golden_validation(validate_result_json, {{"schema", "rocksph.golden/1"}}), "schema");
+  EXPECT_EQ(field_of_golden_validation(validate_result_json, {{"schema", "rocksph.result/1"}}), "summary");
+  EXPECT_EQ(field_of_golden_validation(validate_golden_json, {{"schema", "rocksph.golden/1"}}), "scheme");
+  EXPECT_EQ(field_of_golden_validation(validate_tolerances_json, {{"schema", "rocksph.tolerances/1"}}), "rules");
+  EXPECT_EQ(field_of_golden_validation(validate_tolerances_json, {{"schema", "rocksph.tolerances/1"}, {"rules", {{{"metric", 3}}}}}),
             "rules[0].metric");
 }
 

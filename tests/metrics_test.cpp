@@ -21,12 +21,12 @@ namespace {
 
 using json = nlohmann::json;
 
-RunParams small(std::uint64_t seed) { return small_specimen(seed); }
+RunParams small_metrics(std::uint64_t seed) { return small_specimen(seed); }
 
 const json& result_of_seed(std::uint64_t seed) {
   static std::map<std::uint64_t, json> cache;
   auto it = cache.find(seed);
-  if (it == cache.end()) it = cache.emplace(seed, result_to_json(run_specimen(small(seed), 1), json::object())).first;
+  if (it == cache.end()) it = cache.emplace(seed, result_to_json(run_specimen(small_metrics(seed), 1), json::object())).first;
   return it->second;
 }
 
@@ -69,7 +69,7 @@ TEST(MetricTable, SummaryMetricsAreTheSummarysNumbersAndDerivedOnesFollowThem) {
 
 GoldenEnsemble golden_of_seeds(const std::vector<std::uint64_t>& seeds) {
   GoldenEnsemble g;
-  g.base = small(0);
+  g.base = small_metrics(0);
   g.schemes = {4};
   g.seeds = seeds;
   g.reason = "test";

@@ -11,7 +11,7 @@
 namespace rocksph {
 
 namespace {
-RunParams small() {
+RunParams small_neighbours() {
   RunParams p;
   p.geometry.width = 10e-3;
   p.geometry.height = 12e-3;
@@ -20,7 +20,7 @@ RunParams small() {
 }  // namespace
 
 TEST(Neighbours, ListHoldsEveryPairWithinReachInSortedOrder) {
-  const RunParams p = small();
+  const RunParams p = small_neighbours();
   const Particles part = make_specimen(p);
   const Walls w{p.geometry.width, p.geometry.height, 0.2, false};
   const double support = 2.4e-3, skin = 1e-3;
@@ -45,7 +45,7 @@ TEST(Neighbours, ListHoldsEveryPairWithinReachInSortedOrder) {
 }
 
 TEST(Neighbours, RebuildOnlyAfterMovingHalfTheSkin) {
-  const RunParams p = small();
+  const RunParams p = small_neighbours();
   Particles part = make_specimen(p);
   Walls w{p.geometry.width, p.geometry.height, 0.2, false};
   const NeighbourList list = build_neighbours(part, w, BoundaryConfig{}, 2.4e-3, 1e-3);
@@ -82,7 +82,7 @@ TEST(Boundary, MirrorRules) {
 // The list is bounded: a clump (every particle of a row at one point) gets an error naming the
 // particle instead of a quadratic list; a non-finite or exploded position gets one too.
 TEST(Neighbours, CandidatesPerParticleAreBounded) {
-  const RunParams p = small();
+  const RunParams p = small_neighbours();
   const Walls w{p.geometry.width, p.geometry.height, 0.2, false};
   const double dx = p.geometry.dx, support = 2.4 * dx, skin = 0.4 * dx;
   const Particles part = make_specimen(p);

@@ -13,11 +13,11 @@
 namespace rocksph {
 namespace {
 
-std::string docs_section() { return rocksph::docs_section("parameters.md", "<!-- parameter reference: begin", "<!-- parameter reference: end"); }
+std::string committed_parameter_reference() { return rocksph::docs_section("parameters.md", "<!-- parameter reference: begin", "<!-- parameter reference: end"); }
 
 // docs/parameters.md cannot drift from the table: regenerate it with `rocksph params`.
 TEST(ParameterReference, DocsSectionIsTheGeneratedTable) {
-  EXPECT_EQ(docs_section(), parameter_reference_markdown())
+  EXPECT_EQ(committed_parameter_reference(), parameter_reference_markdown())
       << "docs/parameters.md's parameter reference differs from the table: paste the output of `rocksph params` "
          "between its markers";
 }

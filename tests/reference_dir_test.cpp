@@ -17,13 +17,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct TempDir {
+struct TempDirReferenceDir {
   fs::path path;
-  TempDir() {
+  TempDirReferenceDir() {
     std::string tmpl = (fs::temp_directory_path() / "rocksph_reference.XXXXXX").string();
     path = fs::canonical(::mkdtemp(tmpl.data()));
   }
-  ~TempDir() {
+  ~TempDirReferenceDir() {
     std::error_code ec;
     fs::remove_all(path, ec);
   }
@@ -47,7 +47,7 @@ struct Env {
 };
 
 TEST(ReferenceDir, OptionThenEnvironmentThenSourceTree) {
-  TempDir a, b;
+  TempDirReferenceDir a, b;
   Env src("ROCKSPH_SOURCE_DIR", ROCKSPH_SOURCE_DIR);
   {
     Env env("ROCKSPH_REFERENCE_DIR", nullptr);
@@ -69,7 +69,7 @@ TEST(ReferenceDir, OptionThenEnvironmentThenSourceTree) {
 // A folder whose name is not UTF-8 cannot be written into a provenance block: refused by its name,
 // not as nlohmann's [json.exception.type_error.316] (issue 24), even when the folder exists.
 TEST(ReferenceDir, ANameThatIsNotUtf8NamesTheOptionOrVariable) {
-  TempDir t;
+  TempDirReferenceDir t;
   const fs::path odd = t.path / "R\xe9" "f";  // split: "\xe9f" would be one (out of range) escape
   fs::create_directories(odd);
   Env env("ROCKSPH_REFERENCE_DIR", odd.c_str());
@@ -91,7 +91,7 @@ TEST(ReferenceDir, ANameThatIsNotUtf8NamesTheOptionOrVariable) {
 }
 
 TEST(ReferenceDir, AFolderThatIsNotThereNamesTheOptionOrVariable) {
-  TempDir t;
+  TempDirReferenceDir t;
   set_reference_option((t.path / "missing").string());
   try {
     reference_dir();
@@ -111,7 +111,7 @@ TEST(ReferenceDir, AFolderThatIsNotThereNamesTheOptionOrVariable) {
 }
 
 TEST(ReferenceDir, DigestCoversNamesAndContents) {
-  TempDir t;
+  TempDirReferenceDir t;
   write_file_atomic(t.path / "tolerances.json", "{}");
   write_file_atomic(t.path / "golden" / "scheme1.json", "1");
   const std::string d = reference_digest(t.path);

@@ -61,14 +61,14 @@ RunResult synthetic() {
   return r;
 }
 
-fs::path temp_dir(const char* name) {
+fs::path temp_dir_result_io(const char* name) {
   fs::path d = fs::temp_directory_path() / (std::string(name) + "." + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
 }
 
-std::string error_of(const fs::path& path) {
+std::string error_of_result_io(const fs::path& path) {
   try {
     read_result(path);
     return "";
@@ -113,7 +113,7 @@ TEST(ResultIo, EverySummaryKey) {
 }
 
 TEST(ResultIo, WriteAndReadBack) {
-  const fs::path d = temp_dir("rocksph_result_io");
+  const fs::path d = temp_dir_result_io("rocksph_result_io");
   const RunResult r = synthetic();
   write_result(d, r, nlohmann::json{{"version", "test"}});
   const auto j = read_result(d / "result.json");
@@ -127,65 +127,65 @@ TEST(ResultIo, WriteAndReadBack) {
 }
 
 TEST(ResultIo, ReadRejectsBadFiles) {
-  const fs::path d = temp_dir("rocksph_result_bad");
+  const fs::path d = temp_dir_result_io("rocksph_result_bad");
   const auto good = result_to_json(synthetic(), nlohmann::json::object());
-  EXPECT_NE(error_of(d / "absent.json").find("cannot read"), std::string::npos);
+  EXPECT_NE(error_of_result_io(d / "absent.json").find("cannot read"), std::string::npos);
 
   write_file_atomic(d / "malformed.json", "{\"schema\": ");
-  EXPECT_NE(error_of(d / "malformed.json").find("malformed JSON at byte"), std::string::npos);
+  EXPECT_NE(error_of_result_io(d / "malformed.json").find("malformed JSON at byte"), std::string::npos);
 
   auto wrong = good;
   wrong["schema"] = "rocksph.result/0";
   write_file_atomic(d / "wrong.json", wrong.dump());
-  EXPECT_NE(error_of(d / "wrong.json").find("schema is \"rocksph.result/0\""), std::string::npos);
+  EXPECT_NE(error_of_result_io(d / "wrong.json").find("schema is \"rocksph.result/0\""), std::string::npos);
 
   auto noschema = good;
   noschema.erase("schema");
   write_file_atomic(d / "noschema.json", noschema.dump());
-  EXPECT_NE(error_of(d / "noschema.json").find("missing key \"schema\""), std::string::npos);
+  EXPECT_NE(error_of_result_io(d / "noschema.json").find("missing key \"schema\""), std::string::npos);
 
   auto nokey = good;
   nokey["summary"].erase("ae_total");
   write_file_atomic(d / "nokey.json", nokey.dump());
-  EXPECT_NE(error_of(d / "nokey.json").find("missing key \"summary.ae_total\""), std::string::npos)
-      << error_of(d / "nokey.json");
+  EXPECT_NE(error_of_result_io(d / "nokey.json").find("missing key \"summary.ae_total\""), std::string::npos)
+      << error_of_result_io(d / "nokey.json");
 
   auto nofs = good;
   nofs.erase("final_state");
   write_file_atomic(d / "nofs.json", nofs.dump());
-  EXPECT_NE(error_of(d / "nofs.json").find("missing key \"final_state\""), std::string::npos);
+  EXPECT_NE(error_of_result_io(d / "nofs.json").find("missing key \"final_state\""), std::string::npos);
 
   auto short_col = good;
   short_col["final_state"]["sxx_MPa"].erase(0);
   write_file_atomic(d / "short.json", short_col.dump());
-  EXPECT_NE(error_of(d / "short.json").find("final_state.sxx_MPa\" has 11 entries, expected 12"), std::string::npos)
-      << error_of(d / "short.json");
+  EXPECT_NE(error_of_result_io(d / "short.json").find("final_state.sxx_MPa\" has 11 entries, expected 12"), std::string::npos)
+      << error_of_result_io(d / "short.json");
 
   auto badparams = good;
   badparams["parameters"]["geometry"]["dx"] = -1;
   write_file_atomic(d / "params.json", badparams.dump());
-  EXPECT_NE(error_of(d / "params.json").find("parameters.geometry.dx"), std::string::npos);
+  EXPECT_NE(error_of_result_io(d / "params.json").find("parameters.geometry.dx"), std::string::npos);
 
   // The energy and catalogue fields: optional (results written before them read), numbers where present,
   // a b-value a number or null.
   auto energy = good;
   energy["summary"]["ae_energy_J_per_m"] = "lots";
   write_file_atomic(d / "energy.json", energy.dump());
-  EXPECT_NE(error_of(d / "energy.json").find("\"summary.ae_energy_J_per_m\" must be a number"), std::string::npos)
-      << error_of(d / "energy.json");
+  EXPECT_NE(error_of_result_io(d / "energy.json").find("\"summary.ae_energy_J_per_m\" must be a number"), std::string::npos)
+      << error_of_result_io(d / "energy.json");
   auto b = good;
   b["summary"]["b_value"] = "1.2";
   write_file_atomic(d / "b.json", b.dump());
-  EXPECT_NE(error_of(d / "b.json").find("\"summary.b_value\" must be a number"), std::string::npos) << error_of(d / "b.json");
+  EXPECT_NE(error_of_result_io(d / "b.json").find("\"summary.b_value\" must be a number"), std::string::npos) << error_of_result_io(d / "b.json");
   auto before = good;
   for (const char* k : {"ae_energy_J_per_m", "drop_energy_J_per_m", "wall_work_J_per_m", "energy_residual", "ae_clusters",
                         "b_value", "b_value_sigma", "b_pre_peak", "b_pre_peak_sigma"})
     before["summary"].erase(k);
   write_file_atomic(d / "before.json", before.dump());
-  EXPECT_EQ(error_of(d / "before.json"), "") << "a result written before the energy fields";
+  EXPECT_EQ(error_of_result_io(d / "before.json"), "") << "a result written before the energy fields";
 
   write_file_atomic(d / "good.json", result_json_text(good));
-  EXPECT_EQ(error_of(d / "good.json"), "");
+  EXPECT_EQ(error_of_result_io(d / "good.json"), "");
   fs::remove_all(d);
 }
 
@@ -228,14 +228,14 @@ TEST(ResultIo, InconsistentFinalStateIsRefused) {
 }
 
 TEST(ResultIo, LatticeSizesAreRangeChecked) {
-  const fs::path d = temp_dir("rocksph_result_lattice");
+  const fs::path d = temp_dir_result_io("rocksph_result_lattice");
   const auto good = result_to_json(synthetic(), nlohmann::json::object());
   for (const auto& [key, value] : std::vector<std::pair<std::string, nlohmann::json>>{
            {"nx", 4611686018427387904ull}, {"ny", -3}, {"nx", 0}, {"ny", 2147483648ull}}) {
     auto bad = good;
     bad["lattice"][key] = value;
     write_file_atomic(d / "bad.json", bad.dump());
-    const std::string e = error_of(d / "bad.json");
+    const std::string e = error_of_result_io(d / "bad.json");
     EXPECT_NE(e.find("\"lattice." + key + "\" must lie in [1, 2147483647]"), std::string::npos) << key << " " << e;
   }
   // Both in range, the product beyond the particle limit: refused before it sizes anything.
@@ -243,7 +243,7 @@ TEST(ResultIo, LatticeSizesAreRangeChecked) {
   big["lattice"]["nx"] = 2147483647;
   big["lattice"]["ny"] = 2;
   write_file_atomic(d / "big.json", big.dump());
-  EXPECT_NE(error_of(d / "big.json").find("exceeds 2147483647 particles"), std::string::npos) << error_of(d / "big.json");
+  EXPECT_NE(error_of_result_io(d / "big.json").find("exceeds 2147483647 particles"), std::string::npos) << error_of_result_io(d / "big.json");
   fs::remove_all(d);
 }
 

@@ -12,11 +12,11 @@
 namespace rocksph {
 namespace {
 
-std::string docs_section() { return rocksph::docs_section("failure-rules.md", "<!-- rule reference: begin", "<!-- rule reference: end"); }
+std::string committed_rule_reference() { return rocksph::docs_section("failure-rules.md", "<!-- rule reference: begin", "<!-- rule reference: end"); }
 
 // docs/failure-rules.md cannot drift from the registry: regenerate it with `rocksph rules`.
 TEST(RuleReference, DocsSectionIsTheGeneratedText) {
-  EXPECT_EQ(docs_section(), rule_reference_markdown())
+  EXPECT_EQ(committed_rule_reference(), rule_reference_markdown())
       << "docs/failure-rules.md's rule reference differs from the registry: paste the output of `rocksph rules`";
 }
 

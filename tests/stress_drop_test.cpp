@@ -15,14 +15,14 @@
 namespace rocksph {
 namespace {
 
-constexpr double deg = std::numbers::pi / 180.0;
+constexpr double deg_stress_drop = std::numbers::pi / 180.0;
 // The paper's material with c = 30 MPa: the angles the closed forms read, and the Strength the map reads.
-const double phi0 = 30.0 * deg, phi1 = 5.0 * deg, k1 = 1.0 / 1.8, k2 = 0.5;
-const Strength paper{30.0, phi0, phi1, k1, k2};
+const double phi0 = 30.0 * deg_stress_drop, phi1 = 5.0 * deg_stress_drop, k1 = 1.0 / 1.8, k2 = 0.5;
+const Strength paper_stress_drop{30.0, phi0, phi1, k1, k2};
 // Rounded exactly as the map rounds them, so that equality tests are meaningful.
-const double rt = 30.0 / std::tan(30.0 * deg), rt0 = k1 * rt, rt1 = k2 * rt0;
+const double rt_stress_drop = 30.0 / std::tan(30.0 * deg_stress_drop), rt0 = k1 * rt_stress_drop, rt1 = k2 * rt0;
 
-bool bit_equal(const Stress2& a, const Stress2& b) {
+bool bit_equal_stress_drop(const Stress2& a, const Stress2& b) {
   return std::bit_cast<std::uint64_t>(a.sx) == std::bit_cast<std::uint64_t>(b.sx) &&
          std::bit_cast<std::uint64_t>(a.sy) == std::bit_cast<std::uint64_t>(b.sy) &&
          std::bit_cast<std::uint64_t>(a.txy) == std::bit_cast<std::uint64_t>(b.txy);
@@ -39,10 +39,10 @@ Stress2 uniaxial_at_failure(const Strength& m) {
 }
 
 TEST(StressDrop, WorkedUniaxialCaseSpecNumbers) {
-  const double c = paper.cohesion();
-  const Stress2 in = uniaxial_at_failure(paper);
+  const double c = paper_stress_drop.cohesion();
+  const Stress2 in = uniaxial_at_failure(paper_stress_drop);
   EXPECT_NEAR(-in.sy / c, 3.464, 3.464e-3);  // SPEC.md §5, to its printed precision
-  const DropResult r = stress_drop(in, paper, FailureState::intact);
+  const DropResult r = stress_drop(in, paper_stress_drop, FailureState::intact);
   EXPECT_EQ(r.event, FailureEvent::shear);
   EXPECT_EQ(r.state, FailureState::shear);
   EXPECT_FALSE(r.capped);
@@ -54,12 +54,12 @@ TEST(StressDrop, WorkedUniaxialCaseSpecNumbers) {
 }
 
 TEST(StressDrop, WorkedUniaxialCaseClosedForms) {
-  const double c = paper.cohesion(), s0 = std::sin(phi0), s1 = std::sin(phi1);
+  const double c = paper_stress_drop.cohesion(), s0 = std::sin(phi0), s1 = std::sin(phi1);
   const double sigma1 = 2.0 * c * std::cos(phi0) / (1.0 - s0), centre = sigma1 / 2;
-  const Stress2 in = uniaxial_at_failure(paper);
+  const Stress2 in = uniaxial_at_failure(paper_stress_drop);
   EXPECT_NEAR(-in.sy, sigma1, 1e-12 * sigma1);  // the map's threshold is the closed form
-  const DropResult r = stress_drop(in, paper, FailureState::intact);
-  const double r1 = (rt + centre) * s1;  // Eq. 6
+  const DropResult r = stress_drop(in, paper_stress_drop, FailureState::intact);
+  const double r1 = (rt_stress_drop + centre) * s1;  // Eq. 6
   const Mohr after = mohr_of(r.stress);
   EXPECT_NEAR(r.k, s1 / s0, 1e-12);
   EXPECT_NEAR(r.r0, centre, 1e-12 * sigma1);
@@ -71,17 +71,17 @@ TEST(StressDrop, WorkedUniaxialCaseClosedForms) {
 }
 
 TEST(StressDrop, TensileFailureLandsOnResidualCutOff) {
-  const DropResult r = stress_drop({-0.1 * rt, 0.6 * rt, 0.0}, paper, FailureState::intact);
+  const DropResult r = stress_drop({-0.1 * rt_stress_drop, 0.6 * rt_stress_drop, 0.0}, paper_stress_drop, FailureState::intact);
   EXPECT_EQ(r.event, FailureEvent::tensile);
   EXPECT_EQ(r.state, FailureState::tensile);
-  EXPECT_NEAR(mohr_of(r.stress).sigma3(), -rt1, 1e-12 * rt);
-  EXPECT_NEAR(mohr_of(r.stress).centre, -0.25 * rt, 1e-12 * rt);
-  EXPECT_NEAR(r.r1, -0.25 * rt + rt1, 1e-12 * rt);  // corrected Eq. 11: r1 = C + Rt1
+  EXPECT_NEAR(mohr_of(r.stress).sigma3(), -rt1, 1e-12 * rt_stress_drop);
+  EXPECT_NEAR(mohr_of(r.stress).centre, -0.25 * rt_stress_drop, 1e-12 * rt_stress_drop);
+  EXPECT_NEAR(r.r1, -0.25 * rt_stress_drop + rt1, 1e-12 * rt_stress_drop);  // corrected Eq. 11: r1 = C + Rt1
 }
 
 TEST(StressDrop, TensileTakesPrecedenceOverShear) {
   // Uniaxial tension 0.7 Rt: σ3 = -0.7 Rt < -Rt0 and r0 = 0.35 Rt >= (Rt - 0.35 Rt) sinφ0 = 0.325 Rt.
-  const DropResult r = stress_drop({0.0, 0.7 * rt, 0.0}, paper, FailureState::intact);
+  const DropResult r = stress_drop({0.0, 0.7 * rt_stress_drop, 0.0}, paper_stress_drop, FailureState::intact);
   EXPECT_EQ(r.event, FailureEvent::tensile);  // the AE event is tensile ...
   EXPECT_EQ(r.state, FailureState::shear);    // ... and steps 1-2 run in sequence: shear-failed too
   // Mean tension 0.35 Rt > Rt1 = 0.278 Rt: the residual radius is negative, so it is capped.
@@ -90,36 +90,36 @@ TEST(StressDrop, TensileTakesPrecedenceOverShear) {
 
 TEST(StressDrop, TensileAndShearInOneCallDropsOntoShearSurface) {
   // Strong compression plus tension: C = 0.5 Rt, r0 = 1.2 Rt: σ3 = -0.7 Rt < -Rt0; line 0.75 Rt.
-  const Stress2 in{0.7 * rt, -1.7 * rt, 0.0};
-  const DropResult r = stress_drop(in, paper, FailureState::intact);
+  const Stress2 in{0.7 * rt_stress_drop, -1.7 * rt_stress_drop, 0.0};
+  const DropResult r = stress_drop(in, paper_stress_drop, FailureState::intact);
   EXPECT_EQ(r.event, FailureEvent::tensile);
   EXPECT_EQ(r.state, FailureState::shear);
   EXPECT_FALSE(r.capped);
-  EXPECT_NEAR(r.r1, yield_radius(FailureState::shear, 0.5 * rt, paper), 1e-12 * rt);
-  const DropResult again = stress_drop(r.stress, paper, r.state);
+  EXPECT_NEAR(r.r1, yield_radius(FailureState::shear, 0.5 * rt_stress_drop, paper_stress_drop), 1e-12 * rt_stress_drop);
+  const DropResult again = stress_drop(r.stress, paper_stress_drop, r.state);
   EXPECT_EQ(again.event, FailureEvent::none);
   EXPECT_EQ(again.state, FailureState::shear);
 }
 
 TEST(StressDrop, ModeChangeOfTensileFailedParticle) {
   const Stress2 in{0.0, -110.0, 0.0};  // C = r0 = 55 >= (Rt + 55) sinφ0 = 53.5
-  const DropResult r = stress_drop(in, paper, FailureState::tensile);
+  const DropResult r = stress_drop(in, paper_stress_drop, FailureState::tensile);
   EXPECT_EQ(r.event, FailureEvent::mode_change);
   EXPECT_EQ(r.state, FailureState::shear);
-  EXPECT_NEAR(r.r1, (rt + 55.0) * std::sin(phi1), 1e-12 * 110);
+  EXPECT_NEAR(r.r1, (rt_stress_drop + 55.0) * std::sin(phi1), 1e-12 * 110);
   EXPECT_NEAR(mohr_of(r.stress).radius, r.r1, 1e-12 * 110);
 }
 
 TEST(StressDrop, FailedParticleReturnsToResidualSurface) {
   // Shear-failed, C = 60, r0 = 20 > (Rt + 60) sinφ1 = 9.76: back to the residual line, no event.
   const Stress2 in{-40.0, -80.0, 0.0};
-  const DropResult r = stress_drop(in, paper, FailureState::shear);
+  const DropResult r = stress_drop(in, paper_stress_drop, FailureState::shear);
   EXPECT_EQ(r.event, FailureEvent::none);
   EXPECT_EQ(r.state, FailureState::shear);
-  EXPECT_NEAR(mohr_of(r.stress).radius, (rt + 60.0) * std::sin(phi1), 1e-12 * 80);
+  EXPECT_NEAR(mohr_of(r.stress).radius, (rt_stress_drop + 60.0) * std::sin(phi1), 1e-12 * 80);
   EXPECT_NEAR(mohr_of(r.stress).centre, 60.0, 1e-12 * 80);
   // Tensile-failed, C = -5, r0 = 20 > C + Rt1 = 9.43 (and below the line 23.5): back to the cut-off.
-  const DropResult t = stress_drop({25.0, -15.0, 0.0}, paper, FailureState::tensile);
+  const DropResult t = stress_drop({25.0, -15.0, 0.0}, paper_stress_drop, FailureState::tensile);
   EXPECT_EQ(t.event, FailureEvent::none);
   EXPECT_EQ(t.state, FailureState::tensile);
   EXPECT_NEAR(mohr_of(t.stress).sigma3(), -rt1, 1e-12 * 25);
@@ -134,7 +134,7 @@ TEST(StressDrop, EdgeCapAndItsCounts) {
   for (int step = 0; step < 5; ++step) {
     for (int i = 0; i < 3; ++i) {
       Stress2 loaded{s[i].sx + 2 * rt1, s[i].sy + 2 * rt1, s[i].txy + 0.5};  // pull on both axes
-      const DropResult r = stress_drop(loaded, paper, st[i]);
+      const DropResult r = stress_drop(loaded, paper_stress_drop, st[i]);
       if (r.capped) {
         ++applications;
         ever[i] = true;
@@ -155,15 +155,15 @@ TEST(StressDrop, EdgeCapAndItsCounts) {
   EXPECT_EQ(applications, 5 + 5 + 1);
   EXPECT_EQ(ever[0] + ever[1] + ever[2], 3);
   // The capped stress is a fixed point: on the surface, R(-Rt1) = 0 = r0, not capped again.
-  const DropResult again = stress_drop({rt1, rt1, 0.0}, paper, FailureState::tensile);
+  const DropResult again = stress_drop({rt1, rt1, 0.0}, paper_stress_drop, FailureState::tensile);
   EXPECT_FALSE(again.capped);
-  EXPECT_TRUE(bit_equal(again.stress, {rt1, rt1, 0.0}));
-  EXPECT_EQ(yield_radius(FailureState::tensile, -rt1, paper), 0.0);
-  EXPECT_EQ(yield_radius(FailureState::shear, -rt1, paper), 0.0);
+  EXPECT_TRUE(bit_equal_stress_drop(again.stress, {rt1, rt1, 0.0}));
+  EXPECT_EQ(yield_radius(FailureState::tensile, -rt1, paper_stress_drop), 0.0);
+  EXPECT_EQ(yield_radius(FailureState::shear, -rt1, paper_stress_drop), 0.0);
 }
 
 TEST(StressDrop, IntactInMeanTensionFailsInTensionAndIsCapped) {
-  const DropResult r = stress_drop({40.0, 40.0, 0.0}, paper, FailureState::intact);  // C = -40 < -Rt0
+  const DropResult r = stress_drop({40.0, 40.0, 0.0}, paper_stress_drop, FailureState::intact);  // C = -40 < -Rt0
   EXPECT_EQ(r.event, FailureEvent::tensile);
   EXPECT_TRUE(r.capped);
   EXPECT_EQ(r.r0, 0.0);
@@ -173,27 +173,27 @@ TEST(StressDrop, CapAtTheApexIsShearFailedWhenK1K2AreOne) {
   // k1 = k2 = 1: Rt1 = Rt, the cap point is the apex, on the initial line. A tensile particle is
   // capped only beyond the apex, where the initial line is negative: it is shear-failed in the same
   // call (mode change), so that a second application changes nothing.
-  const Strength m{30.0, 30.0 * deg, 5.0 * deg, 1.0, 1.0};
-  const DropResult r = stress_drop({2 * rt, 2 * rt, 0.0}, m, FailureState::tensile);
+  const Strength m{30.0, 30.0 * deg_stress_drop, 5.0 * deg_stress_drop, 1.0, 1.0};
+  const DropResult r = stress_drop({2 * rt_stress_drop, 2 * rt_stress_drop, 0.0}, m, FailureState::tensile);
   EXPECT_TRUE(r.capped);
   EXPECT_EQ(r.state, FailureState::shear);
   EXPECT_EQ(r.event, FailureEvent::mode_change);
   const DropResult again = stress_drop(r.stress, m, r.state);
-  EXPECT_TRUE(bit_equal(again.stress, r.stress));
+  EXPECT_TRUE(bit_equal_stress_drop(again.stress, r.stress));
   EXPECT_EQ(again.event, FailureEvent::none);
   EXPECT_EQ(again.state, FailureState::shear);
 }
 
 TEST(StressDrop, ZeroRadiusNeverDivides) {
   for (FailureState st : {FailureState::intact, FailureState::tensile, FailureState::shear}) {
-    const DropResult r = stress_drop({-50.0, -50.0, 0.0}, paper, st);  // hydrostatic compression
+    const DropResult r = stress_drop({-50.0, -50.0, 0.0}, paper_stress_drop, st);  // hydrostatic compression
     EXPECT_EQ(r.r0, 0.0);
     EXPECT_EQ(r.k, 1.0);
     EXPECT_EQ(r.r1, 0.0);
     EXPECT_EQ(r.event, FailureEvent::none);
-    EXPECT_TRUE(bit_equal(r.stress, {-50.0, -50.0, 0.0}));
+    EXPECT_TRUE(bit_equal_stress_drop(r.stress, {-50.0, -50.0, 0.0}));
   }
-  const DropResult t = stress_drop({30.0, 30.0, 0.0}, paper, FailureState::shear);  // beyond Rt1
+  const DropResult t = stress_drop({30.0, 30.0, 0.0}, paper_stress_drop, FailureState::shear);  // beyond Rt1
   EXPECT_TRUE(t.capped);
   EXPECT_TRUE(std::isfinite(t.k) && std::isfinite(t.r1));
 }
@@ -204,8 +204,8 @@ TEST(StressDrop, InsideIsBitUntouched) {
   const Stress2 small{-40.1, -42.3, 0.7};  // C = 41.2, r0 = 1.3 < (Rt + C) sin(phi1) = 8.1
   for (auto [in, st] : {std::pair{wide, FailureState::intact}, {wide, FailureState::tensile},
                         {small, FailureState::shear}}) {
-    const DropResult r = stress_drop(in, paper, st);
-    EXPECT_TRUE(bit_equal(r.stress, in));
+    const DropResult r = stress_drop(in, paper_stress_drop, st);
+    EXPECT_TRUE(bit_equal_stress_drop(r.stress, in));
     EXPECT_EQ(r.k, 1.0);
     EXPECT_EQ(r.r1, r.r0);
     EXPECT_EQ(r.event, FailureEvent::none);
@@ -224,14 +224,14 @@ TEST(StressDrop, ExactlyOnTheTensionCutOffStaysIntact) {
   const Mohr mc = mohr_of(at);
   ASSERT_EQ(mc.centre, centre);
   ASSERT_EQ(mc.radius, on);  // sqrt(t^2) = |t| in IEEE arithmetic
-  ASSERT_LT(on, (rt + centre) * std::sin(phi0));
-  const DropResult r = stress_drop(at, paper, FailureState::intact);
+  ASSERT_LT(on, (rt_stress_drop + centre) * std::sin(phi0));
+  const DropResult r = stress_drop(at, paper_stress_drop, FailureState::intact);
   EXPECT_EQ(r.event, FailureEvent::none);
   EXPECT_EQ(r.state, FailureState::intact);
-  EXPECT_TRUE(bit_equal(r.stress, at));
+  EXPECT_TRUE(bit_equal_stress_drop(r.stress, at));
   EXPECT_EQ(r.k, 1.0);
   const Stress2 beyond{10.0, 10.0, std::nextafter(on, 100.0)};
-  const DropResult t = stress_drop(beyond, paper, FailureState::intact);
+  const DropResult t = stress_drop(beyond, paper_stress_drop, FailureState::intact);
   EXPECT_EQ(t.event, FailureEvent::tensile);
   EXPECT_EQ(t.state, FailureState::tensile);
   EXPECT_NEAR(mohr_of(t.stress).radius, centre + rt1, 1e-12);  // onto the residual cut-off
@@ -241,21 +241,21 @@ TEST(StressDrop, ExactlyOnTheTensionCutOffStaysIntact) {
 // particle fails in shear and a tensile-failed one changes mode (SPEC.md §5: "r0 >= the line").
 TEST(StressDrop, ExactlyOnTheInitialLineFailsInShear) {
   const double centre = 40.0;                           // compression 40 MPa: sx = sy = -40
-  const double line = (rt + centre) * std::sin(phi0);  // 45.98, below C + Rt1 = 54.43
+  const double line = (rt_stress_drop + centre) * std::sin(phi0);  // 45.98, below C + Rt1 = 54.43
   const Stress2 at{-40.0, -40.0, line};
   ASSERT_EQ(mohr_of(at).centre, centre);
   ASSERT_EQ(mohr_of(at).radius, line);
   ASSERT_LT(line, centre + rt1);
-  const DropResult intact = stress_drop(at, paper, FailureState::intact);
+  const DropResult intact = stress_drop(at, paper_stress_drop, FailureState::intact);
   EXPECT_EQ(intact.event, FailureEvent::shear);
   EXPECT_EQ(intact.state, FailureState::shear);
-  const DropResult tensile = stress_drop(at, paper, FailureState::tensile);
+  const DropResult tensile = stress_drop(at, paper_stress_drop, FailureState::tensile);
   EXPECT_EQ(tensile.event, FailureEvent::mode_change);
   EXPECT_EQ(tensile.state, FailureState::shear);
-  EXPECT_NEAR(mohr_of(tensile.stress).radius, (rt + centre) * std::sin(phi1), 1e-12);
+  EXPECT_NEAR(mohr_of(tensile.stress).radius, (rt_stress_drop + centre) * std::sin(phi1), 1e-12);
   const Stress2 inside{-40.0, -40.0, std::nextafter(line, 0.0)};
-  EXPECT_EQ(stress_drop(inside, paper, FailureState::intact).event, FailureEvent::none);
-  EXPECT_EQ(stress_drop(inside, paper, FailureState::tensile).event, FailureEvent::none);
+  EXPECT_EQ(stress_drop(inside, paper_stress_drop, FailureState::intact).event, FailureEvent::none);
+  EXPECT_EQ(stress_drop(inside, paper_stress_drop, FailureState::tensile).event, FailureEvent::none);
 }
 
 // A shear-failed particle whose target radius is exactly 0 (C = -Rt1: the residual cut-off's apex)
@@ -264,20 +264,20 @@ TEST(StressDrop, TargetExactlyZeroIsNotCapped) {
   const double centre = -rt1;  // mean in-plane tension Rt1
   const Stress2 at{rt1, rt1, 0.5};  // r0 = 0.5
   ASSERT_EQ(mohr_of(at).centre, centre);
-  ASSERT_EQ(yield_radius(FailureState::shear, centre, paper), 0.0);
-  const DropResult r = stress_drop(at, paper, FailureState::shear);
+  ASSERT_EQ(yield_radius(FailureState::shear, centre, paper_stress_drop), 0.0);
+  const DropResult r = stress_drop(at, paper_stress_drop, FailureState::shear);
   EXPECT_FALSE(r.capped);
   EXPECT_EQ(r.k, 0.0);
   EXPECT_EQ(r.r1, 0.0);
   const double more = std::nextafter(rt1, 100.0);  // C one ulp below -Rt1: the target is negative
   const Stress2 beyond{more, more, 0.5};
-  EXPECT_TRUE(stress_drop(beyond, paper, FailureState::shear).capped);
+  EXPECT_TRUE(stress_drop(beyond, paper_stress_drop, FailureState::shear).capped);
 }
 
 TEST(StressDrop, KClampsToOneWhenNewRadiusIsNotSmaller) {
   // φ1 = φ0 and a circle exactly on the initial line (cut-off not binding): the particle fails
   // (AE event, state shear) but its shear radius equals r0, so the stress is untouched.
-  const Strength m{30.0, 30.0 * deg, 30.0 * deg, 1.0 / 1.8, 0.5};
+  const Strength m{30.0, 30.0 * deg_stress_drop, 30.0 * deg_stress_drop, 1.0 / 1.8, 0.5};
   // Search the uniaxial states near the closed form for one whose rounded r0 equals the rounded
   // line exactly (each ulp of σy moves r0 by about twice what it moves the line, so one is near).
   Stress2 in = uniaxial_at_failure(m);
@@ -293,11 +293,11 @@ TEST(StressDrop, KClampsToOneWhenNewRadiusIsNotSmaller) {
   EXPECT_EQ(r.event, FailureEvent::shear);
   EXPECT_EQ(r.state, FailureState::shear);
   EXPECT_EQ(r.k, 1.0);
-  EXPECT_TRUE(bit_equal(r.stress, in));
+  EXPECT_TRUE(bit_equal_stress_drop(r.stress, in));
 }
 
 template <class F>
-void expect_field(F&& call, const char* field) {
+void expect_field_stress_drop(F&& call, const char* field) {
   try {
     call();
     ADD_FAILURE() << "accepted bad " << field;
@@ -307,11 +307,11 @@ void expect_field(F&& call, const char* field) {
 }
 
 void expect_stress_field(const Stress2& s, const char* field) {
-  expect_field([&] { stress_drop(s, paper, FailureState::intact); }, field);
+  expect_field_stress_drop([&] { stress_drop(s, paper_stress_drop, FailureState::intact); }, field);
 }
 
 void expect_strength_field(double c, double p0, double p1, double r1, double r2, const char* field) {
-  expect_field([&] { Strength(c, p0, p1, r1, r2); }, field);
+  expect_field_stress_drop([&] { Strength(c, p0, p1, r1, r2); }, field);
 }
 
 TEST(StressDrop, InvalidInputNamesTheField) {
@@ -324,7 +324,7 @@ TEST(StressDrop, InvalidInputNamesTheField) {
   for (double c : {0.0, -1.0, nan, inf}) expect_strength_field(c, phi0, phi1, k1, k2, "c");
   for (double p : {0.0, -0.1, std::numbers::pi / 2, 2.0, nan})
     expect_strength_field(30.0, p, std::min(phi1, 0.01), k1, k2, "phi0");
-  for (double p : {0.0, -0.1, 31.0 * deg, nan}) expect_strength_field(30.0, phi0, p, k1, k2, "phi1");
+  for (double p : {0.0, -0.1, 31.0 * deg_stress_drop, nan}) expect_strength_field(30.0, phi0, p, k1, k2, "phi1");
   for (double k : {0.0, -0.5, 1.0000001, nan}) {
     expect_strength_field(30.0, phi0, phi1, k, k2, "k1");
     expect_strength_field(30.0, phi0, phi1, k1, k, "k2");
@@ -334,14 +334,14 @@ TEST(StressDrop, InvalidInputNamesTheField) {
   expect_strength_field(30.0, phi0, nan, 0.0, k2, "phi1");
   expect_strength_field(30.0, phi0, phi1, 2.0, 0.0, "k1");
   EXPECT_NO_THROW(stress_drop(ok, Strength(30.0, phi0, phi0, 1.0, 1.0), FailureState::intact));
-  EXPECT_NO_THROW(stress_drop(ok, paper, FailureState::intact));
+  EXPECT_NO_THROW(stress_drop(ok, paper_stress_drop, FailureState::intact));
 }
 
 // The map reads the friction only as the trigonometry the Strength took, once, of its angles: the
 // same doubles the solver used when it took them itself, so the goldens did not move.
 TEST(StressDrop, StrengthCarriesTheTrigonometryOfItsAngles) {
   for (const double degrees : {30.0, 5.0, 17.3, 44.999, 89.9}) {
-    const double a = degrees * deg;
+    const double a = degrees * deg_stress_drop;
     const Strength m(12.5, a, a, 0.25, 0.75);
     EXPECT_EQ(std::bit_cast<std::uint64_t>(m.tan_phi0()), std::bit_cast<std::uint64_t>(std::tan(a)));
     EXPECT_EQ(std::bit_cast<std::uint64_t>(m.sin_phi0()), std::bit_cast<std::uint64_t>(std::sin(a)));
@@ -350,28 +350,28 @@ TEST(StressDrop, StrengthCarriesTheTrigonometryOfItsAngles) {
     EXPECT_EQ(m.k1(), 0.25);
     EXPECT_EQ(m.k2(), 0.75);
   }
-  EXPECT_EQ(paper.sin_phi1(), std::sin(phi1));
-  EXPECT_NE(paper.sin_phi0(), paper.sin_phi1());
+  EXPECT_EQ(paper_stress_drop.sin_phi1(), std::sin(phi1));
+  EXPECT_NE(paper_stress_drop.sin_phi0(), paper_stress_drop.sin_phi1());
 }
 
 // The solver's per-particle strength: another cohesion, everything else as it was, and the map on
 // it equals the map on a Strength built with that cohesion from the start.
 TEST(StressDrop, WithCohesionChangesOnlyTheCohesion) {
-  const Strength twice = paper.with_cohesion(60.0), direct(60.0, phi0, phi1, k1, k2);
+  const Strength twice = paper_stress_drop.with_cohesion(60.0), direct(60.0, phi0, phi1, k1, k2);
   EXPECT_EQ(twice.cohesion(), 60.0);
-  EXPECT_EQ(paper.cohesion(), 30.0);
-  EXPECT_EQ(twice.tan_phi0(), paper.tan_phi0());
-  EXPECT_EQ(twice.sin_phi0(), paper.sin_phi0());
-  EXPECT_EQ(twice.sin_phi1(), paper.sin_phi1());
-  EXPECT_EQ(twice.k1(), paper.k1());
-  EXPECT_EQ(twice.k2(), paper.k2());
+  EXPECT_EQ(paper_stress_drop.cohesion(), 30.0);
+  EXPECT_EQ(twice.tan_phi0(), paper_stress_drop.tan_phi0());
+  EXPECT_EQ(twice.sin_phi0(), paper_stress_drop.sin_phi0());
+  EXPECT_EQ(twice.sin_phi1(), paper_stress_drop.sin_phi1());
+  EXPECT_EQ(twice.k1(), paper_stress_drop.k1());
+  EXPECT_EQ(twice.k2(), paper_stress_drop.k2());
   // C = 130, r0 = 120.1 > (Rt + C) sin φ0 = 116.96 at c = 60 MPa: a shear failure when intact.
   const Stress2 in{-10.0, -250.0, 5.0};
   EXPECT_EQ(stress_drop(in, twice, FailureState::intact).event, FailureEvent::shear);
-  EXPECT_EQ(stress_drop(in, paper, FailureState::intact).event, FailureEvent::shear);
+  EXPECT_EQ(stress_drop(in, paper_stress_drop, FailureState::intact).event, FailureEvent::shear);
   for (FailureState st : {FailureState::intact, FailureState::tensile, FailureState::shear}) {
     const DropResult a = stress_drop(in, twice, st), b = stress_drop(in, direct, st);
-    EXPECT_TRUE(bit_equal(a.stress, b.stress));
+    EXPECT_TRUE(bit_equal_stress_drop(a.stress, b.stress));
     EXPECT_EQ(a.state, b.state);
     EXPECT_EQ(a.event, b.event);
   }

@@ -32,7 +32,7 @@ json result(double m, double peak, double strain, int ae_before, int ae_total, i
   return r;
 }
 
-std::map<std::string, Check> by_name(const std::vector<Check>& checks) {
+std::map<std::string, Check> by_name_trends(const std::vector<Check>& checks) {
   std::map<std::string, Check> out;
   for (const auto& c : checks) out[c.name] = c;
   return out;
@@ -54,7 +54,7 @@ const char* directional[] = {"trend.peak_stress_rises",  "trend.peak_strain_rise
                              "trend.ae_total_falls",     "trend.ae_rate_max_rises", "trend.scatter_outside_band_falls"};
 
 TEST(Trends, EachPassesInThePapersDirection) {
-  const auto c = by_name(trend_checks(as_in_the_paper()));
+  const auto c = by_name_trends(trend_checks(as_in_the_paper()));
   for (const char* name : directional) {
     ASSERT_TRUE(c.count(name)) << name;
     EXPECT_TRUE(c.at(name).pass) << name << ": " << c.at(name).note;
@@ -66,7 +66,7 @@ TEST(Trends, EachPassesInThePapersDirection) {
 }
 
 TEST(Trends, EachFailsInTheOppositeDirection) {
-  const auto c = by_name(trend_checks(reversed()));
+  const auto c = by_name_trends(trend_checks(reversed()));
   for (const char* name : directional) {
     ASSERT_TRUE(c.count(name)) << name;
     EXPECT_FALSE(c.at(name).pass) << name << ": " << c.at(name).note;
@@ -78,28 +78,28 @@ TEST(Trends, EachFailsInTheOppositeDirection) {
 TEST(Trends, ShareCountsConsecutivePairs) {
   auto rs = as_in_the_paper();
   rs[0]["summary"]["peak_stress_MPa"] = 30.0;  // scheme 3 (m = 4) below scheme 2: 2 of 3 pairs rise
-  const auto c = by_name(trend_checks(rs));
+  const auto c = by_name_trends(trend_checks(rs));
   EXPECT_NEAR(c.at("trend.peak_stress_rises").measured, 2.0 / 3.0, 1e-15);
   EXPECT_FALSE(c.at("trend.peak_stress_rises").pass);
   rs[0]["summary"]["peak_stress_MPa"] = 32.3;  // equal to scheme 2: not a rise
-  EXPECT_NEAR(by_name(trend_checks(rs)).at("trend.peak_stress_rises").measured, 2.0 / 3.0, 1e-15);
+  EXPECT_NEAR(by_name_trends(trend_checks(rs)).at("trend.peak_stress_rises").measured, 2.0 / 3.0, 1e-15);
 }
 
 TEST(Trends, MaxRateBeforeThePeakFails) {
   auto rs = as_in_the_paper();
   rs[2]["summary"]["ae_rate_max_strain"] = 1.0e-3;  // scheme 4's maximum rate before its peak
-  const auto c = by_name(trend_checks(rs));
+  const auto c = by_name_trends(trend_checks(rs));
   EXPECT_NEAR(c.at("trend.ae_rate_max_after_peak").measured, 0.75, 1e-15);
   EXPECT_FALSE(c.at("trend.ae_rate_max_after_peak").pass);
 }
 
 TEST(Trends, PrePeakShareOrder) {
   // Shares 336/929 = 0.362, 260/742 = 0.350, 137/672 = 0.204, 68/602 = 0.113: largest scheme 1, not 2.
-  const auto c = by_name(trend_checks(as_in_the_paper()));
+  const auto c = by_name_trends(trend_checks(as_in_the_paper()));
   EXPECT_EQ(c.at("trend.pre_peak_share_order").measured, 1.0);
   auto rs = as_in_the_paper();
   rs[3]["summary"]["ae_before_peak"] = 300;  // scheme 2: 300/742 = 0.404, now the largest
-  EXPECT_EQ(by_name(trend_checks(rs)).at("trend.pre_peak_share_order").measured, 2.0);
+  EXPECT_EQ(by_name_trends(trend_checks(rs)).at("trend.pre_peak_share_order").measured, 2.0);
 }
 
 TEST(Trends, MainBandOnTheSyntheticLattice) {
@@ -193,7 +193,7 @@ json sane_result() {
 }
 
 TEST(RunSanity, AllPassOnAConsistentResult) {
-  const auto c = by_name(run_sanity_checks(sane_result(), "s1"));
+  const auto c = by_name_trends(run_sanity_checks(sane_result(), "s1"));
   for (const char* name : {"s1.ae_equals_failed", "s1.ae_equals_events", "s1.ae_within_particles",
                            "s1.pre_peak_modulus", "s1.peak_below_elastic_line", "s1.main_band_spans"}) {
     ASSERT_TRUE(c.count(name)) << name;
@@ -204,7 +204,7 @@ TEST(RunSanity, AllPassOnAConsistentResult) {
 
 TEST(RunSanity, EachCheckFailsOnItsInconsistency) {
   auto fails = [](const json& r, const std::string& name) {
-    const auto c = by_name(run_sanity_checks(r, "s1"));
+    const auto c = by_name_trends(run_sanity_checks(r, "s1"));
     return c.count(name) && !c.at(name).pass;
   };
   json r = sane_result();

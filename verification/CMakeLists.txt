@@ -52,7 +52,7 @@ if(ROCKSPH_HARNESS_OPTIMIZATION)
   # The compiler macros in every output's provenance are those of the build's level (CMakeLists.txt);
   # no precompiled header for this file, whose level differs from its library's.
   set_source_files_properties(documents/provenance.cpp PROPERTIES COMPILE_OPTIONS "${CMAKE_CXX_FLAGS_RELEASE}"
-                              SKIP_PRECOMPILE_HEADERS ON)
+                              SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 if(ROCKSPH_MPI)
   target_compile_definitions(rocksph PRIVATE ROCKSPH_WITH_MPI=1)

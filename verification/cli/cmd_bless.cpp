@@ -144,7 +144,7 @@ int bless(const BlessOpts& o) {
   return 0;
 }
 
-const bool registered = register_command(
+const bool registered_bless = register_command(
     "bless", "Re-run the paper's schemes and write their goldens (a person, with a reason; refused under CI)",
     [](CLI::App& sub) -> std::function<int()> {
       auto o = std::make_shared<BlessOpts>();

@@ -10,7 +10,7 @@
 namespace rocksph::cli {
 namespace {
 
-const bool registered = register_command(
+const bool registered_compare = register_command(
     "compare", "Compare a result.json with a golden under the reviewed tolerances (exit 0 pass, 1 moved, 2 bad input)",
     [](CLI::App& sub) -> std::function<int()> {
       auto result = std::make_shared<std::string>();

@@ -26,7 +26,7 @@ struct ConvergeOpts {
   std::optional<std::string> old_h_dx;
 };
 
-void say(const std::string& line) { std::cerr << "converge: " << line << "\n" << std::flush; }
+const Say say_converge = progress_to_stderr("converge");
 
 // convergence.json, convergence.md and the figures.
 void write_study(const fs::path& out, const ojson& doc) {
@@ -35,17 +35,17 @@ void write_study(const fs::path& out, const ojson& doc) {
   std::string md = "# " + sec.title + "\n\n" + sec.markdown;
   for (const auto& fig : sec.figures) md += "![" + fig.filename().string() + "](figures/" + fig.filename().string() + ")\n\n";
   write_file_atomic(out / "convergence.md", md);
-  say("wrote " + (out / "convergence.json").string() + " and " + (out / "convergence.md").string());
+  say_converge("wrote " + (out / "convergence.json").string() + " and " + (out / "convergence.md").string());
   for (const auto& line : doc["summary"]) std::cout << line.get<std::string>() << "\n";
 }
 
 int converge_command(const ConvergeOpts& o) {
   if (o.old_h_dx) throw InputError("--h-dx", "renamed: give --other-h-spacings (the spacings of the other h/dx)");
-  write_study(o.study.out, run_convergence_study(o.study, say));
+  write_study(o.study.out, run_convergence_study(o.study, say_converge));
   return 0;
 }
 
-const bool registered = register_command(
+const bool registered_converge = register_command(
     "converge", "Refine the lattice: elastic and failure quantities against dx and h/dx (solution verification)",
     [](CLI::App& sub) {
       auto opts = std::make_shared<ConvergeOpts>();

@@ -47,7 +47,7 @@ using ordered_json = nlohmann::ordered_json;
 using Record = rocksph::DropRecord;
 using rocksph::drop_answer;
 
-struct Opts {
+struct DropOpts {
   Record defaults;  // sx, sy, txy, c are set from the options in single mode only
   std::string rule = std::string(rocksph::failure_rules().front().name);
   CLI::Option* stress_opts[4] = {};
@@ -149,7 +149,7 @@ const CLI::Validator decimal_number(
     [](std::string& s) { return rocksph::decimal_number_text(s) ? std::string() : "\"" + s.substr(0, 40) + "\" is not a decimal number"; },
     "NUMBER");
 
-int run_single(const Opts& o) {
+int run_single(const DropOpts& o) {
   static const char* names[] = {"sx", "sy", "txy", "c"};
   for (int i = 0; i < 4; ++i)
     if (o.stress_opts[i]->count() == 0) throw InputError(names[i], "required (or use --batch)");
@@ -157,10 +157,10 @@ int run_single(const Opts& o) {
   return 0;
 }
 
-const bool registered = rocksph::cli::register_command(
+const bool registered_drop = rocksph::cli::register_command(
     "drop", "Apply the stress-drop map to one stress (MPa, tension-positive) or a JSON Lines stream",
     [](CLI::App& sub) {
-      auto o = std::make_shared<Opts>();
+      auto o = std::make_shared<DropOpts>();
       Record& d = o->defaults;
       o->stress_opts[0] = sub.add_option("--sx", d.sx, "sigma_x, MPa, tension-positive")->check(decimal_number);
       o->stress_opts[1] = sub.add_option("--sy", d.sy, "sigma_y, MPa, tension-positive")->check(decimal_number);

@@ -115,7 +115,7 @@ void write_ensemble_report(const EnsemblePlan& p, const fs::path& out, const nlo
   write_report(in, out / "report");
 }
 
-void say(const std::string& line) { std::cerr << "ensemble: " << line << "\n" << std::flush; }
+const Say say_ensemble = progress_to_stderr("ensemble");
 
 void say_plan(const Plan& plan, std::size_t todo, const Comm& comm, int jobs) {
   const auto& p = plan.plan;
@@ -128,8 +128,8 @@ void say_plan(const Plan& plan, std::size_t todo, const Comm& comm, int jobs) {
                 p.base.numerics.steps, p.runs.size() - todo, todo,
                 comm.active() ? (std::to_string(comm.size()) + " MPI ranks x " + std::to_string(jobs) + " job(s)").c_str()
                               : (std::to_string(jobs) + " job(s)").c_str());
-  say(line);
-  for (const auto& r : plan.redo_reasons) say("redo " + r);
+  say_ensemble(line);
+  for (const auto& r : plan.redo_reasons) say_ensemble("redo " + r);
 }
 
 // The trends' verdicts, one line each, with every comparison's.
@@ -158,7 +158,7 @@ void write_documents(const EnsembleOpts& o, const EnsemblePlan& p, const std::ve
   std::snprintf(line, sizeof line, "%zu runs done in %.1f s (%.3g M particle-steps/s), %zu kept; wrote %s",
                 todo.size(), rec.wall_seconds, rec.wall_seconds > 0 ? rec.work_done / rec.wall_seconds * 1e-6 : 0.0,
                 p.runs.size() - todo.size(), (fs::path(o.out) / "ensemble.json").c_str());
-  say(line);
+  say_ensemble(line);
   say_trends(ensemble);
 }
 
@@ -188,7 +188,7 @@ int ensemble_command(const EnsembleOpts& o) {
   exec.threads = threads;
   exec.provenance = prov;
   exec.host = host_name();
-  if (root && !o.quiet) exec.say = say;
+  if (root && !o.quiet) exec.say = say_ensemble;
   EnsembleRecord rec;
   try {
     rec.done = execute_ensemble(todo, o.out, exec, transport_of(comm));
@@ -206,7 +206,7 @@ int ensemble_command(const EnsembleOpts& o) {
   return 0;
 }
 
-const bool registered = register_command(
+const bool registered_ensemble = register_command(
     "ensemble",
     "Run the schemes over many Weibull seeds (local jobs or MPI) and judge the paper's trends with confidence",
     [](CLI::App& sub) {

@@ -46,7 +46,7 @@ struct GateOpts {
   bool quiet = false;
 };
 
-void say(const std::string& line) { std::cerr << "gate: " << line << "\n" << std::flush; }
+const Say say_gate = progress_to_stderr("gate");
 
 GateRequest request_of(const GateOpts& o) {
   if (o.old_batch) throw InputError("--batch", "renamed: give --seeds-per-look (seeds added per look with --max-seeds)");
@@ -106,7 +106,7 @@ int gate_command(const GateOpts& o) {
     if (!todo) return 0;
     planned_runs = plan.runs.size();
     if (root && !o.quiet)
-      say("look " + std::to_string(look + 1) + " of " + std::to_string(setup.looks.size()) + ": " +
+      say_gate("look " + std::to_string(look + 1) + " of " + std::to_string(setup.looks.size()) + ": " +
           std::to_string(plan.schemes.size()) + " schemes x " + std::to_string(plan.seeds.size()) + " seeds, " +
           std::to_string(plan.runs.size() - todo->size()) + " runs complete, " + std::to_string(todo->size()) +
           " to do on " + std::to_string(jobs) + " job(s)" +
@@ -115,7 +115,7 @@ int gate_command(const GateOpts& o) {
     exec.jobs = jobs;
     exec.provenance = prov;
     exec.host = host_name();
-    if (root && !o.quiet) exec.say = say;
+    if (root && !o.quiet) exec.say = say_gate;
     int go_on = 0;
     try {
       execute_ensemble(*todo, runs, exec, transport_of(comm));
@@ -124,7 +124,7 @@ int gate_command(const GateOpts& o) {
         looks.push_back(judge_gate_look(setup, look, plan, runs, members));
         const GateLook& l = looks.back();
         if (!o.quiet)
-          say("look " + std::to_string(look + 1) + " on " + std::to_string(l.seeds) + " seeds: " +
+          say_gate("look " + std::to_string(look + 1) + " on " + std::to_string(l.seeds) + " seeds: " +
               cell_verdict_name(l.overall) + " (" + verdict_counts_text(l) + ")");
         go_on = gate_goes_on(setup, look, l);
       }
@@ -144,11 +144,11 @@ int gate_command(const GateOpts& o) {
   rec.wall_seconds = std::chrono::duration<double>(clock_type::now() - start).count();
   write_gate_documents(rec, prov, out);
   std::cout << gate_table(rec) << std::flush;
-  if (!o.quiet) say("wrote " + (out / "gate.json").string() + ", gate.md, gate.junit.xml");
+  if (!o.quiet) say_gate("wrote " + (out / "gate.json").string() + ", gate.md, gate.junit.xml");
   return rec.exit_status;
 }
 
-const bool registered = register_command(
+const bool registered_gate = register_command(
     "gate",
     "Judge the build (and a --config change) against the golden ensemble, per scheme and metric, with "
     "measured error rates",

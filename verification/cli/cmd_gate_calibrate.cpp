@@ -27,7 +27,7 @@ struct CalibrateOpts {
   std::string golden, margins, pool = "out/calibration", out, archive;
 };
 
-void say(const std::string& line) { std::cerr << "gate-calibrate: " << line << "\n" << std::flush; }
+const Say say_gate_calibrate = progress_to_stderr("gate-calibrate");
 
 int calibrate_command(const CalibrateOpts& o) {
   CalibrationRequest r = o.request;
@@ -38,13 +38,13 @@ int calibrate_command(const CalibrateOpts& o) {
   r.archive = o.archive;
   const fs::path out = o.out.empty() ? fs::path(o.pool) / "gate_calibration.json" : fs::path(o.out);
   if (!o.out.empty()) check_can_write_file(out, "--out");  // before the runs and trials, not after
-  const nlohmann::ordered_json doc = run_calibration(r, say);
+  const nlohmann::ordered_json doc = run_calibration(r, say_gate_calibrate);
   write_file_atomic(out, ensemble_json_text(doc));
-  say("wrote " + out.string());
+  say_gate_calibrate("wrote " + out.string());
   return 0;
 }
 
-const bool registered = register_command(
+const bool registered_gate_calibrate = register_command(
     "gate-calibrate", "Measure the gate's false-alarm rate and power over independent realisations (long)",
     [](CLI::App& sub) {
       auto opts = std::make_shared<CalibrateOpts>();

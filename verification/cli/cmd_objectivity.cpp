@@ -43,7 +43,7 @@ int objectivity_command(const ObjectivityOpts& o) {
   return 0;
 }
 
-const bool registered = register_command(
+const bool registered_objectivity = register_command(
     "objectivity", "Mesh-objectivity verdicts per failure rule, path and quantity, from one convergence study per rule",
     [](CLI::App& sub) {
       auto o = std::make_shared<ObjectivityOpts>();

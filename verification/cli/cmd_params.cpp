@@ -7,7 +7,7 @@
 namespace rocksph::cli {
 namespace {
 
-const bool registered = register_command(
+const bool registered_params = register_command(
     "params", "List every run parameter (config key, kind, default, unit, range) as a Markdown table",
     [](CLI::App&) -> std::function<int()> {
       return [] {

@@ -42,7 +42,7 @@ namespace {
 namespace fs = std::filesystem;
 using clock_type = std::chrono::steady_clock;
 
-struct Opts {
+struct ReproduceOpts {
   std::string out = "out/report";
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::string golden_dir;  // default: golden/ of the reference folder
@@ -108,7 +108,7 @@ int verdict(const ReportInputs& in, const fs::path& out) {
   return 1;
 }
 
-int reproduce(const Opts& o) {
+int reproduce(const ReproduceOpts& o) {
   if (o.jobs < 1) throw InputError("--jobs", "must be >= 1");
   if (o.ensemble_seeds < 0) throw InputError("--ensemble-seeds", "must be >= 0");
   const RunParams base = o.config.empty() ? RunParams{} : load_config(o.config);
@@ -179,10 +179,10 @@ int reproduce(const Opts& o) {
   return verdict(in, out);
 }
 
-const bool registered = register_command(
+const bool registered_reproduce = register_command(
     "reproduce", "Re-run the paper's four schemes, check them, and write the reproducibility report",
     [](CLI::App& sub) {
-      auto o = std::make_shared<Opts>();
+      auto o = std::make_shared<ReproduceOpts>();
       add_reference_option(sub);
       add_out_option(sub, o->out, "Report folder")->capture_default_str();
       add_jobs_option(sub, o->jobs, "Runs at once (each single-threaded)")->capture_default_str();

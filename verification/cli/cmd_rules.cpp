@@ -11,7 +11,7 @@
 namespace rocksph::cli {
 namespace {
 
-const bool registered = register_command(
+const bool registered_rules = register_command(
     "rules", "List every failure rule (material.rule) with its meaning, invariant, source and parameters",
     [](CLI::App& sub) -> std::function<int()> {
       auto names = std::make_shared<bool>(false);

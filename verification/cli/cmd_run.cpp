@@ -108,7 +108,7 @@ int run_command(const RunOpts& o) {
 }
 
 // --- 1. Parse the options. -------------------------------------------------------------------------
-const bool registered = register_command(
+const bool registered_run = register_command(
     "run", "Run one specimen (scheme 1-4 or Weibull shape m) and write result.json, curve.csv, ae.csv",
     [](CLI::App& sub) {
       auto o = std::make_shared<RunOpts>();

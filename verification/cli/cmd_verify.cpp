@@ -1,6 +1,6 @@
 // rocksph verify: run the verification checks, print a table, optionally write them as JSON.
 // Exit 0 when every check passes, 1 otherwise. Each suite of checks is one option-gated block in
-// collect_checks(); a new suite (e.g. --trends) adds its option to Opts and one block there.
+// collect_checks(); a new suite (e.g. --trends) adds its option to VerifyOpts and one block there.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -22,7 +22,7 @@
 
 namespace {
 
-struct Opts {
+struct VerifyOpts {
   std::string json_path;  // empty: no JSON file
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool analytic_only = false;
@@ -36,7 +36,7 @@ nlohmann::json load_result(const std::string& path) {
   return rocksph::read_result(p);
 }
 
-std::vector<rocksph::Check> collect_checks(const Opts& o) {
+std::vector<rocksph::Check> collect_checks(const VerifyOpts& o) {
   std::vector<rocksph::Check> checks = rocksph::analytic_checks();
   if (!o.analytic_only && o.trends.empty()) {
     std::vector<rocksph::Check> elastic = rocksph::elastic_checks(o.threads);
@@ -58,7 +58,7 @@ std::vector<rocksph::Check> collect_checks(const Opts& o) {
   return checks;
 }
 
-int run_verify(const Opts& o) {
+int run_verify(const VerifyOpts& o) {
   if (o.threads < 1) throw rocksph::InputError("threads", "must be >= 1");
   const std::vector<rocksph::Check> checks = collect_checks(o);
   std::cout << rocksph::format_check_table(checks);
@@ -73,10 +73,10 @@ int run_verify(const Opts& o) {
   return rocksph::all_pass(checks) ? 0 : 1;
 }
 
-const bool registered = rocksph::cli::register_command(
+const bool registered_verify = rocksph::cli::register_command(
     "verify", "Run the verification checks (analytic stress-drop cases, elastic wave and modulus checks)",
     [](CLI::App& sub) {
-      auto opts = std::make_shared<Opts>();
+      auto opts = std::make_shared<VerifyOpts>();
       rocksph::cli::add_reference_option(sub);
       sub.add_option("--json", opts->json_path, "Also write the checks as JSON to FILE (atomically)")
           ->type_name("FILE");

@@ -2,6 +2,7 @@
 // Subcommands register themselves, so that each lives in its own file (cmd_NAME.cpp).
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <iostream>
 #include <string>
 
 #include "verification/documents/reference_dir.hpp"
@@ -13,6 +14,12 @@ namespace rocksph::cli {
 using Configure = std::function<std::function<int()>(CLI::App& sub)>;
 
 bool register_command(const char* name, const char* description, Configure configure);
+
+// A long command's progress: each line to stderr as "COMMAND: line", flushed.
+using Say = std::function<void(const std::string&)>;
+inline Say progress_to_stderr(const char* command) {
+  return [command](const std::string& line) { std::cerr << command << ": " << line << "\n" << std::flush; };
+}
 
 // --reference DIR, for every command that reads reference data: the folder to read it from (before
 // $ROCKSPH_REFERENCE_DIR, the installed data and the source tree; verification/documents/reference_dir.hpp).

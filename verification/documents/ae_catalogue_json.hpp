@@ -5,6 +5,7 @@
 // magnitudes are M = (2/3) log10(E) − 3.2 with E in J/m, a convention that offsets every M alike and
 // leaves the b-value unchanged (SPEC.md §11).
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -12,6 +13,18 @@
 #include "solver/run.hpp"
 
 namespace rocksph {
+
+// What result.json and the catalogue share: lengths in mm, columns as arrays, one refusal.
+inline constexpr double mm_per_m = 1e3;
+template <class F>
+nlohmann::json json_column(std::size_t n, F f) {
+  nlohmann::json a = nlohmann::json::array();
+  a.get_ref<nlohmann::json::array_t&>().reserve(n);
+  for (std::size_t i = 0; i < n; ++i) a.push_back(f(i));
+  return a;
+}
+// InputError("result", "PATH: what").
+[[noreturn]] void refuse_result(const std::filesystem::path& path, const std::string& what);
 
 // "energy": columns step, wall_work_J_per_m, kinetic_J_per_m, elastic_J_per_m, drops_J_per_m,
 // drop_lag_J_per_m, viscous_J_per_m, residual_J_per_m (EnergySample, solver/run.hpp).

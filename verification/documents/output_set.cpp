@@ -21,7 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string errno_text(int err) { return std::strerror(err); }
 
 // The prefix of every staging folder of `dir`, beside it: ".NAME.rocksph-".
 std::string staging_prefix(const fs::path& dir) { return "." + dir.filename().string() + ".rocksph-"; }
@@ -63,7 +62,7 @@ void carry(const fs::path& from, const fs::path& to) {
 OutputLock::OutputLock(const fs::path& dir, const char* option) {
   const fs::path file = dir / file_name;
   fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0666);
-  if (fd_ < 0) throw InputError(option, "cannot write into " + dir.string() + " (" + file.string() + ": " + errno_text(errno) + ")");
+  if (fd_ < 0) throw InputError(option, "cannot write into " + dir.string() + " (" + file.string() + ": " + std::strerror(errno) + ")");
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;
     char buf[32] = {};
@@ -74,7 +73,7 @@ OutputLock::OutputLock(const fs::path& dir, const char* option) {
     if (err == EWOULDBLOCK)
       throw InputError(option, dir.string() + " is being written by another rocksph process" +
                                    (pid > 0 ? " (pid " + std::to_string(pid) + ")" : std::string()));
-    throw InputError(option, "cannot lock " + file.string() + ": " + errno_text(err));
+    throw InputError(option, "cannot lock " + file.string() + ": " + std::strerror(err));
   }
   // Who holds the lock, for the message of the process that is refused.
   const std::string pid = std::to_string(::getpid()) + "\n";
@@ -103,7 +102,7 @@ OutputSet::OutputSet(const fs::path& dir, std::vector<std::string> members, cons
   std::string tmpl = (parent / (prefix + "new.XXXXXX")).string();
   if (::mkdtemp(tmpl.data()) == nullptr)
     throw InputError(option, "cannot write into " + dir.string() + " (a staging folder beside it, in " +
-                                 parent.string() + ": " + errno_text(errno) + ")");
+                                 parent.string() + ": " + std::strerror(errno) + ")");
   staging_ = tmpl;
   // mkdtemp makes it 0700; the swapped-in folder keeps the mode DIR had.
   fs::permissions(staging_, fs::status(dir_).permissions(), ec);
@@ -147,7 +146,7 @@ void OutputSet::commit() {
   if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, dir_.c_str(), RENAME_EXCHANGE) != 0) {
     const int err = errno;
     if (err != EINVAL && err != ENOSYS)
-      throw std::runtime_error("cannot swap " + staging_.string() + " into " + dir_.string() + ": " + errno_text(err));
+      throw std::runtime_error("cannot swap " + staging_.string() + " into " + dir_.string() + ": " + std::strerror(err));
     // A file system without the exchange: two renames, DIR missing for an instant in between (the old
     // set stays beside it, and the next OutputSet on DIR finds it).
     const fs::path old = dir_.parent_path() / (staging_prefix(dir_) + "old." + std::to_string(::getpid()));

@@ -19,7 +19,6 @@ namespace {
 
 // Pa -> MPa by division: 3.1e6 / 1e6 gives 3.1, where 3.1e6 * 1e-6 gives 3.0999999999999996.
 constexpr double Pa_per_MPa = 1e6;
-constexpr double mm = 1e3;    // m -> mm
 
 // Shortest representation that reads back to the same double.
 void append_number(std::string& out, double v) {
@@ -50,14 +49,6 @@ void check_particles(const Particles& p) {
     throw std::runtime_error("final state: particle arrays of different lengths");
 }
 
-template <class F>
-nlohmann::json column(std::size_t n, F f) {
-  nlohmann::json a = nlohmann::json::array();
-  a.get_ref<nlohmann::json::array_t&>().reserve(n);
-  for (std::size_t i = 0; i < n; ++i) a.push_back(f(i));
-  return a;
-}
-
 void pretty(std::string& out, const nlohmann::json& j, int indent) {
   const std::string pad(static_cast<std::size_t>(indent) + 2, ' ');
   if (j.is_object() && !j.empty()) {
@@ -84,14 +75,10 @@ void pretty(std::string& out, const nlohmann::json& j, int indent) {
   }
 }
 
-[[noreturn]] void bad(const std::filesystem::path& path, const std::string& what) {
-  throw InputError("result", path.string() + ": " + what);
-}
-
 const nlohmann::json& need(const std::filesystem::path& path, const nlohmann::json& obj, const std::string& prefix,
                            const char* key) {
   auto it = obj.find(key);
-  if (it == obj.end()) bad(path, "missing key \"" + prefix + key + "\"");
+  if (it == obj.end()) refuse_result(path, "missing key \"" + prefix + key + "\"");
   return *it;
 }
 
@@ -100,13 +87,13 @@ const nlohmann::json& need(const std::filesystem::path& path, const nlohmann::js
 const nlohmann::json& need_number(const std::filesystem::path& path, const nlohmann::json& obj, const std::string& prefix,
                                   const char* key) {
   const auto& v = need(path, obj, prefix, key);
-  if (!v.is_number()) bad(path, "\"" + prefix + key + "\" must be a number (got " + json_echo(v) + ")");
+  if (!v.is_number()) refuse_result(path, "\"" + prefix + key + "\" must be a number (got " + json_echo(v) + ")");
   return v;
 }
 
 const nlohmann::json& need_object(const std::filesystem::path& path, const nlohmann::json& obj, const char* key) {
   const auto& v = need(path, obj, "", key);
-  if (!v.is_object()) bad(path, "\"" + std::string(key) + "\" must be an object");
+  if (!v.is_object()) refuse_result(path, "\"" + std::string(key) + "\" must be an object");
   return v;
 }
 
@@ -115,10 +102,10 @@ long need_columns(const std::filesystem::path& path, const nlohmann::json& obj, 
                   std::initializer_list<const char*> keys, long n) {
   for (const char* k : keys) {
     const auto& v = need(path, obj, prefix, k);
-    if (!v.is_array()) bad(path, "\"" + prefix + k + "\" must be an array");
+    if (!v.is_array()) refuse_result(path, "\"" + prefix + k + "\" must be an array");
     if (n < 0) n = static_cast<long>(v.size());
     if (static_cast<long>(v.size()) != n)
-      bad(path, "\"" + prefix + k + "\" has " + std::to_string(v.size()) + " entries, expected " + std::to_string(n));
+      refuse_result(path, "\"" + prefix + k + "\" has " + std::to_string(v.size()) + " entries, expected " + std::to_string(n));
   }
   return n;
 }
@@ -160,16 +147,16 @@ nlohmann::json result_to_json(const RunResult& r, const nlohmann::json& provenan
                       {"particle_steps_per_second", r.particle_steps_per_second},
                       {"threads", r.threads}};
   const auto& c = r.curve;
-  j["curve"] = {{"step", column(c.size(), [&](std::size_t i) { return c[i].step; })},
-                {"strain", column(c.size(), [&](std::size_t i) { return c[i].strain; })},
-                {"stress_MPa", column(c.size(), [&](std::size_t i) { return c[i].stress / Pa_per_MPa; })}};
+  j["curve"] = {{"step", json_column(c.size(), [&](std::size_t i) { return c[i].step; })},
+                {"strain", json_column(c.size(), [&](std::size_t i) { return c[i].strain; })},
+                {"stress_MPa", json_column(c.size(), [&](std::size_t i) { return c[i].stress / Pa_per_MPa; })}};
   const auto& a = r.ae;
   j["ae"] = {{"bin_steps", r.params.numerics.ae_bin},
-             {"step_end", column(a.size(), [&](std::size_t i) { return a[i].step_end; })},
-             {"strain", column(a.size(), [&](std::size_t i) { return a[i].strain; })},
-             {"events", column(a.size(), [&](std::size_t i) { return a[i].events; })},
-             {"cumulative", column(a.size(), [&](std::size_t i) { return a[i].cumulative; })},
-             {"energy_J_per_m", column(a.size(), [&](std::size_t i) { return a[i].energy; })}};
+             {"step_end", json_column(a.size(), [&](std::size_t i) { return a[i].step_end; })},
+             {"strain", json_column(a.size(), [&](std::size_t i) { return a[i].strain; })},
+             {"events", json_column(a.size(), [&](std::size_t i) { return a[i].events; })},
+             {"cumulative", json_column(a.size(), [&](std::size_t i) { return a[i].cumulative; })},
+             {"energy_J_per_m", json_column(a.size(), [&](std::size_t i) { return a[i].energy; })}};
   nlohmann::json events = nlohmann::json::array();
   for (const auto& e : r.events)
     events.push_back({{"particle", e.particle},
@@ -178,24 +165,24 @@ nlohmann::json result_to_json(const RunResult& r, const nlohmann::json& provenan
                       {"mode", std::string(to_string(e.mode))},
                       {"cohesion_MPa", e.cohesion / Pa_per_MPa},
                       {"energy_J_per_m", e.energy},
-                      {"x_mm", e.x * mm},
-                      {"y_mm", e.y * mm},
+                      {"x_mm", e.x * mm_per_m},
+                      {"y_mm", e.y * mm_per_m},
                       {"stress_MPa", e.stress / Pa_per_MPa}});
   j["events"] = std::move(events);
   j["energy"] = energy_to_json(r.energy);
   j["ae_catalogue"] = catalogue_to_json(r.catalogue);
-  j["cohesion_MPa"] = column(n, [&](std::size_t i) { return p.cohesion[i] / Pa_per_MPa; });
-  j["lattice"] = {{"nx", p.nx}, {"ny", p.ny}, {"dx_mm", r.params.geometry.dx * mm}};
+  j["cohesion_MPa"] = json_column(n, [&](std::size_t i) { return p.cohesion[i] / Pa_per_MPa; });
+  j["lattice"] = {{"nx", p.nx}, {"ny", p.ny}, {"dx_mm", r.params.geometry.dx * mm_per_m}};
   j["final_state"] = {
-      {"x_mm", column(n, [&](std::size_t i) { return p.x[i] * mm; })},
-      {"y_mm", column(n, [&](std::size_t i) { return p.y[i] * mm; })},
-      {"ux_mm", column(n, [&](std::size_t i) { return (p.x[i] - p.x0[i]) * mm; })},
-      {"uy_mm", column(n, [&](std::size_t i) { return (p.y[i] - p.y0[i]) * mm; })},
-      {"state", column(n, [&](std::size_t i) { return static_cast<int>(p.state[i]); })},
-      {"fail_step", column(n, [&](std::size_t i) { return p.fail_step[i]; })},
-      {"sxx_MPa", column(n, [&](std::size_t i) { return p.sxx[i] / Pa_per_MPa; })},
-      {"syy_MPa", column(n, [&](std::size_t i) { return p.syy[i] / Pa_per_MPa; })},
-      {"sxy_MPa", column(n, [&](std::size_t i) { return p.sxy[i] / Pa_per_MPa; })}};
+      {"x_mm", json_column(n, [&](std::size_t i) { return p.x[i] * mm_per_m; })},
+      {"y_mm", json_column(n, [&](std::size_t i) { return p.y[i] * mm_per_m; })},
+      {"ux_mm", json_column(n, [&](std::size_t i) { return (p.x[i] - p.x0[i]) * mm_per_m; })},
+      {"uy_mm", json_column(n, [&](std::size_t i) { return (p.y[i] - p.y0[i]) * mm_per_m; })},
+      {"state", json_column(n, [&](std::size_t i) { return static_cast<int>(p.state[i]); })},
+      {"fail_step", json_column(n, [&](std::size_t i) { return p.fail_step[i]; })},
+      {"sxx_MPa", json_column(n, [&](std::size_t i) { return p.sxx[i] / Pa_per_MPa; })},
+      {"syy_MPa", json_column(n, [&](std::size_t i) { return p.syy[i] / Pa_per_MPa; })},
+      {"sxy_MPa", json_column(n, [&](std::size_t i) { return p.sxy[i] / Pa_per_MPa; })}};
   return j;
 }
 
@@ -262,17 +249,17 @@ nlohmann::json read_result(const std::filesystem::path& path) {
 nlohmann::json parse_result(std::string_view text, const std::filesystem::path& path) {
   // As read_json_file(path, "result") parses the file's text.
   nlohmann::json j = parse_json(text, "result", "in " + path.string());
-  if (!j.is_object()) bad(path, "not a JSON object");
+  if (!j.is_object()) refuse_result(path, "not a JSON object");
   auto sch = j.find("schema");
-  if (sch == j.end()) bad(path, "missing key \"schema\" (expected \"" + std::string(result_schema) + "\")");
+  if (sch == j.end()) refuse_result(path, "missing key \"schema\" (expected \"" + std::string(result_schema) + "\")");
   if (!sch->is_string() || sch->get<std::string>() != result_schema)
-    bad(path, "schema is " + json_echo(*sch) + ", expected \"" + result_schema + "\"");
+    refuse_result(path, "schema is " + json_echo(*sch) + ", expected \"" + result_schema + "\"");
 
   const auto& params = need_object(path, j, "parameters");
   try {
     params_from_json(params);
   } catch (const InputError& e) {
-    bad(path, "parameters." + std::string(e.what()));
+    refuse_result(path, "parameters." + std::string(e.what()));
   }
   need_object(path, j, "provenance");
   const auto& summary = need_object(path, j, "summary");
@@ -290,7 +277,7 @@ nlohmann::json parse_result(std::string_view text, const std::filesystem::path& 
   const auto& fp = summary["fingerprint"];
   if (!fp.is_string() || fp.get<std::string>().size() != 16 ||
       fp.get<std::string>().find_first_not_of("0123456789abcdef") != std::string::npos)
-    bad(path, "\"summary.fingerprint\" must be 16 lowercase hex digits");
+    refuse_result(path, "\"summary.fingerprint\" must be 16 lowercase hex digits");
   const auto& perf = need_object(path, j, "performance");
   for (const char* k : {"wall_seconds", "particle_steps_per_second", "threads"}) need_number(path, perf, "performance.", k);
   need_columns(path, need_object(path, j, "curve"), "curve.", {"step", "strain", "stress_MPa"}, -1);
@@ -298,26 +285,26 @@ nlohmann::json parse_result(std::string_view text, const std::filesystem::path& 
   need(path, ae, "ae.", "bin_steps");
   need_columns(path, ae, "ae.", {"step_end", "strain", "events", "cumulative"}, -1);
   const auto& events = need(path, j, "", "events");
-  if (!events.is_array()) bad(path, "\"events\" must be an array");
+  if (!events.is_array()) refuse_result(path, "\"events\" must be an array");
   for (std::size_t i = 0; i < events.size(); ++i)
     for (const char* k : {"particle", "step", "strain", "mode", "cohesion_MPa"})
       need(path, events[i], "events[" + std::to_string(i) + "].", k);
   const auto& lattice = need_object(path, j, "lattice");
   for (const char* k : {"nx", "ny", "dx_mm"}) need(path, lattice, "lattice.", k);
   if (!lattice["nx"].is_number_integer() || !lattice["ny"].is_number_integer())
-    bad(path, "\"lattice.nx\" and \"lattice.ny\" must be integers");
+    refuse_result(path, "\"lattice.nx\" and \"lattice.ny\" must be integers");
   // Range-checked before the product (an int lattice, as the solver makes it; no wrap).
   for (const char* key : {"nx", "ny"}) {
     const auto& v = lattice[key];
     const bool in_range = v.is_number_unsigned() ? v.get<std::uint64_t>() >= 1 && v.get<std::uint64_t>() <= kMaxLatticeSide
                                                  : v.get<std::int64_t>() >= 1 && v.get<std::int64_t>() <= static_cast<std::int64_t>(kMaxLatticeSide);
     if (!in_range)
-      bad(path, "\"lattice." + std::string(key) + "\" must lie in [1, " + std::to_string(kMaxLatticeSide) + "], not " +
+      refuse_result(path, "\"lattice." + std::string(key) + "\" must lie in [1, " + std::to_string(kMaxLatticeSide) + "], not " +
                     json_echo(v));
   }
   const std::uint64_t count = lattice["nx"].get<std::uint64_t>() * lattice["ny"].get<std::uint64_t>();
   if (count > kMaxParticles)
-    bad(path, "\"lattice.nx\" * \"lattice.ny\" = " + std::to_string(count) + " exceeds " + std::to_string(kMaxParticles) +
+    refuse_result(path, "\"lattice.nx\" * \"lattice.ny\" = " + std::to_string(count) + " exceeds " + std::to_string(kMaxParticles) +
                   " particles");
   const long n = static_cast<long>(count);
   need_columns(path, j, "", {"cohesion_MPa"}, n);
@@ -336,9 +323,9 @@ std::string vtk_snapshot(const Particles& p, int step) {
   out += "ASCII\nDATASET POLYDATA\n";
   out += "POINTS " + std::to_string(n) + " double\n";
   for (std::size_t i = 0; i < n; ++i) {
-    append_number(out, p.x[i] * mm);
+    append_number(out, p.x[i] * mm_per_m);
     out += ' ';
-    append_number(out, p.y[i] * mm);
+    append_number(out, p.y[i] * mm_per_m);
     out += " 0\n";
   }
   out += "VERTICES " + std::to_string(n) + " " + std::to_string(2 * n) + "\n";
@@ -346,9 +333,9 @@ std::string vtk_snapshot(const Particles& p, int step) {
   out += "POINT_DATA " + std::to_string(n) + "\n";
   out += "VECTORS displacement double\n";
   for (std::size_t i = 0; i < n; ++i) {
-    append_number(out, (p.x[i] - p.x0[i]) * mm);
+    append_number(out, (p.x[i] - p.x0[i]) * mm_per_m);
     out += ' ';
-    append_number(out, (p.y[i] - p.y0[i]) * mm);
+    append_number(out, (p.y[i] - p.y0[i]) * mm_per_m);
     out += " 0\n";
   }
   auto scalars = [&](const char* name, const std::vector<double>& v) {

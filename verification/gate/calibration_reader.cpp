@@ -23,7 +23,7 @@ double number_or_nan(const json& j, const char* key, const std::string& at) {
   return v.get<double>();
 }
 
-double number(const json& j, const char* key, const std::string& at) {
+double calibration_number(const json& j, const char* key, const std::string& at) {
   const double v = number_or_nan(j, key, at);
   if (!std::isfinite(v)) throw InputError(at + "." + key, "not a finite number");
   return v;
@@ -39,7 +39,7 @@ CalibratedRate rate_of(const json& j, const std::string& at) {
   CalibratedRate r;
   r.count = count(j, "count", at);
   r.of = count(j, "of", at);
-  r.rate = number(j, "rate", at);
+  r.rate = calibration_number(j, "rate", at);
   const json& ci = need(j, "ci95", at);
   if (!ci.is_array() || ci.size() != 2 || !ci[0].is_number() || !ci[1].is_number())
     throw InputError(at + ".ci95", "not an interval [lo, hi]");
@@ -71,18 +71,18 @@ std::vector<CalibratedOutcomes> outcomes_of(const json& per_size, const std::str
     x.beyond_margin = rate("beyond_margin");
     x.changed = rate("changed");
     x.inconclusive = rate("inconclusive");
-    x.mean_seeds_used = number(t, "mean_seeds_used", tat);
+    x.mean_seeds_used = calibration_number(t, "mean_seeds_used", tat);
     out.push_back(x);
   }
   return out;
 }
 
-CalibratedChange change_of(const json& c, const std::string& at) {
+CalibratedChange read_change(const json& c, const std::string& at) {
   CalibratedChange x;
   x.name = text(c, "name", at);
   x.parameter = text(c, "parameter", at);
-  x.value = number(c, "value", at);
-  x.relative_change = number(c, "relative_change", at);
+  x.value = calibration_number(c, "value", at);
+  x.relative_change = calibration_number(c, "relative_change", at);
   const json& realisations = need(c, "realisations", at);
   if (!realisations.is_array()) throw InputError(at + ".realisations", "not an array");
   x.realisations = static_cast<long>(realisations.size());
@@ -96,8 +96,8 @@ CalibratedChange change_of(const json& c, const std::string& at) {
   x.fewest_cell = text(fewest, "cell", fat);
   const std::string pat = at + ".predicted_fail";
   const json& predicted = need(c, "predicted_fail", at);
-  x.predicted_fail_null = number(predicted, "with_null_sd", pat);
-  x.predicted_fail_own = number(predicted, "with_own_sd", pat);
+  x.predicted_fail_null = calibration_number(predicted, "with_null_sd", pat);
+  x.predicted_fail_own = calibration_number(predicted, "with_own_sd", pat);
   x.observed_fail = count(predicted, "observed", pat);
   if (x.observed_fail > count(predicted, "of", pat)) throw InputError(pat + ".observed", "more than its realisations");
   return x;
@@ -143,9 +143,9 @@ void read_null(const json& j, const std::string& at, Calibration& c) {
     const std::string fat = nat + ".families[" + std::to_string(i) + "]";
     const json& f = families[i];
     const json& d = need(f, "decorrelated", fat);
-    c.families.push_back({text(f, "name", fat), text(f, "parameter", fat), number(f, "size", fat), count(f, "gates", fat),
-                          number(d, "share", fat + ".decorrelated"),
-                          number(d, "elastic_max_difference_of_peak", fat + ".decorrelated")});
+    c.families.push_back({text(f, "name", fat), text(f, "parameter", fat), calibration_number(f, "size", fat), count(f, "gates", fat),
+                          calibration_number(d, "share", fat + ".decorrelated"),
+                          calibration_number(d, "elastic_max_difference_of_peak", fat + ".decorrelated")});
   }
   c.null = outcomes_of(need(null, "per_size", nat), nat + ".per_size");
   const json& p = need(null, "p_values", nat);
@@ -158,8 +158,8 @@ void read_scan(const json& j, const std::string& at, Calibration& c) {
   if (!points.is_array()) throw InputError(at + ".scan.points", "not an array");
   for (std::size_t i = 0; i < points.size(); ++i) {
     const std::string sat = at + ".scan.points[" + std::to_string(i) + "]";
-    c.scan.push_back({text(points[i], "family", sat), number(points[i], "eps", sat),
-                      number(need(points[i], "decorrelated", sat), "share", sat + ".decorrelated"),
+    c.scan.push_back({text(points[i], "family", sat), calibration_number(points[i], "eps", sat),
+                      calibration_number(need(points[i], "decorrelated", sat), "share", sat + ".decorrelated"),
                       count(points[i], "seeds", sat)});
   }
 }
@@ -180,7 +180,7 @@ void read_power(const json& j, const std::string& at, Calibration& c) {
   const std::string blind_key = "blind_at_" + std::to_string(c.seeds) + "_seeds";
   for (std::size_t i = 0; i < changes.size(); ++i) {
     const std::string cat = at + ".power.changes[" + std::to_string(i) + "]";
-    c.power.push_back(change_of(changes[i], cat));
+    c.power.push_back(read_change(changes[i], cat));
     const json& blind = need(changes[i], blind_key.c_str(), cat);
     if (!blind.is_boolean()) throw InputError(cat + "." + blind_key, "not a boolean");
     c.power.back().blind = blind.get<bool>();
@@ -228,8 +228,8 @@ void read_reference_spread(const json& j, const std::string& at, Calibration& c)
   if (!per_r.is_array()) throw InputError(rat, "not an array");
   for (std::size_t i = 0; i < per_r.size(); ++i) {
     const std::string iat = rat + "[" + std::to_string(i) + "]";
-    c.reference_spread.push_back({count(per_r[i], "reference_runs_per_seed", iat), number(per_r[i], "p_harmless_passes", iat),
-                                  number(per_r[i], "min_p_detected_failing_at_one_margin", iat)});
+    c.reference_spread.push_back({count(per_r[i], "reference_runs_per_seed", iat), calibration_number(per_r[i], "p_harmless_passes", iat),
+                                  calibration_number(per_r[i], "min_p_detected_failing_at_one_margin", iat)});
   }
 }
 
@@ -243,7 +243,7 @@ Calibration calibration_from_json(const json& j) {
   if (!schema.is_string() || schema.get<std::string>() != gate_calibration_schema)
     throw InputError(at + ".schema", std::string("expected \"") + gate_calibration_schema + "\"");
   const json& settings = need(j, "settings", at);
-  c.alpha = number(settings, "alpha", at + ".settings");
+  c.alpha = calibration_number(settings, "alpha", at + ".settings");
   c.seeds = count(settings, "seeds", at + ".settings");
   read_null(j, at, c);
   read_scan(j, at, c);
@@ -254,7 +254,7 @@ Calibration calibration_from_json(const json& j) {
   read_reference_spread(j, at, c);
   if (j.contains("cost") && j["cost"].is_object() && j["cost"].contains("measured_gate_16_seeds")) {
     const json& m = j["cost"]["measured_gate_16_seeds"];
-    c.gate_seconds = number(m, "wall_seconds", at + ".cost.measured_gate_16_seeds");
+    c.gate_seconds = calibration_number(m, "wall_seconds", at + ".cost.measured_gate_16_seeds");
     c.gate_jobs = m.value("jobs", 0L);
   }
   return c;

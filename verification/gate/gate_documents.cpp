@@ -15,7 +15,7 @@ using ojson = nlohmann::ordered_json;
 // A number not measured is "-" in the gate's documents.
 std::string num(double v, const char* f) { return format_number(v, f, "-"); }
 
-ojson number(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
+ojson number_or_null(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
 
 double percent(double v, double scale) { return scale != 0 ? 100 * v / std::abs(scale) : NAN; }
 
@@ -97,13 +97,13 @@ ojson gate_json(const GateRecord& r) {
                      {"n", t.n},
                      {"golden_mean", c.reference_mean},
                      {"candidate_mean", c.candidate_mean},
-                     {"mean_difference", number(t.mean)},
-                     {"sd_difference", number(t.sd)},
-                     {"ci", {number(t.ci_lo), number(t.ci_hi)}},
-                     {"mean_difference_percent", number(percent(t.mean, c.scale))},
-                     {"ci_percent", {number(percent(t.ci_lo, c.scale)), number(percent(t.ci_hi, c.scale))}},
+                     {"mean_difference", number_or_null(t.mean)},
+                     {"sd_difference", number_or_null(t.sd)},
+                     {"ci", {number_or_null(t.ci_lo), number_or_null(t.ci_hi)}},
+                     {"mean_difference_percent", number_or_null(percent(t.mean, c.scale))},
+                     {"ci_percent", {number_or_null(percent(t.ci_lo, c.scale)), number_or_null(percent(t.ci_hi, c.scale))}},
                      {"margin", t.margin},
-                     {"margin_percent", number(percent(t.margin, c.scale))},
+                     {"margin_percent", number_or_null(percent(t.margin, c.scale))},
                      {"p_difference", t.p_difference},
                      {"p_difference_holm", c.p_adjusted},
                      {"p_equivalence", t.p_equivalence},

@@ -29,7 +29,6 @@ namespace {
 
 using nlohmann::json;
 
-constexpr const char* kGoldenSchema = "rocksph.golden/1";
 
 std::string fmt_json(const json& v) {
   if (v.is_null()) return "(missing)";
@@ -515,7 +514,7 @@ json make_golden(const json& result, int scheme, const std::string& reason) {
     throw InputError("parameters.heterogeneity.weibull_m", "is " + fmt_json(*rm) + ", scheme " +
                                                                std::to_string(scheme) + " has m = " + format_number(m, "%g"));
   json g;
-  g["schema"] = kGoldenSchema;
+  g["schema"] = golden_schema;
   g["scheme"] = scheme;
   g["weibull_m"] = m;
   g["summary"] = result["summary"];

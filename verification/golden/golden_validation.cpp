@@ -14,7 +14,6 @@ namespace {
 using nlohmann::json;
 
 constexpr const char* kResultSchema = "rocksph.result/1";
-constexpr const char* kGoldenSchema = "rocksph.golden/1";
 constexpr const char* kTolerancesSchema = "rocksph.tolerances/1";
 
 }  // namespace
@@ -117,7 +116,7 @@ void validate_result_json(const json& r) {
 }
 
 void validate_golden_json(const json& g) {
-  require_schema(g, kGoldenSchema);
+  require_schema(g, golden_schema);
   if (!g.contains("scheme") || !g["scheme"].is_number_integer()) throw InputError("scheme", "missing or not an integer");
   validate_run_contents(g);
 }

@@ -9,6 +9,8 @@
 
 namespace rocksph {
 
+inline constexpr const char* golden_schema = "rocksph.golden/1";
+
 // Structural checks; each throws InputError naming the offending field (e.g. "schema",
 // "summary.peak_stress_MPa", "rules[3].kind").
 void validate_result_json(const nlohmann::json& result);

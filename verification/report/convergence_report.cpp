@@ -16,27 +16,27 @@ namespace {
 
 using json = nlohmann::json;
 
-const json& at(const json& j, const char* key, const std::string& path) {
+const json& study_member(const json& j, const char* key, const std::string& path) {
   if (!j.is_object() || !j.contains(key)) throw InputError("convergence." + path + key, "missing");
   return j.at(key);
 }
-double number(const json& v) { return v.is_number() ? v.get<double>() : std::nan(""); }
-std::string f(double v, const char* pattern) {
+double study_number(const json& v) { return v.is_number() ? v.get<double>() : std::nan(""); }
+std::string shown(double v, const char* pattern) {
   if (!std::isfinite(v)) return "n/a";
   char b[64];
   std::snprintf(b, sizeof b, pattern, v);
   return b;
 }
-std::string pct(double v) { return std::isfinite(v) ? f(100 * v, "%+.2f") + "%" : "n/a"; }
+std::string pct(double v) { return std::isfinite(v) ? shown(100 * v, "%+.2f") + "%" : "n/a"; }
 std::string series_name(const json& s) {
-  return "h/dx " + f(number(s.at("h_over_dx")), "%g") + (s.at("gradient_correction").get<bool>() ? ", corrected" : ", plain");
+  return "h/dx " + shown(study_number(s.at("h_over_dx")), "%g") + (s.at("gradient_correction").get<bool>() ? ", corrected" : ", plain");
 }
 
 // Every dx of a list of levels, coarse to fine.
 std::vector<double> dx_columns(const json& levels_of_all) {
   std::set<double, std::greater<>> dxs;
   for (const auto& levels : levels_of_all)
-    for (const auto& l : levels) dxs.insert(number(l.at("dx_mm")));
+    for (const auto& l : levels) dxs.insert(study_number(l.at("dx_mm")));
   return {dxs.begin(), dxs.end()};
 }
 
@@ -44,7 +44,7 @@ std::vector<double> dx_columns(const json& levels_of_all) {
 json levels_of(const json& part, const std::string& name) {
   json all = json::array();
   for (const auto& s : part)
-    for (const auto& q : at(s, "quantities", name + "[].")) all.push_back(at(q, "levels", name + "[].quantities[]."));
+    for (const auto& q : study_member(s, "quantities", name + "[].")) all.push_back(study_member(q, "levels", name + "[].quantities[]."));
   return all;
 }
 
@@ -52,9 +52,9 @@ void elastic_part(const json& elastic, std::ostringstream& md, std::string& dat,
   const auto dxs = dx_columns(levels_of(elastic, "elastic"));
   md << "### Elastic: against the continuum and against the discretisation's limit\n\n"
         "Each cell: the error against the continuum (SPEC.md §8), and in brackets against the limit the "
-        "discretisation tends to at fixed h/dx (SPEC.md §4: the lattice factor f(h/dx), computed here from the "
+        "discretisation tends to at fixed h/dx (SPEC.md §4: the lattice factor shown(h/dx), computed here from the "
         "kernel's formula).\n\n| series | quantity | limit (x continuum) |";
-  for (double d : dxs) md << " dx = " << f(d, "%g") << " mm |";
+  for (double d : dxs) md << " dx = " << shown(d, "%g") << " mm |";
   md << "\n|---|---|---|";
   for (std::size_t k = 0; k < dxs.size(); ++k) md << "---|";
   md << "\n";
@@ -64,19 +64,19 @@ void elastic_part(const json& elastic, std::ostringstream& md, std::string& dat,
   for (const auto& s : elastic) {
     for (const auto& q : s.at("quantities")) {
       const std::string name = q.at("quantity");
-      md << "| " << series_name(s) << " | " << name << " | " << f(number(q.at("limit_factor")), "%.4f") << " |";
+      md << "| " << series_name(s) << " | " << name << " | " << shown(study_number(q.at("limit_factor")), "%.4f") << " |";
       for (double d : dxs) {
         std::string cell = "—";
         for (const auto& l : q.at("levels"))
-          if (number(l.at("dx_mm")) == d)
-            cell = pct(number(l.at("error_vs_continuum"))) + " (" + pct(number(l.at("error_vs_limit"))) + ")";
+          if (study_number(l.at("dx_mm")) == d)
+            cell = pct(study_number(l.at("error_vs_continuum"))) + " (" + pct(study_number(l.at("error_vs_limit"))) + ")";
         md << " " << cell << " |";
       }
       md << "\n";
       statements.push_back(series_name(s) + ", " + name + ": " + q.at("statement").get<std::string>());
       dat += "# " + series_name(s) + " " + name + ": dx_mm value/continuum\n";
       for (const auto& l : q.at("levels"))
-        dat += f(number(l.at("dx_mm")), "%.6g") + " " + f(1.0 + number(l.at("error_vs_continuum")), "%.8g") + "\n";
+        dat += shown(study_number(l.at("dx_mm")), "%.6g") + " " + shown(1.0 + study_number(l.at("error_vs_continuum")), "%.8g") + "\n";
       dat += "\n\n";
       std::string& p = panels[name];
       p += std::string(p.empty() ? "" : ", \\\n     ") + "'convergence_elastic.dat' index " + std::to_string(block++) +
@@ -101,7 +101,7 @@ void failure_part(const json& failure, const std::string& dat_name, std::ostring
   for (const auto& s : failure)
     for (const auto& q : s.at("quantities"))
       for (const auto& l : q.at("levels"))
-        if (std::isfinite(number(l.at("mean")))) plotted.insert(q.at("quantity").get<std::string>());
+        if (std::isfinite(study_number(l.at("mean")))) plotted.insert(q.at("quantity").get<std::string>());
   md << "The cohesion field is drawn on 1 mm cells (`heterogeneity.cell`), so every dx sees the same material; "
         "each cell: the mean over the seeds ± their sd. Richardson over the three finest levels of the means "
         "(R = (f_medium - f_fine) / (f_coarse - f_medium); monotone when 0 < R < 1, then the observed order p, "
@@ -115,9 +115,9 @@ void failure_part(const json& failure, const std::string& dat_name, std::ostring
   std::size_t block = 0;
   for (const auto& s : failure) {
     const int scheme = s.at("scheme").get<int>();
-    md << "**Scheme " << scheme << "** (m = " << f(number(s.at("m")), "%g") << ", seeds " << s.at("seeds").dump()
+    md << "**Scheme " << scheme << "** (m = " << shown(study_number(s.at("m")), "%g") << ", seeds " << s.at("seeds").dump()
        << ")\n\n| quantity |";
-    for (double d : dxs) md << " " << f(d, "%g") << " mm |";
+    for (double d : dxs) md << " " << shown(d, "%g") << " mm |";
     md << " finest three | order | extrapolated | 1 mm error | objective |\n|---|";
     for (std::size_t k = 0; k < dxs.size(); ++k) md << "---|";
     md << "---|---|---|---|---|\n";
@@ -128,14 +128,14 @@ void failure_part(const json& failure, const std::string& dat_name, std::ostring
       for (double d : dxs) {
         std::string cell = "—";
         for (const auto& l : q.at("levels"))
-          if (number(l.at("dx_mm")) == d) cell = f(number(l.at("mean")), "%.4g") + " ± " + f(number(l.at("sd")), "%.2g");
+          if (study_number(l.at("dx_mm")) == d) cell = shown(study_number(l.at("mean")), "%.4g") + " ± " + shown(study_number(l.at("sd")), "%.2g");
         md << " " << cell << " |";
       }
       if (q.contains("richardson_finest")) {
         const json& r = q.at("richardson_finest");
-        md << " " << r.at("behaviour").get<std::string>() << " | " << f(number(r.at("observed_order")), "%.2f") << " | "
-           << f(number(r.at("extrapolated")), "%.4g") << " | "
-           << (q.contains("paper_resolution_error") ? pct(number(q.at("paper_resolution_error"))) : "—") << " |";
+        md << " " << r.at("behaviour").get<std::string>() << " | " << shown(study_number(r.at("observed_order")), "%.2f") << " | "
+           << shown(study_number(r.at("extrapolated")), "%.4g") << " | "
+           << (q.contains("paper_resolution_error") ? pct(study_number(q.at("paper_resolution_error"))) : "—") << " |";
       } else {
         md << " — | — | — | — |";
       }
@@ -147,8 +147,8 @@ void failure_part(const json& failure, const std::string& dat_name, std::ostring
                                                       : std::string()));
       dat += "# scheme " + std::to_string(scheme) + " " + name + ": dx_mm mean min max\n";
       for (const auto& l : q.at("levels"))
-        dat += f(number(l.at("dx_mm")), "%.6g") + " " + f(number(l.at("mean")), "%.8g") + " " +
-               f(number(l.at("min")), "%.8g") + " " + f(number(l.at("max")), "%.8g") + "\n";
+        dat += shown(study_number(l.at("dx_mm")), "%.6g") + " " + shown(study_number(l.at("mean")), "%.8g") + " " +
+               shown(study_number(l.at("min")), "%.8g") + " " + shown(study_number(l.at("max")), "%.8g") + "\n";
       dat += "\n\n";
       if (!plotted.count(name)) {
         ++block;
@@ -190,7 +190,7 @@ ReportSection convergence_section(const json& study, const std::filesystem::path
   std::string elastic_dat, elastic_plot, failure_dat, failure_plot, fixed_dat, fixed_plot;
   const bool has_elastic = study.contains("elastic") && !study.at("elastic").empty();
   const bool has_failure = study.contains("failure") && !study.at("failure").empty();
-  const bool has_fixed_h = study.contains("failure_fixed_h") && !at(study.at("failure_fixed_h"), "schemes", "failure_fixed_h.").empty();
+  const bool has_fixed_h = study.contains("failure_fixed_h") && !study_member(study.at("failure_fixed_h"), "schemes", "failure_fixed_h.").empty();
   if (has_elastic) elastic_part(study.at("elastic"), md, elastic_dat, elastic_plot);
   if (has_failure) {
     md << "### Failure at fixed h/dx: per scheme over seeds, the material held fixed\n\n";
@@ -198,7 +198,7 @@ ReportSection convergence_section(const json& study, const std::filesystem::path
   }
   if (has_fixed_h) {
     const json& fh = study.at("failure_fixed_h");
-    md << "### Failure at fixed h = " << f(number(at(fh, "h_mm", "failure_fixed_h.")), "%g")
+    md << "### Failure at fixed h = " << shown(study_number(study_member(fh, "h_mm", "failure_fixed_h.")), "%g")
        << " mm: h/dx grows as dx halves\n\nThe time step is set by the Courant limit of h, so it is the same at every dx; "
           "the band follows h in SPH, so this is the path on which a rule can be mesh-objective. ";
     failure_part(fh.at("schemes"), "convergence_fixed_h.dat", md, fixed_dat, fixed_plot);
@@ -211,7 +211,7 @@ ReportSection convergence_section(const json& study, const std::filesystem::path
   }
   if (study.contains("cost")) {
     const json& c = study.at("cost");
-    md << "**Cost**: " << f(number(c.value("total_seconds", json(nullptr))) / 60, "%.1f") << " min on this machine ("
+    md << "**Cost**: " << shown(study_number(c.value("total_seconds", json(nullptr))) / 60, "%.1f") << " min on this machine ("
        << c.value("note", std::string()) << ").\n\n";
   }
   sec.markdown = md.str();

@@ -19,12 +19,12 @@ namespace rocksph {
 namespace {
 
 // A number not measured is "—" in the calibration's section; a margin without data, "not calibrated".
-std::string f(double v, const char* pattern) { return format_number(v, pattern, "—"); }
+std::string shown_or_dash(double v, const char* pattern) { return format_number(v, pattern, "—"); }
 constexpr const char* kNotCalibrated = "not calibrated";
 
 // "3.1% [1.4, 6.1] (5/160)".
 std::string rate(const CalibratedRate& r) {
-  return f(100 * r.rate, "%.1f") + "% [" + f(100 * r.lo, "%.1f") + ", " + f(100 * r.hi, "%.1f") + "] (" +
+  return shown_or_dash(100 * r.rate, "%.1f") + "% [" + shown_or_dash(100 * r.lo, "%.1f") + ", " + shown_or_dash(100 * r.hi, "%.1f") + "] (" +
          std::to_string(r.count) + "/" + std::to_string(r.of) + ")";
 }
 
@@ -39,9 +39,9 @@ std::string pool_and_spread(const Calibration& c, const GateSettings& margins) {
   md << "| family | parameter | relative change | gates | runs decorrelated | elastic layer moved (of the peak) |\n"
         "|---|---|---|---|---|---|\n";
   for (const auto& fam : c.families)
-    md << "| " << fam.name << " | `" << fam.parameter << "` | ±" << f(fam.size, "%.0e") << " to ±" << f(2 * fam.size, "%.0e")
-       << " | " << fam.gates << " | " << (fam.gates ? f(100 * fam.decorrelated_share, "%.0f") + "%" : "—") << " | "
-       << (fam.gates ? "≤ " + f(fam.elastic_max, "%.1e") : "—") << " |\n";
+    md << "| " << fam.name << " | `" << fam.parameter << "` | ±" << shown_or_dash(fam.size, "%.0e") << " to ±" << shown_or_dash(2 * fam.size, "%.0e")
+       << " | " << fam.gates << " | " << (fam.gates ? shown_or_dash(100 * fam.decorrelated_share, "%.0f") + "%" : "—") << " | "
+       << (fam.gates ? "≤ " + shown_or_dash(fam.elastic_max, "%.1e") : "—") << " |\n";
   md << "\nA run is decorrelated when its final state and its final AE both differ from its golden's. ";
   if (c.scan.empty()) {
     md << "The bifurcation scan (each family at 1/100 and 1/10 of its size) has not run yet.\n\n";
@@ -49,7 +49,7 @@ std::string pool_and_spread(const Calibration& c, const GateSettings& margins) {
     md << "The bifurcation scan ran each family at fractions of its size on the first seeds (share of runs "
           "decorrelated):";
     for (std::size_t i = 0; i < c.scan.size(); ++i)
-      md << (i ? ";" : "") << " " << c.scan[i].family << " at ±" << f(c.scan[i].eps, "%.0e") << " " << f(100 * c.scan[i].decorrelated_share, "%.0f")
+      md << (i ? ";" : "") << " " << c.scan[i].family << " at ±" << shown_or_dash(c.scan[i].eps, "%.0e") << " " << shown_or_dash(100 * c.scan[i].decorrelated_share, "%.0f")
          << "% on " << c.scan[i].seeds << " seeds";
     md << ".\n\n";
   }
@@ -68,12 +68,12 @@ std::string pool_and_spread(const Calibration& c, const GateSettings& margins) {
         continue;
       }
       if (std::isfinite(x->golden_rank_z)) worst_rank = std::max(worst_rank, std::abs(x->golden_rank_z));
-      md << " | " << f(x->field_sd_percent, "%.1f") << "% / " << f(x->chaos_sd_percent, "%.2g") << "%";
+      md << " | " << shown_or_dash(x->field_sd_percent, "%.1f") << "% / " << shown_or_dash(x->chaos_sd_percent, "%.2g") << "%";
     }
     md << " |\n";
   }
   md << "\nThe golden is one more draw of the same chaos if its mean rank among its seed's realisations is 0.5: the "
-        "largest |z| of that rank over the gated cells is " << f(worst_rank, "%.1f") << " (about 2.9 is the largest of "
+        "largest |z| of that rank over the gated cells is " << shown_or_dash(worst_rank, "%.1f") << " (about 2.9 is the largest of "
         "28 independent normals in 9 of 10 cases).\n";
   return md.str();
 }
@@ -84,7 +84,7 @@ std::string false_alarm_table(const Calibration& c) {
   md << "\n**False alarms**, over independent harmless gates (exact Clopper-Pearson 95% intervals; the halves of a "
         "gate are two independent gates of half its seeds). A harmless gate *fails* with `changed` or "
         "`beyond_margin`; `shifted_within_margin` is a false detection that passes. Nominal alpha "
-     << f(c.alpha, "%.2g") << ":\n\n";
+     << shown_or_dash(c.alpha, "%.2g") << ":\n\n";
   md << "| gate | independent gates | fails | shifted within margin | equivalent | inconclusive |\n|---|---|---|---|---|---|\n";
   for (const auto& t : c.null) {
     // Either failing outcome: counted together, with its own exact interval.
@@ -92,13 +92,13 @@ std::string false_alarm_table(const Calibration& c) {
     const Interval iv = clopper_pearson(static_cast<std::size_t>(fails.count), static_cast<std::size_t>(fails.of));
     fails.rate = fails.of ? static_cast<double>(fails.count) / static_cast<double>(fails.of) : 0.0;
     fails.lo = iv.lo, fails.hi = iv.hi;
-    md << "| " << (t.size == "sequential" ? "sequential (" + f(t.mean_seeds_used, "%.1f") + " seeds on average)" : t.size + " seeds")
+    md << "| " << (t.size == "sequential" ? "sequential (" + shown_or_dash(t.mean_seeds_used, "%.1f") + " seeds on average)" : t.size + " seeds")
        << " | " << t.realisations << " | "
        << rate(fails)
        << " | " << rate(t.shifted_within_margin) << " | " << rate(t.equivalent) << " | " << rate(t.inconclusive) << " |\n";
   }
   md << "\nUnder a true null every cell's unadjusted p is uniform: " << c.p_below_005 << " of the " << c.p_values
-     << " cells of the " << c.seeds << "-seed gates (" << f(c.p_values ? 100.0 * c.p_below_005 / c.p_values : NAN, "%.1f")
+     << " cells of the " << c.seeds << "-seed gates (" << shown_or_dash(c.p_values ? 100.0 * c.p_below_005 / c.p_values : NAN, "%.1f")
      << "%) lie below 0.05.\n";
   return md.str();
 }
@@ -135,15 +135,15 @@ std::string power_table(const Calibration& c) {
   md << "| change | peak σ_c effect, scheme 1 / 4 | " << c.seeds << " seeds | sequential | P(fail) predicted, null SD / own SD "
         "| seeds for 80% power (cell) |\n|---|---|---|---|---|---|\n";
   for (const auto& ch : c.power) {
-    md << "| " << ch.parameter << " = " << f(ch.value, "%g") << " | " << f(peak_effect(ch, "scheme1"), "%+.2f") << "% / "
-       << f(peak_effect(ch, "scheme4"), "%+.2f") << "% |";
+    md << "| " << ch.parameter << " = " << shown_or_dash(ch.value, "%g") << " | " << shown_or_dash(peak_effect(ch, "scheme1"), "%+.2f") << "% / "
+       << shown_or_dash(peak_effect(ch, "scheme4"), "%+.2f") << "% |";
     for (const char* size : {"16", "sequential"}) {
       std::string cell = " —";
       for (const auto& o : ch.outcomes)
         if (o.size == (std::string(size) == "16" ? std::to_string(c.seeds) : std::string(size))) cell = " " + outcome_counts(o);
       md << cell << " |";
     }
-    md << " " << f(ch.predicted_fail_null, "%.2f") << " / " << f(ch.predicted_fail_own, "%.2f") << " (observed "
+    md << " " << shown_or_dash(ch.predicted_fail_null, "%.2f") << " / " << shown_or_dash(ch.predicted_fail_own, "%.2f") << " (observed "
        << ch.observed_fail << " of " << ch.realisations << ") |";
     md << " " << (ch.fewest_seeds ? std::to_string(ch.fewest_seeds) + " (" + ch.fewest_cell + ")" : "> 1000")
        << (ch.blind ? ": **blind at " + std::to_string(c.seeds) + " seeds**" : "") << " |\n";
@@ -171,10 +171,10 @@ std::string detectable_effect_table(const Calibration& c, const GateSettings& ma
   for (std::size_t i = 0; i < c.detectable.size(); ++i) md << "---|";
   md << "\n";
   for (const auto& m : margins.margins) {
-    md << "| " << m.metric << " | " << (m.relative ? f(100 * m.value, "%.3g") + "%" : f(m.value, "%g")) << " |";
+    md << "| " << m.metric << " | " << (m.relative ? shown_or_dash(100 * m.value, "%.3g") + "%" : shown_or_dash(m.value, "%g")) << " |";
     for (std::size_t i : order) {
       const auto worst = c.worst_detectable(i, m.metric);
-      md << " " << (worst ? f(*worst, "%.2g") + "%" : std::string(kNotCalibrated)) << " |";
+      md << " " << (worst ? shown_or_dash(*worst, "%.2g") + "%" : std::string(kNotCalibrated)) << " |";
     }
     md << "\n";
   }
@@ -187,8 +187,8 @@ std::string reference_spread_line(const Calibration& c) {
   md << "\n**More reference runs per seed** (predicted from the measured chaos, not adopted; R = 1 is today's gate, "
         "the golden alone):";
   for (const auto& r : c.reference_spread)
-    md << " R = " << r.reference_runs << ": P(a harmless change passes) " << f(r.p_harmless_passes, "%.3f")
-       << ", smallest P(fails) at one margin " << f(r.min_power_at_margin, "%.2f") << ";";
+    md << " R = " << r.reference_runs << ": P(a harmless change passes) " << shown_or_dash(r.p_harmless_passes, "%.3f")
+       << ", smallest P(fails) at one margin " << shown_or_dash(r.min_power_at_margin, "%.2f") << ";";
   md << " each added reference run costs 64 runs of blessing.\n";
   return md.str();
 }
@@ -196,7 +196,7 @@ std::string reference_spread_line(const Calibration& c) {
 std::string cost_line(const Calibration& c) {
   std::ostringstream md;
   if (c.gate_seconds)
-    md << "\n**Cost**: a default gate (16 seeds x 4 schemes, 64 fresh runs) took " << f(*c.gate_seconds / 60, "%.1f")
+    md << "\n**Cost**: a default gate (16 seeds x 4 schemes, 64 fresh runs) took " << shown_or_dash(*c.gate_seconds / 60, "%.1f")
        << " min on " << c.gate_jobs << " jobs on this machine (measured by scripts/calibrate_gate.sh).\n";
   return md.str();
 }
@@ -211,9 +211,9 @@ std::filesystem::path operating_characteristic(const Calibration& c, const std::
   for (const auto& [cell, curve] : size->second) {
     dat += "# " + cell + "\n";
     for (std::size_t i = 0; i < c.oc_shift.size(); ++i)
-      dat += f(c.oc_shift[i], "%.4g") + " " + f(curve.detected_failing[i], "%.4g") + " " +
-             f(curve.shifted_within_margin[i], "%.4g") + " " + f(curve.equivalent[i], "%.4g") + " " +
-             f(curve.inconclusive[i], "%.4g") + "\n";
+      dat += shown_or_dash(c.oc_shift[i], "%.4g") + " " + shown_or_dash(curve.detected_failing[i], "%.4g") + " " +
+             shown_or_dash(curve.shifted_within_margin[i], "%.4g") + " " + shown_or_dash(curve.equivalent[i], "%.4g") + " " +
+             shown_or_dash(curve.inconclusive[i], "%.4g") + "\n";
     dat += "\n\n";
   }
   write_file_atomic(out_dir / "gate_oc.dat", dat);

@@ -17,16 +17,16 @@ namespace {
 
 using json = nlohmann::json;
 
-const json& at(const json& j, const char* key, const std::string& path) {
+const json& objectivity_member(const json& j, const char* key, const std::string& path) {
   if (!j.is_object() || !j.contains(key)) throw InputError("objectivity." + path + key, "missing");
   return j.at(key);
 }
 // The section's numbers as every report section prints them (documents/format.hpp), n/a for none.
-std::string f(double v, const char* pattern) { return format_number(v, pattern, "n/a"); }
+std::string number_or_na(double v, const char* pattern) { return format_number(v, pattern, "n/a"); }
 
 std::string column_name(const json& rule, const json& path) {
   std::string name = rule.at("rule").get<std::string>() + ", " + path.at("path").get<std::string>();
-  if (path.contains("h_mm")) name += " " + f(num(path.at("h_mm")), "%g") + " mm";
+  if (path.contains("h_mm")) name += " " + number_or_na(num(path.at("h_mm")), "%g") + " mm";
   return name;
 }
 
@@ -42,7 +42,7 @@ void introduction(std::ostringstream& md, const json& doc) {
         "`rocksph converge` once per rule, then `rocksph objectivity`; not re-run by `reproduce`). Each rule is refined "
         "on two paths with the material held fixed (the cohesion on 1 mm cells): at fixed h/dx = 1.2 (h shrinks with dx) "
         "and at fixed h (h/dx grows as dx halves; in SPH a band follows h, not dx). Verdict: "
-     << at(doc, "criterion", "").get<std::string>() << ".\n\n";
+     << objectivity_member(doc, "criterion", "").get<std::string>() << ".\n\n";
   if (doc.contains("negative_control"))
     md << "**Negative control** (the paper's AE count per area at fixed h/dx): "
        << doc["negative_control"].value("statement", std::string()) << ".\n\n";
@@ -100,8 +100,8 @@ std::filesystem::path scheme_figure(const Gnuplot& gp, const std::filesystem::pa
         dat += "# " + column_name(*r, *p) + " " + name + ": dx_mm mean min max\n";
         for (const auto& l : q.at("levels")) {
           finite = finite || std::isfinite(num(l.at("mean")));
-          dat += f(num(l.at("dx_mm")), "%.6g") + " " + f(num(l.at("mean")), "%.8g") + " " + f(num(l.at("min")), "%.8g") +
-                 " " + f(num(l.at("max")), "%.8g") + "\n";
+          dat += number_or_na(num(l.at("dx_mm")), "%.6g") + " " + number_or_na(num(l.at("mean")), "%.8g") + " " + number_or_na(num(l.at("min")), "%.8g") +
+                 " " + number_or_na(num(l.at("max")), "%.8g") + "\n";
         }
         dat += "\n\n";
         const std::size_t index = block++;
@@ -131,18 +131,18 @@ std::filesystem::path scheme_figure(const Gnuplot& gp, const std::filesystem::pa
 ReportSection objectivity_section(const json& doc, const std::filesystem::path& out_dir) {
   if (!doc.is_object() || doc.value("schema", "") != "rocksph.objectivity/1")
     throw InputError("objectivity.schema", "must be rocksph.objectivity/1");
-  const json& rules = at(doc, "rules", "");
-  const json& quantities = at(doc, "quantities", "");
+  const json& rules = objectivity_member(doc, "rules", "");
+  const json& quantities = objectivity_member(doc, "quantities", "");
   ReportSection sec;
   sec.title = "Mesh objectivity: does a failure rule's result belong to the rock?";
   std::ostringstream md;
   introduction(md, doc);
   Columns columns;
   for (const auto& r : rules)
-    for (const auto& p : at(r, "paths", "rules[].")) columns.emplace_back(&r, &p);
+    for (const auto& p : objectivity_member(r, "paths", "rules[].")) columns.emplace_back(&r, &p);
   std::set<int> schemes;
   for (const auto& [r, p] : columns)
-    for (const auto& s : at(*p, "schemes", "rules[].paths[].")) schemes.insert(s.at("scheme").get<int>());
+    for (const auto& s : objectivity_member(*p, "schemes", "rules[].paths[].")) schemes.insert(s.at("scheme").get<int>());
   verdict_table(md, columns, schemes, quantities);
   const Gnuplot gp(out_dir, "the objectivity figures");
   for (int scheme : schemes) sec.figures.push_back(scheme_figure(gp, out_dir, scheme, columns, quantities));
