@@ -17,8 +17,19 @@ endif()
 # One environment variable only: gtest_discover_tests flattens PROPERTIES into name-value pairs, so a
 # ';'-separated ENVIRONMENT list shifted LABELS out of place and no test had the label 'unit'. The
 # tests find the source folder from their compile definition (and provenance from the build's).
-gtest_discover_tests(rocksph_tests DISCOVERY_TIMEOUT 120
-  PROPERTIES LABELS unit ENVIRONMENT "RC_PARAMS=${ROCKSPH_RC_PARAMS}")
+if(NOT ROCKSPH_SANITIZE)
+  gtest_discover_tests(rocksph_tests DISCOVERY_TIMEOUT 120
+    PROPERTIES LABELS unit ENVIRONMENT "RC_PARAMS=${ROCKSPH_RC_PARAMS}")
+else()
+  # Under the sanitizers a test process costs 0.33 s to start (ASan maps its shadow memory) against
+  # 0.02 s, 2 of the sanitized pass's 12 minutes over 400 tests: there the unit tests run as two
+  # shards of the one binary (every test, once; a failure names its test in the shard's output).
+  foreach(shard 0 1)
+    add_test(NAME unit.shard${shard} COMMAND rocksph_tests --gtest_brief=1 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(unit.shard${shard} PROPERTIES LABELS unit COST 300
+      ENVIRONMENT "RC_PARAMS=${ROCKSPH_RC_PARAMS};GTEST_TOTAL_SHARDS=2;GTEST_SHARD_INDEX=${shard}")
+  endforeach()
+endif()
 
 # Command-line tests: tests/cli/NAME.sh runs against the built binary (label 'cli'); NAME.LABEL.sh
 # gets the label LABEL: 'long' for studies left out of the default suite, 'golden' for the full-run

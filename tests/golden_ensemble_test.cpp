@@ -1,10 +1,16 @@
 // The golden ensemble: what a run contributes (the first AE event and the curve before it), the
 // document written and read back, and its validation naming the field.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
 
 #include "solver/run.hpp"
 #include "verification/ensemble/ensemble.hpp"
 #include "verification/ensemble/golden_ensemble.hpp"
+#include "verification/checks/paper.hpp"
 #include "verification/documents/result_io.hpp"
 #include "small_specimen.hpp"
 
@@ -32,6 +38,39 @@ TEST(GoldenEnsemble, AMemberIsTheRunUpToItsFirstEvent) {
   EXPECT_EQ(m.elastic_step.size(), before);
   EXPECT_EQ(m.metrics.size(), metric_table().size());
   EXPECT_EQ(m.metrics[metric_index("peak_stress_MPa")], r["summary"]["peak_stress_MPa"].get<double>());
+}
+
+// bless --ensemble as a library call: the four schemes on seeds 1..N over the base, each member the
+// summary of its run (run again here alone), the reason and provenance kept; jobs < 1 refused.
+TEST(GoldenEnsemble, BlessIsEveryRunSummarised) {
+  const std::filesystem::path work =
+      std::filesystem::temp_directory_path() / ("rocksph_bless_ensemble." + std::to_string(::getpid()));
+  std::filesystem::remove_all(work);
+  RunParams base = small_specimen(0);
+  base.numerics.steps = 60;
+  std::vector<std::string> said;
+  const GoldenEnsemble g =
+      bless_golden_ensemble(base, 2, work, 2, "a test", [&](const std::string& line) { said.push_back(line); });
+  EXPECT_EQ(g.schemes, (std::vector<int>{1, 2, 3, 4}));
+  EXPECT_EQ(g.seeds, (std::vector<std::uint64_t>{1, 2}));
+  EXPECT_EQ(g.reason, "a test");
+  EXPECT_FALSE(g.blessed_utc.empty());
+  EXPECT_TRUE(g.provenance.is_object() && !g.provenance.empty());
+  EXPECT_FALSE(said.empty());
+  ASSERT_EQ(g.members.size(), 4u);
+  RunParams p = base;
+  p.heterogeneity.weibull_m = scheme_shape(4);
+  p.heterogeneity.seed = 2;
+  const EnsembleMember alone = member_of_result(result_to_json(run_specimen(p, 1), json::object()));
+  EXPECT_EQ(g.members[3][1].fingerprint, alone.fingerprint);
+  EXPECT_EQ(g.members[3][1].metrics, alone.metrics);
+  try {
+    bless_golden_ensemble(base, 2, work, 0, "a test", {});
+    ADD_FAILURE() << "jobs 0 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field, "--jobs");
+  }
+  std::filesystem::remove_all(work);
 }
 
 GoldenEnsemble two_by_two() {

@@ -70,9 +70,16 @@ jq -s -e 'map(.line) == [1, 2, 3, 4, 5] and (map(.field) == [null, "sy", null, "
 ok "batch errors: malformed JSON, missing key, not an object, unknown state, unknown key"
 
 # --- streaming: 100,000 lines in bounded memory ---------------------------------------------------
+# Under AddressSanitizer freed memory sits in its quarantine, so resident memory grows with the input
+# whatever the program does: the bound is asserted in the plain build only, and the sanitized build
+# streams 20,000 lines (each line under ASan at -O0 costs about 30x; what it checks there, every
+# line answered and none in error, does not need more).
+sanitized=0
+grep -q "ROCKSPH_SANITIZE:BOOL=ON" "${ROCKSPH_BUILD_DIR:-/nonexistent}/CMakeCache.txt" 2>/dev/null && sanitized=1
+n=$( ((sanitized)) && echo 20000 || echo 100000)
 gen() { awk -v n="$1" 'BEGIN { for (i = 0; i < n; i++) printf "{\"sx\": %d, \"sy\": %d, \"txy\": %g, \"c\": 30, \"state\": \"%s\"}\n", -(i % 97), -(i % 251), (i % 13) / 2, (i % 3 == 0 ? "intact" : (i % 3 == 1 ? "tensile" : "shear")) }'; }
 gen 1000 > small.jsonl
-gen 100000 > big.jsonl
+gen "$n" > big.jsonl
 if /usr/bin/time -v true >/dev/null 2>&1; then
   /usr/bin/time -v "$ROCKSPH" drop --batch < small.jsonl > small.out 2> small.time
   start=$(date +%s.%N)
@@ -80,11 +87,9 @@ if /usr/bin/time -v true >/dev/null 2>&1; then
   end=$(date +%s.%N)
   rss_small=$(awk -F: '/Maximum resident set size/ { print $2 + 0 }' small.time)
   rss_big=$(awk -F: '/Maximum resident set size/ { print $2 + 0 }' big.time)
-  echo "max RSS: 1,000 lines ${rss_small} kB, 100,000 lines ${rss_big} kB; 100,000 lines in $(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.2f", b - a }') s"
+  echo "max RSS: 1,000 lines ${rss_small} kB, $n lines ${rss_big} kB; $n lines in $(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.2f", b - a }') s"
   # Streaming: 100x the input may not cost more than 2 MB over the small run (no accumulation).
-  # Under AddressSanitizer freed memory sits in its quarantine, so resident memory grows with the
-  # input whatever the program does: the bound is asserted in the plain build only.
-  if grep -q "ROCKSPH_SANITIZE:BOOL=ON" "${ROCKSPH_BUILD_DIR:-/nonexistent}/CMakeCache.txt" 2>/dev/null; then
+  if ((sanitized)); then
     echo "sanitized build: memory bound not asserted (ASan quarantine)"
   else
     [ "$rss_big" -le $((rss_small + 2048)) ] || fail "100,000 lines took ${rss_big} kB vs ${rss_small} kB for 1,000"
@@ -92,9 +97,9 @@ if /usr/bin/time -v true >/dev/null 2>&1; then
 else
   "$ROCKSPH" drop --batch < big.jsonl > big.out
 fi
-[ "$(wc -l < big.out)" -eq 100000 ] || fail "100,000 lines in, $(wc -l < big.out) out"
-! grep -q '"error"' big.out || fail "errors in the 100,000-line batch"
-ok "100,000-line batch streamed"
+[ "$(wc -l < big.out)" -eq "$n" ] || fail "$n lines in, $(wc -l < big.out) out"
+! grep -q '"error"' big.out || fail "errors in the $n-line batch"
+ok "$n-line batch streamed"
 
 # --- single-mode input errors: exit non-zero, one stderr line naming the field ----------------------
 expect_error() {

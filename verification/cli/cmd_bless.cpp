@@ -46,25 +46,10 @@ struct BlessOpts {
 
 int bless_ensemble(const BlessOpts& o, const fs::path& dir) {
   const RunParams base = o.config.empty() ? RunParams{} : params_from_json(read_json_file(o.config, "--config"));
-  EnsemblePlan plan = plan_ensemble(base, parse_scheme_list("1,2,3,4"), seeds_up_to(o.seeds));
-  if (o.jobs < 1) throw InputError("--jobs", "must be >= 1");
-  const nlohmann::json prov = provenance(1, process_command_line());
-  run_local_ensemble(
-      plan, o.work, o.jobs, prov,
-      [](const std::string& line) { std::cerr << "bless: " << line << "\n" << std::flush; }, "--work");
-  GoldenEnsemble g;
-  g.base = plan.base;
-  g.seeds = plan.seeds;
-  for (const auto& s : plan.schemes) g.schemes.push_back(s.scheme);
-  g.members.resize(plan.schemes.size());
-  for (const auto& r : plan.runs)
-    g.members[r.scheme_index].push_back(member_of_result(read_result(fs::path(o.work) / r.dir / "result.json")));
-  g.reason = o.reason;
-  g.blessed_utc = utc_now();
-  g.provenance = prov;
+  const GoldenEnsemble g = bless_golden_ensemble(base, o.seeds, o.work, o.jobs, o.reason, progress_to_stderr("bless"));
   const fs::path file = dir / "ensemble.json";
   write_file_atomic(file, ensemble_json_text(golden_ensemble_json(g)));
-  std::cout << "blessed into " << file.string() << " (" << plan.schemes.size() << " schemes x " << plan.seeds.size()
+  std::cout << "blessed into " << file.string() << " (" << g.schemes.size() << " schemes x " << g.seeds.size()
             << " seeds; runs in " << o.work << ")\n";
   return 0;
 }

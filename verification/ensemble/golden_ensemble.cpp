@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "verification/documents/config.hpp"
+#include "verification/documents/provenance.hpp"
+#include "verification/documents/result_io.hpp"
 #include "verification/ensemble/ensemble.hpp"
 
 namespace rocksph {
@@ -186,6 +188,25 @@ GoldenEnsemble golden_ensemble_from_json(const json& j) {
       members.push_back(member_from_json(list[i], sat + "[" + std::to_string(i) + "]", g.seeds[i], g.has_metric));
     g.members.push_back(std::move(members));
   }
+  return g;
+}
+
+GoldenEnsemble bless_golden_ensemble(const RunParams& base, long seeds, const std::filesystem::path& work, int jobs,
+                                     const std::string& reason, const std::function<void(const std::string&)>& say) {
+  const EnsemblePlan plan = plan_ensemble(base, parse_scheme_list("1,2,3,4"), seeds_up_to(seeds));
+  if (jobs < 1) throw InputError("--jobs", "must be >= 1");
+  const json prov = provenance(1, process_command_line());
+  run_local_ensemble(plan, work, jobs, prov, say, "--work");
+  GoldenEnsemble g;
+  g.base = plan.base;
+  g.seeds = plan.seeds;
+  for (const auto& s : plan.schemes) g.schemes.push_back(s.scheme);
+  g.members.resize(plan.schemes.size());
+  for (const auto& r : plan.runs)
+    g.members[r.scheme_index].push_back(member_of_result(read_result(work / r.dir / "result.json")));
+  g.reason = reason;
+  g.blessed_utc = utc_now();
+  g.provenance = prov;
   return g;
 }
 

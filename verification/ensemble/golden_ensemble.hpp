@@ -5,6 +5,8 @@
 // of the first AE event and the sigma_a curve before it (the elastic layer: deterministic and smooth
 // in the parameters, so compared tightly), with the provenance and reason of the bless.
 #include <cstdint>
+#include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -49,6 +51,12 @@ GoldenEnsemble golden_ensemble_from_json(const nlohmann::json& j);
 
 // Whether the golden holds metric k of metric_table() (a golden made in memory holds them all).
 bool golden_has_metric(const GoldenEnsemble& g, std::size_t k);
+
+// bless --ensemble as a library call: the four schemes on seeds 1..seeds over base, run in `work`
+// (resumable, `jobs` at a time; say: progress), summarised into the golden ensemble with its
+// reason, time and provenance. InputError("--jobs") unless jobs >= 1.
+GoldenEnsemble bless_golden_ensemble(const RunParams& base, long seeds, const std::filesystem::path& work, int jobs,
+                                     const std::string& reason, const std::function<void(const std::string&)>& say);
 
 // The mean of metric k over all of the golden's seeds of scheme index s (the scale of a relative
 // margin: fixed, whatever subset of seeds a gate uses).

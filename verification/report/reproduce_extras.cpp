@@ -1,4 +1,4 @@
-#include "verification/cli/reproduce_extras.hpp"
+#include "verification/report/reproduce_extras.hpp"
 
 #include <cstdio>
 #include <sstream>
