@@ -52,7 +52,7 @@ void elastic_part(const json& elastic, std::ostringstream& md, std::string& dat,
   const auto dxs = dx_columns(levels_of(elastic, "elastic"));
   md << "### Elastic: against the continuum and against the discretisation's limit\n\n"
         "Each cell: the error against the continuum (SPEC.md §8), and in brackets against the limit the "
-        "discretisation tends to at fixed h/dx (SPEC.md §4: the lattice factor shown(h/dx), computed here from the "
+        "discretisation tends to at fixed h/dx (SPEC.md §4: the lattice factor f(h/dx), computed here from the "
         "kernel's formula).\n\n| series | quantity | limit (x continuum) |";
   for (double d : dxs) md << " dx = " << shown(d, "%g") << " mm |";
   md << "\n|---|---|---|";
