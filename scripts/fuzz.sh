@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (clang 14, ASan + UBSan, build-fuzz/) if needed and runs each for
 # SECONDS (default 60): scripts/fuzz.sh [SECONDS] [TARGET...]  (targets: drop_batch config result
-# tolerances; default all). Each grows its work corpus build-fuzz/corpus/TARGET (kept between runs;
+# tolerances gate_documents; default all). Each grows its work corpus build-fuzz/corpus/TARGET (kept between runs;
 # seeded from tests/fuzz/corpus/TARGET, which is never written); findings land in
 # build-fuzz/artifacts/TARGET/. FUZZ_JOBS=2 runs two targets at a time; FUZZ_TIMEOUT=S makes an
 # input over S seconds of wall time a hang (default 10; raise it on a heavily loaded machine). Exit 1
@@ -12,7 +12,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
 shift || true
 targets=("$@")
-((${#targets[@]})) || targets=(drop_batch config result tolerances)
+((${#targets[@]})) || targets=(drop_batch config result tolerances gate_documents)
 dir=${ROCKSPH_FUZZ_BUILD:-$root/build-fuzz}
 bins=()
 for t in "${targets[@]}"; do bins+=("fuzz_$t"); done

@@ -27,6 +27,9 @@ tests_cli="^cli\.($quick_cli)\$"
 # file | original text (must occur exactly once) | replacement | expected (killed|equivalent: why)
 #   [| more command-line tests, comma-separated names after cli., run beside the quick ones: the
 #   tests of a refusal that only a command shows]
+#   [| a GoogleTest filter of the tests written for this check, run first: a mutant they kill costs
+#   no run of the whole suite, and one they miss still meets every test; by default the mutated
+#   file's namesake suites, e.g. StressDrop* for stress_drop.cpp]
 mutants=(
   'solver/stress_drop.cpp|if (centre + d.rt0 < r0) {|if (centre + d.rt0 <= r0) {|killed'
   'solver/stress_drop.cpp|    } else if (r0 >= line0) {|    } else if (r0 > line0) {|killed'
@@ -77,7 +80,55 @@ mutants=(
   'solver/b_value.cpp|  if (n < needed \|\| !(mean_excess > 0)) return out;|  if (!(mean_excess > 0)) return out;|killed'
   'solver/ae_catalogue.cpp|failures[f].time - failures[oldest].time > window.duration) ++oldest;|failures[f].time - failures[oldest].time > 1e300) ++oldest;|killed'
   'verification/documents/ae_catalogue_json.cpp|    if (!(m[i].is_number() \|\| m[i].is_null())) refuse_result(|    if (false) refuse_result(|killed'
-  'verification/documents/result_io.cpp|    if (summary.contains(k)) need_number(path, summary, "summary.", k);|    (void)k;|killed'
+  'verification/documents/result_validation.cpp|    if (summary.contains(k)) need_number(summary, "summary", k);|    (void)k;|killed||ResultValidation.*:ResultIo.*:GoldenValidation.*:Golden.*'
+  'verification/documents/result_validation.cpp|  if (!v.is_number()) throw InputError(at + "." + key, "must be a number, not " + json_echo(v));|  if (false) throw InputError(at + "." + key, "must be a number, not " + json_echo(v));|killed||ResultValidation.*:ResultIo.*:GoldenValidation.*:Golden.*'
+  'verification/documents/result_validation.cpp|"ae_before_peak", "ae_total", "ae_rate_max",|"ae_before_peak", "ae_rate_max",|killed||ResultValidation.*:ResultIo.*:GoldenValidation.*:Golden.*'
+  'verification/documents/result_validation.cpp|    if (summary.contains(k) && !summary[k].is_null()) need_number(summary, "summary", k);|    (void)k;|killed||ResultValidation.*:ResultIo.*:GoldenValidation.*:Golden.*'
+  'verification/documents/result_validation.cpp|find_first_not_of("0123456789abcdef") != std::string::npos)|find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)|killed||ResultValidation.*:ResultIo.*:GoldenValidation.*:Golden.*'
+  'verification/documents/result_validation.cpp|    params_from_json(parameters);|    (void)parameters;|killed||ResultValidation.*:ResultIo.*:GoldenValidation.*:Golden.*'
+  'verification/documents/result_validation.cpp|  object_member(doc, "", "provenance");|  (void)0;|killed||ResultValidation.*:ResultIo.*:GoldenValidation.*:Golden.*'
+  'verification/documents/result_validation.cpp|    if (static_cast<long>(v.size()) != n)|    if (false)|killed||ResultValidation.*:ResultIo.*:GoldenValidation.*:Golden.*'
+  'verification/documents/result_validation.cpp|      if (!v[i].is_number()) throw InputError(item(field, i),|      if (false) throw InputError(item(field, i),|killed||ResultValidation.*:ResultIo.*:GoldenValidation.*:Golden.*'
+  'verification/documents/result_validation.cpp|      if (i > 0 && v[i].get<double>() < v[i - 1].get<double>())|      if (false)|killed||ResultValidation.*:ResultIo.*:GoldenValidation.*:Golden.*'
+  'verification/documents/result_validation.cpp|  if (!(s >= 0 && s <= std::numeric_limits<int>::max()) \|\| s != static_cast<double>(static_cast<long>(s)))|  if (!(s >= 0 && s <= std::numeric_limits<int>::max()))|killed||ResultValidation.*:ResultIo.*:GoldenValidation.*:Golden.*'
+  'verification/documents/result_validation.cpp|!(s >= 0 && s <= std::numeric_limits<int>::max())|!(s >= 0)|killed||ResultValidation.*:ResultIo.*:GoldenValidation.*:Golden.*'
+  'verification/documents/result_validation.cpp|  need_number(ae, "ae", "bin_steps");|  (void)ae;|killed||ResultValidation.*:ResultIo.*:GoldenValidation.*:Golden.*'
+  'verification/documents/result_validation.cpp|  if (*sch != result_schema) throw|  if (false) throw|killed||ResultValidation.*:ResultIo.*:GoldenValidation.*:Golden.*'
+  'verification/documents/result_validation.cpp|for (const char* k : {"wall_seconds", "particle_steps_per_second", "threads"}) need_number(perf, "performance", k);|(void)perf;|killed||ResultValidation.*:ResultIo.*:GoldenValidation.*:Golden.*'
+  'verification/documents/result_validation.cpp|v.get<std::int64_t>() >= 1 &&||killed||ResultValidation.*:ResultIo.*:GoldenValidation.*:Golden.*'
+  'verification/documents/result_validation.cpp|  if (count > kMaxParticles)|  if (false)|killed||ResultValidation.*:ResultIo.*:GoldenValidation.*:Golden.*'
+  'verification/documents/result_validation.cpp| \|\| p.get<std::int64_t>() >= particles)|)|killed||ResultValidation.*:ResultIo.*:GoldenValidation.*:Golden.*'
+  'verification/documents/result_validation.cpp|    if (mode != "tensile" && mode != "shear") throw|    if (false) throw|killed||ResultValidation.*:ResultIo.*:GoldenValidation.*:Golden.*'
+  'verification/documents/result_validation.cpp|    need_number(e, at, "strain");|    (void)e;|killed||ResultValidation.*:ResultIo.*:GoldenValidation.*:Golden.*'
+  'verification/documents/result_validation.cpp|  need_columns(r, "", {"cohesion_MPa"}, n);|  need_columns(r, "", {"cohesion_MPa"}, -1);|killed||ResultValidation.*:ResultIo.*:GoldenValidation.*:Golden.*'
+  'verification/documents/result_validation.cpp|{"x_mm", "y_mm", "ux_mm", "uy_mm", "state", "fail_step", "sxx_MPa", "syy_MPa", "sxy_MPa"}, n);|{"x_mm", "y_mm", "ux_mm", "uy_mm", "state", "fail_step", "sxx_MPa", "syy_MPa", "sxy_MPa"}, -1);|killed||ResultValidation.*:ResultIo.*:GoldenValidation.*:Golden.*'
+  'verification/golden/golden_validation.cpp|if (!g.contains("scheme") \|\| !g["scheme"].is_number_integer()) throw|if (false) throw|killed||Golden.*:GoldenValidation.*'
+  'verification/golden/golden_validation.cpp|  if (!it->is_string() \|\| it->get<std::string>() != schema)|  if (false)|killed||Golden.*:GoldenValidation.*'
+  'verification/golden/golden_validation.cpp|  if (t["rules"].empty()) throw|  if (false) throw|killed||Golden.*:GoldenValidation.*'
+  'verification/golden/golden_validation.cpp|    if (!seen.insert(metric).second) throw|    if (false) throw|killed||Golden.*:GoldenValidation.*'
+  'verification/golden/golden_validation.cpp|if (kind != "exact" && kind != "absolute" && kind != "relative" && kind != "curve")|if (false)|killed||Golden.*:GoldenValidation.*'
+  'verification/golden/golden_validation.cpp|        throw InputError(at + "." + key, "missing");|        continue;|killed||Golden.*:GoldenValidation.*'
+  'verification/golden/golden_validation.cpp|!std::isfinite(r[key].get<double>()) \|\| r[key].get<double>() < 0)|!std::isfinite(r[key].get<double>()))|killed||Golden.*:GoldenValidation.*'
+  'verification/golden/golden_validation.cpp|if (kind == "curve" && metric.rfind("curve.", 0) != 0 && metric.rfind("ae.", 0) != 0)|if (false)|killed||Golden.*:GoldenValidation.*'
+  'verification/golden/golden_validation.cpp|    if (r.contains("informational") && !r["informational"].is_boolean())|    if (false)|killed||Golden.*:GoldenValidation.*'
+  'verification/golden/golden_validation.cpp|    if (!r.contains("why") \|\| !r["why"].is_string() \|\| r["why"].get<std::string>().empty())|    if (false)|killed||Golden.*:GoldenValidation.*'
+  'verification/golden/golden.cpp|    row.note = !g ? "missing in the golden (re-bless)" : "missing in the result";|    row.pass = true;|killed||Golden.*:GoldenValidation.*'
+  'verification/golden/golden.cpp|  row.pass = d.empty();|  row.pass = true;|killed||Golden.*:GoldenValidation.*'
+  'verification/golden/golden.cpp|    if (covered.count(metric)) continue;|    continue;|killed||Golden.*:GoldenValidation.*'
+  'verification/golden/golden.cpp|  row.informational = true;|  row.informational = false;|killed||Golden.*:GoldenValidation.*'
+  'verification/golden/golden.cpp|  c.pass = c.moved.empty();|  c.pass = true;|killed||Golden.*:GoldenValidation.*'
+  'verification/golden/golden.cpp|if (!row.pass && !row.informational) c.moved.push_back(row.metric);|if (!row.pass && false) c.moved.push_back(row.metric);|killed||Golden.*:GoldenValidation.*'
+  'verification/gate/gate.cpp|  if (s.alpha >= 0.5) throw|  if (false) throw|killed||GateSettings.*:Metrics*'
+  'verification/gate/gate.cpp|      if (other.metric == g.metric) throw|      if (false) throw|killed||GateSettings.*:Metrics*'
+  'verification/gate/gate.cpp|    if (kind != "relative" && kind != "absolute")|    if (false)|killed||GateSettings.*:Metrics*'
+  'verification/gate/gate.cpp|    if (!m.contains("why") \|\| !m["why"].is_string() \|\| m["why"].get<std::string>().empty())|    if (false)|killed||GateSettings.*:Metrics*'
+  'verification/gate/gate.cpp|  if (!j.contains("margins") \|\| !j["margins"].is_array() \|\| j["margins"].empty())|  if (!j.contains("margins") \|\| !j["margins"].is_array())|killed||GateSettings.*:Metrics*'
+  'verification/gate/gate.cpp|  if (!std::isfinite(v) \|\| v <= 0) throw|  if (!std::isfinite(v)) throw|killed||GateSettings.*:Metrics*'
+  'verification/gate/gate.cpp|    if (!golden_has_metric(golden, settings.margins[i].index))|    if (false)|killed||GateSettings.*:Metrics*'
+  'verification/ensemble/golden_ensemble.cpp|(!g.schemes.empty() && v.get<int>() <= g.schemes.back()))|false)|killed||GoldenEnsemble.*'
+  'verification/ensemble/golden_ensemble.cpp|(!g.seeds.empty() && seeds[i].get<std::uint64_t>() <= g.seeds.back()))|false)|killed||GoldenEnsemble.*'
+  'verification/ensemble/golden_ensemble.cpp|    if (!list.is_array() \|\| list.size() != g.seeds.size())|    if (!list.is_array())|killed||GoldenEnsemble.*'
+  'verification/ensemble/golden_ensemble.cpp|  if (!non_negative_integer(s) \|\| s.get<std::uint64_t>() != seed)|  if (!non_negative_integer(s))|killed||GoldenEnsemble.*'
   'verification/report/ae_report.cpp|  if (d < -2 * s) return|  if (d < 0) return|killed'
   'verification/convergence/convergence.cpp|  const bool gci_ok = monotone && std::isfinite(gci) && gci < gci_limit;|  const bool gci_ok = monotone && std::isfinite(gci);|killed'
   'verification/convergence/convergence.cpp|(lo > change_limit \|\| hi < -change_limit);|(false);|killed'
@@ -149,14 +200,19 @@ else
     { cat "$log/configure.log"; exit 1; }
 fi
 build_it() { cmake --build "$build" -j"$jobs" --target rocksph rocksph_tests >"$1" 2>&1; }
-export build jobs tests_cli rc_params
+export build jobs tests_cli rc_params focus
 build_it "$log/build.log" || { tail -30 "$log/build.log"; echo "mutate: the unmutated copy does not build" >&2; exit 1; }
 # The default unit tests (every test of ctest -L unit: the GoogleTest binary, run directly in one
 # process with CTest's RapidCheck seed, stopping at the first failure), then the quick
 # command-line tests through ctest.
 rc_params=$(sed -n 's/.*set(ROCKSPH_RC_PARAMS "\(.*\)").*/\1/p' "$root/tests/CMakeLists.txt" | tail -1)
 run_tests() {
-  (cd "$build/tests" && RC_PARAMS="$rc_params" ./rocksph_tests --gtest_fail_fast --gtest_brief=1) >"$1" 2>&1 &&
+  : >"$1"
+  if [ -n "${focus:-}" ]; then
+    (cd "$build/tests" && RC_PARAMS="$rc_params" ./rocksph_tests --gtest_filter="$focus" --gtest_fail_fast --gtest_brief=1) >>"$1" 2>&1 ||
+      return 1
+  fi
+  (cd "$build/tests" && RC_PARAMS="$rc_params" ./rocksph_tests --gtest_fail_fast --gtest_brief=1) >>"$1" 2>&1 &&
     ctest --test-dir "$build" -R "$tests_cli" --stop-on-failure --timeout 300 >>"$1" 2>&1
 }
 export -f build_it run_tests
@@ -167,8 +223,11 @@ report=()
 for idx in "${!mutants[@]}"; do
   n=$((idx + 1))
   if ((${#only[@]})) && [[ " ${only[*]} " != *" $n "* ]]; then continue; fi
-  IFS='|' read -r file old new expect extra <<<"$(sed 's/\\|/\x01/g' <<<"${mutants[$idx]}")"
+  IFS='|' read -r file old new expect extra focus <<<"$(sed 's/\\|/\x01/g' <<<"${mutants[$idx]}")"
   old=${old//$'\x01'/|} new=${new//$'\x01'/|} expect=${expect//$'\x01'/|}
+  # No filter named: the namesake tests of the mutated file (stress_drop.cpp -> StressDrop*) first.
+  [ -n "$focus" ] || focus="$(basename "${file%%.*}" | sed -E 's/(^|_)([a-z0-9])/\U\2/g')*"
+  export focus
   tests_cli="^cli\.($quick_cli${extra:+|${extra//,/|}})\$"
   cp "$src/$file" "$work/original"
   current=$file

@@ -57,7 +57,7 @@ CC=clang-14 CXX=clang++-14 ROCKSPH_TARGETS=rocksph \
   "$root/scripts/build.sh" "$root/build-clang" -DROCKSPH_MPI=OFF -DROCKSPH_BENCH=OFF
 test_pass clang --test-dir "$root/build-clang" -L golden
 
-CC=clang-14 CXX=clang++-14 ROCKSPH_TARGETS="fuzz_drop_batch fuzz_config fuzz_result fuzz_tolerances" \
+CC=clang-14 CXX=clang++-14 ROCKSPH_TARGETS="fuzz_drop_batch fuzz_config fuzz_result fuzz_tolerances fuzz_gate_documents" \
   "$root/scripts/build.sh" "$root/build-fuzz" -DROCKSPH_MPI=OFF -DROCKSPH_BENCH=OFF -DROCKSPH_TESTS=OFF -DROCKSPH_FUZZ=ON
 test_pass fuzz --test-dir "$root/build-fuzz" -L fuzz -j2
 wait_pass

@@ -226,6 +226,9 @@ TEST(GateSettings, BadMarginsNameTheirField) {
   d = margins_doc();
   d["schema"] = "rocksph.tolerances/1";
   expect_field(d, "schema");
+  d = margins_doc();
+  d["alpha"] = 0.5;  // a test at 0.5 would fail half of the unchanged builds
+  expect_field(d, "gate.alpha");
 }
 
 

@@ -136,6 +136,9 @@ TEST(GoldenEnsemble, BadDocumentsNameTheirField) {
   d["seeds"] = {2, 1};
   expect_field_golden_ensemble(d, "golden.seeds[1]");
   d = good;
+  d["schemes"] = {4, 1};
+  expect_field_golden_ensemble(d, "golden.schemes[1]");
+  d = good;
   d["base_parameters"]["geometry"]["dx"] = -1;
   try {
     golden_ensemble_from_json(d);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <limits>
 #include <set>
 #include <filesystem>
@@ -58,6 +59,13 @@ json small_result(double m = 5.0) {
                   {"capped_events", 0},     {"capped_particles", 0}, {"final_strain", 2.7e-3},
                   {"fingerprint", "00c0ffee12345678"}};
   r["performance"] = {{"wall_seconds", 0.5}, {"particle_steps_per_second", 1e6}, {"threads", 2}};
+  // The rest of a whole result.json (its one validator checks them all): a one-particle lattice.
+  r["events"] = json::array({{{"particle", 0}, {"step", 420}, {"strain", 1.26e-3}, {"mode", "shear"}, {"cohesion_MPa", 30.0}}});
+  r["lattice"] = {{"nx", 1}, {"ny", 1}, {"dx_mm", 1.0}};
+  r["cohesion_MPa"] = {30.0};
+  r["final_state"] = json::object();
+  for (const char* k : {"x_mm", "y_mm", "ux_mm", "uy_mm", "state", "fail_step", "sxx_MPa", "syy_MPa", "sxy_MPa"})
+    r["final_state"][k] = {0};
   return r;
 }
 
@@ -261,7 +269,7 @@ TEST(Golden, ToleranceKinds) {
   // exact
   EXPECT_TRUE(passes("summary.peak_stress_MPa", "exact", 0, 0, 40.0, 40.0));
   EXPECT_FALSE(passes("summary.peak_stress_MPa", "exact", 0, 0, 40.0, std::nextafter(40.0, 41.0)));
-  EXPECT_FALSE(passes("summary.fingerprint", "exact", 0, 0, "a", "b"));
+  EXPECT_FALSE(passes("summary.fingerprint", "exact", 0, 0, "00000000000000aa", "00000000000000bb"));
   // absolute
   EXPECT_TRUE(passes("summary.ae_total", "absolute", 2, 0, 100, 102));
   EXPECT_FALSE(passes("summary.ae_total", "absolute", 2, 0, 100, 103));
@@ -340,15 +348,38 @@ TEST(Golden, MalformedInputNamesTheField) {
   EXPECT_THROW(make_golden(r, 4, "  "), InputError);  // no reason
 }
 
-TEST(Golden, ANonFiniteMetricNeverPassesEvenAgainstANullGolden) {
-  // A NaN metric is written as null; a golden blessed from such a run holds null too.
+TEST(Golden, ANullMetricIsRefusedOnEitherSideNamingIt) {
+  // A NaN metric is written as null. result.json's one validator refuses it on either side, as
+  // read_result does (compare once reported it as a moved row while the ensemble refused the run).
+  // A NaN held in memory never passes (ToleranceKinds).
   json r = small_result();
+  const json g = make_golden(r, 4, "x");
   r["summary"]["peak_strain"] = nullptr;
-  json g = make_golden(r, 4, "x");
-  GoldenComparison c = compare_to_golden(r, g, tolerances());
-  EXPECT_FALSE(c.pass) << format_comparison(c);
-  EXPECT_TRUE(moved(c, "summary.peak_strain"));
-  EXPECT_NE(row(c, "summary.peak_strain").note.find("not finite"), std::string::npos);
+  json bad_golden = g;
+  bad_golden["summary"]["peak_strain"] = nullptr;
+  for (const auto& [result, golden, field] : {std::tuple{r, g, "result.summary.peak_strain"},
+                                              std::tuple{small_result(), bad_golden, "golden.summary.peak_strain"}}) {
+    try {
+      compare_to_golden(result, golden, tolerances());
+      ADD_FAILURE() << "a null metric was compared";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field, field);
+      EXPECT_EQ(e.reason, "must be a number, not null");
+    }
+  }
+}
+
+TEST(Golden, AMetricOnOneSideOnlyNeverPasses) {
+  // The later metrics are optional in a document (results from before them still read), so a result
+  // may lack one its golden has: that row fails, saying so.
+  json r = small_result();
+  r["summary"]["ae_clusters"] = 12;
+  const json g = make_golden(r, 4, "x");
+  json lacking = r;
+  lacking["summary"].erase("ae_clusters");
+  GoldenComparison c = compare_to_golden(lacking, g, tolerances());
+  EXPECT_TRUE(moved(c, "summary.ae_clusters")) << format_comparison(c);
+  EXPECT_EQ(row(c, "summary.ae_clusters").note.rfind("missing in the result", 0), 0u) << row(c, "summary.ae_clusters").note;
 }
 
 TEST(Golden, AnEmptyRuleSetIsRefused) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <unistd.h>
 
@@ -35,6 +36,24 @@ TEST(GoldenValidation, EachCheckNamesTheField) {
   EXPECT_EQ(field_of_golden_validation(validate_tolerances_json, {{"schema", "rocksph.tolerances/1"}}), "rules");
   EXPECT_EQ(field_of_golden_validation(validate_tolerances_json, {{"schema", "rocksph.tolerances/1"}, {"rules", {{{"metric", 3}}}}}),
             "rules[0].metric");
+}
+
+// Each check of the tolerance rules refuses what it exists for, naming the rule's field.
+TEST(GoldenValidation, EachToleranceCheckNamesTheRule) {
+  const json rule = {{"metric", "summary.ae_total"}, {"kind", "absolute"}, {"value", 1}, {"floor", 0}, {"why", "w"}};
+  auto with = [&](const std::function<void(json&)>& tamper) {
+    json t = {{"schema", "rocksph.tolerances/1"}, {"rules", {rule, rule}}};
+    t["rules"][1]["metric"] = "summary.peak_stress_MPa";
+    tamper(t["rules"][1]);
+    return field_of_golden_validation(validate_tolerances_json, t);
+  };
+  EXPECT_EQ(with([](json&) {}), "no error");
+  EXPECT_EQ(with([](json& r) { r["metric"] = "summary.ae_total"; }), "rules[1].metric");  // a duplicate
+  EXPECT_EQ(with([](json& r) { r["value"] = -0.5; }), "rules[1].value");
+  EXPECT_EQ(with([](json& r) { r.erase("floor"); }), "rules[1].floor");
+  EXPECT_EQ(with([](json& r) { r["kind"] = "curve"; }), "rules[1].metric");  // a curve rule on a scalar
+  EXPECT_EQ(with([](json& r) { r["informational"] = "yes"; }), "rules[1].informational");
+  EXPECT_EQ(with([](json& r) { r["why"] = ""; }), "rules[1].why");
 }
 
 TEST(GoldenValidation, LookupFollowsADottedPath) {

@@ -137,28 +137,28 @@ TEST(ResultIo, ReadRejectsBadFiles) {
   auto wrong = good;
   wrong["schema"] = "rocksph.result/0";
   write_file_atomic(d / "wrong.json", wrong.dump());
-  EXPECT_NE(error_of_result_io(d / "wrong.json").find("schema is \"rocksph.result/0\""), std::string::npos);
+  EXPECT_NE(error_of_result_io(d / "wrong.json").find("schema: expected \"rocksph.result/1\", got \"rocksph.result/0\""), std::string::npos);
 
   auto noschema = good;
   noschema.erase("schema");
   write_file_atomic(d / "noschema.json", noschema.dump());
-  EXPECT_NE(error_of_result_io(d / "noschema.json").find("missing key \"schema\""), std::string::npos);
+  EXPECT_NE(error_of_result_io(d / "noschema.json").find("schema: missing"), std::string::npos);
 
   auto nokey = good;
   nokey["summary"].erase("ae_total");
   write_file_atomic(d / "nokey.json", nokey.dump());
-  EXPECT_NE(error_of_result_io(d / "nokey.json").find("missing key \"summary.ae_total\""), std::string::npos)
+  EXPECT_NE(error_of_result_io(d / "nokey.json").find("summary.ae_total: missing"), std::string::npos)
       << error_of_result_io(d / "nokey.json");
 
   auto nofs = good;
   nofs.erase("final_state");
   write_file_atomic(d / "nofs.json", nofs.dump());
-  EXPECT_NE(error_of_result_io(d / "nofs.json").find("missing key \"final_state\""), std::string::npos);
+  EXPECT_NE(error_of_result_io(d / "nofs.json").find("final_state: missing"), std::string::npos);
 
   auto short_col = good;
   short_col["final_state"]["sxx_MPa"].erase(0);
   write_file_atomic(d / "short.json", short_col.dump());
-  EXPECT_NE(error_of_result_io(d / "short.json").find("final_state.sxx_MPa\" has 11 entries, expected 12"), std::string::npos)
+  EXPECT_NE(error_of_result_io(d / "short.json").find("final_state.sxx_MPa: has 11 entries, expected 12"), std::string::npos)
       << error_of_result_io(d / "short.json");
 
   auto badparams = good;
@@ -171,12 +171,12 @@ TEST(ResultIo, ReadRejectsBadFiles) {
   auto energy = good;
   energy["summary"]["ae_energy_J_per_m"] = "lots";
   write_file_atomic(d / "energy.json", energy.dump());
-  EXPECT_NE(error_of_result_io(d / "energy.json").find("\"summary.ae_energy_J_per_m\" must be a number"), std::string::npos)
+  EXPECT_NE(error_of_result_io(d / "energy.json").find("summary.ae_energy_J_per_m: must be a number"), std::string::npos)
       << error_of_result_io(d / "energy.json");
   auto b = good;
   b["summary"]["b_value"] = "1.2";
   write_file_atomic(d / "b.json", b.dump());
-  EXPECT_NE(error_of_result_io(d / "b.json").find("\"summary.b_value\" must be a number"), std::string::npos) << error_of_result_io(d / "b.json");
+  EXPECT_NE(error_of_result_io(d / "b.json").find("summary.b_value: must be a number"), std::string::npos) << error_of_result_io(d / "b.json");
   auto before = good;
   for (const char* k : {"ae_energy_J_per_m", "drop_energy_J_per_m", "wall_work_J_per_m", "energy_residual", "ae_clusters",
                         "b_value", "b_value_sigma", "b_pre_peak", "b_pre_peak_sigma"})
@@ -236,7 +236,7 @@ TEST(ResultIo, LatticeSizesAreRangeChecked) {
     bad["lattice"][key] = value;
     write_file_atomic(d / "bad.json", bad.dump());
     const std::string e = error_of_result_io(d / "bad.json");
-    EXPECT_NE(e.find("\"lattice." + key + "\" must lie in [1, 2147483647]"), std::string::npos) << key << " " << e;
+    EXPECT_NE(e.find("lattice." + key + ": must lie in [1, 2147483647]"), std::string::npos) << key << " " << e;
   }
   // Both in range, the product beyond the particle limit: refused before it sizes anything.
   auto big = good;

@@ -56,7 +56,10 @@ summary='{"peak_stress_MPa":41.25,"peak_strain":0.00018,"peak_step":60,"ae_befor
 curve='{"step":[20,40,60,80,100],"strain":[6e-05,0.00012,0.00018,0.00024,0.0003],"stress_MPa":[10.5,25.0,41.25,30.0,20.0]}'
 ae='{"bin_steps":20,"step_end":[20,40,60,80,100],"strain":[6e-05,0.00012,0.00018,0.00024,0.0003],"events":[0,1,2,4,0],"cumulative":[0,1,3,7,7]}'
 cat >result.json <<JSON
-{"schema":"rocksph.result/1","parameters":$params,"provenance":{"version":"0.1.0"},"summary":$summary,"curve":$curve,"ae":$ae}
+{"schema":"rocksph.result/1","parameters":$params,"provenance":{"version":"0.1.0"},"summary":$summary,"curve":$curve,"ae":$ae,
+ "performance":{"wall_seconds":0.5,"particle_steps_per_second":1e6,"threads":1},"events":[],
+ "lattice":{"nx":1,"ny":1,"dx_mm":1},"cohesion_MPa":[30],
+ "final_state":{"x_mm":[0],"y_mm":[0],"ux_mm":[0],"uy_mm":[0],"state":[0],"fail_step":[-1],"sxx_MPa":[0],"syy_MPa":[0],"sxy_MPa":[0]}}
 JSON
 cat >golden.json <<JSON
 {"schema":"rocksph.golden/1","scheme":4,"weibull_m":5.0,"parameters":$params,"summary":$summary,"curve":$curve,

@@ -2,7 +2,7 @@
 # command line uses; the seed corpus is corpus/NAME/, the dictionary NAME.dict. Each target is also a
 # CTest (label 'fuzz'): a short fixed-time run on the seed corpus that fails on any finding; new inputs go
 # to a scratch folder in the build tree, never into the committed corpus. scripts/fuzz.sh runs longer.
-set(ROCKSPH_FUZZ_TARGETS drop_batch config result tolerances)
+set(ROCKSPH_FUZZ_TARGETS drop_batch config result tolerances gate_documents)
 set(ROCKSPH_FUZZ_SECONDS 15 CACHE STRING "Seconds each fuzz target runs as a CTest")
 foreach(name ${ROCKSPH_FUZZ_TARGETS})
   add_executable(fuzz_${name} fuzz_${name}.cpp)

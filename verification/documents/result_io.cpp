@@ -12,6 +12,7 @@
 #include "verification/documents/ae_catalogue_json.hpp"
 #include "verification/documents/atomic_file.hpp"
 #include "verification/documents/config.hpp"
+#include "verification/documents/result_validation.hpp"
 
 namespace rocksph {
 
@@ -73,41 +74,6 @@ void pretty(std::string& out, const nlohmann::json& j, int indent) {
   } else {
     out += j.dump();
   }
-}
-
-const nlohmann::json& need(const std::filesystem::path& path, const nlohmann::json& obj, const std::string& prefix,
-                           const char* key) {
-  auto it = obj.find(key);
-  if (it == obj.end()) refuse_result(path, "missing key \"" + prefix + key + "\"");
-  return *it;
-}
-
-// A number: the readers take these with get<double>, which threw a raw type_error on a tampered
-// file ("threads": "one" in a pool run, issue 24).
-const nlohmann::json& need_number(const std::filesystem::path& path, const nlohmann::json& obj, const std::string& prefix,
-                                  const char* key) {
-  const auto& v = need(path, obj, prefix, key);
-  if (!v.is_number()) refuse_result(path, "\"" + prefix + key + "\" must be a number (got " + json_echo(v) + ")");
-  return v;
-}
-
-const nlohmann::json& need_object(const std::filesystem::path& path, const nlohmann::json& obj, const char* key) {
-  const auto& v = need(path, obj, "", key);
-  if (!v.is_object()) refuse_result(path, "\"" + std::string(key) + "\" must be an object");
-  return v;
-}
-
-// Every listed key must be an array of `n` entries (n < 0: the first one sets n).
-long need_columns(const std::filesystem::path& path, const nlohmann::json& obj, const std::string& prefix,
-                  std::initializer_list<const char*> keys, long n) {
-  for (const char* k : keys) {
-    const auto& v = need(path, obj, prefix, k);
-    if (!v.is_array()) refuse_result(path, "\"" + prefix + k + "\" must be an array");
-    if (n < 0) n = static_cast<long>(v.size());
-    if (static_cast<long>(v.size()) != n)
-      refuse_result(path, "\"" + prefix + k + "\" has " + std::to_string(v.size()) + " entries, expected " + std::to_string(n));
-  }
-  return n;
 }
 
 }  // namespace
@@ -247,69 +213,13 @@ nlohmann::json read_result(const std::filesystem::path& path) {
 }
 
 nlohmann::json parse_result(std::string_view text, const std::filesystem::path& path) {
-  // As read_json_file(path, "result") parses the file's text.
+  // As read_json_file(path, "result") parses the file's text; then the one validator of result.json.
   nlohmann::json j = parse_json(text, "result", "in " + path.string());
-  if (!j.is_object()) refuse_result(path, "not a JSON object");
-  auto sch = j.find("schema");
-  if (sch == j.end()) refuse_result(path, "missing key \"schema\" (expected \"" + std::string(result_schema) + "\")");
-  if (!sch->is_string() || sch->get<std::string>() != result_schema)
-    refuse_result(path, "schema is " + json_echo(*sch) + ", expected \"" + result_schema + "\"");
-
-  const auto& params = need_object(path, j, "parameters");
   try {
-    params_from_json(params);
+    validate_result_json(j);
   } catch (const InputError& e) {
-    refuse_result(path, "parameters." + std::string(e.what()));
+    refuse_result(path, e.field + ": " + e.reason);
   }
-  need_object(path, j, "provenance");
-  const auto& summary = need_object(path, j, "summary");
-  for (const char* k : {"peak_stress_MPa", "peak_strain", "peak_step", "ae_before_peak", "ae_total", "ae_rate_max",
-                        "ae_rate_max_strain", "failed_shear", "failed_tensile", "mode_changes", "capped_events",
-                        "capped_particles", "final_strain"})
-    need_number(path, summary, "summary.", k);
-  // The energy and catalogue fields came later (issue 21): checked where present, so that the results
-  // written before them still read.
-  for (const char* k : {"ae_energy_J_per_m", "drop_energy_J_per_m", "wall_work_J_per_m", "energy_residual", "ae_clusters"})
-    if (summary.contains(k)) need_number(path, summary, "summary.", k);
-  for (const char* k : {"b_value", "b_value_sigma", "b_pre_peak", "b_pre_peak_sigma"})
-    if (summary.contains(k) && !summary[k].is_null()) need_number(path, summary, "summary.", k);
-  need(path, summary, "summary.", "fingerprint");
-  const auto& fp = summary["fingerprint"];
-  if (!fp.is_string() || fp.get<std::string>().size() != 16 ||
-      fp.get<std::string>().find_first_not_of("0123456789abcdef") != std::string::npos)
-    refuse_result(path, "\"summary.fingerprint\" must be 16 lowercase hex digits");
-  const auto& perf = need_object(path, j, "performance");
-  for (const char* k : {"wall_seconds", "particle_steps_per_second", "threads"}) need_number(path, perf, "performance.", k);
-  need_columns(path, need_object(path, j, "curve"), "curve.", {"step", "strain", "stress_MPa"}, -1);
-  const auto& ae = need_object(path, j, "ae");
-  need(path, ae, "ae.", "bin_steps");
-  need_columns(path, ae, "ae.", {"step_end", "strain", "events", "cumulative"}, -1);
-  const auto& events = need(path, j, "", "events");
-  if (!events.is_array()) refuse_result(path, "\"events\" must be an array");
-  for (std::size_t i = 0; i < events.size(); ++i)
-    for (const char* k : {"particle", "step", "strain", "mode", "cohesion_MPa"})
-      need(path, events[i], "events[" + std::to_string(i) + "].", k);
-  const auto& lattice = need_object(path, j, "lattice");
-  for (const char* k : {"nx", "ny", "dx_mm"}) need(path, lattice, "lattice.", k);
-  if (!lattice["nx"].is_number_integer() || !lattice["ny"].is_number_integer())
-    refuse_result(path, "\"lattice.nx\" and \"lattice.ny\" must be integers");
-  // Range-checked before the product (an int lattice, as the solver makes it; no wrap).
-  for (const char* key : {"nx", "ny"}) {
-    const auto& v = lattice[key];
-    const bool in_range = v.is_number_unsigned() ? v.get<std::uint64_t>() >= 1 && v.get<std::uint64_t>() <= kMaxLatticeSide
-                                                 : v.get<std::int64_t>() >= 1 && v.get<std::int64_t>() <= static_cast<std::int64_t>(kMaxLatticeSide);
-    if (!in_range)
-      refuse_result(path, "\"lattice." + std::string(key) + "\" must lie in [1, " + std::to_string(kMaxLatticeSide) + "], not " +
-                    json_echo(v));
-  }
-  const std::uint64_t count = lattice["nx"].get<std::uint64_t>() * lattice["ny"].get<std::uint64_t>();
-  if (count > kMaxParticles)
-    refuse_result(path, "\"lattice.nx\" * \"lattice.ny\" = " + std::to_string(count) + " exceeds " + std::to_string(kMaxParticles) +
-                  " particles");
-  const long n = static_cast<long>(count);
-  need_columns(path, j, "", {"cohesion_MPa"}, n);
-  need_columns(path, need_object(path, j, "final_state"), "final_state.",
-               {"x_mm", "y_mm", "ux_mm", "uy_mm", "state", "fail_step", "sxx_MPa", "syy_MPa", "sxy_MPa"}, n);
   return j;
 }
 

@@ -13,7 +13,6 @@ namespace {
 
 using nlohmann::json;
 
-constexpr const char* kResultSchema = "rocksph.result/1";
 constexpr const char* kTolerancesSchema = "rocksph.tolerances/1";
 
 }  // namespace
@@ -36,46 +35,6 @@ const json* lookup(const json& j, const std::string& path) {
 
 namespace {
 
-void require_object(const json& j, const std::string& field) {
-  const json* v = lookup(j, field);
-  if (!v) throw InputError(field, "missing");
-  if (!v->is_object()) throw InputError(field, "not an object");
-}
-
-void require_number_array(const json& j, const std::string& field) {
-  const json* v = lookup(j, field);
-  if (!v) throw InputError(field, "missing");
-  if (!v->is_array()) throw InputError(field, "not an array");
-  for (std::size_t i = 0; i < v->size(); ++i)
-    if (!(*v)[i].is_number()) throw InputError(field + "[" + std::to_string(i) + "]", "not a number");
-}
-
-void require_same_length(const json& j, const std::string& a, const std::string& b) {
-  if (lookup(j, a)->size() != lookup(j, b)->size())
-    throw InputError(b, "length " + std::to_string(lookup(j, b)->size()) + " differs from " + a + " (" +
-                            std::to_string(lookup(j, a)->size()) + ")");
-}
-
-void require_ascending(const json& j, const std::string& field) {
-  const json& v = *lookup(j, field);
-  for (std::size_t i = 1; i < v.size(); ++i)
-    if (v[i].get<double>() < v[i - 1].get<double>())
-      throw InputError(field + "[" + std::to_string(i) + "]", "steps not ascending");
-}
-
-// Step numbers are ints in the solver and in the comparison's report (CurvePointDiff::step): one
-// outside that range would make the conversion undefined.
-void require_steps(const json& j, const std::string& field) {
-  const json& v = *lookup(j, field);
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const double s = v[i].get<double>();
-    if (!(s >= 0 && s <= std::numeric_limits<int>::max()))
-      throw InputError(field + "[" + std::to_string(i) + "]",
-                       "must be a step number in [0, " + std::to_string(std::numeric_limits<int>::max()) + "], not " +
-                           json_echo(v[i]));
-  }
-}
-
 void require_schema(const json& j, const char* schema) {
   if (!j.is_object()) throw InputError("schema", "not a JSON object");
   auto it = j.find("schema");
@@ -84,41 +43,12 @@ void require_schema(const json& j, const char* schema) {
     throw InputError("schema", std::string("expected \"") + schema + "\", got " + json_echo(*it));
 }
 
-void validate_series(const json& j) {
-  require_object(j, "curve");
-  require_number_array(j, "curve.step");
-  require_number_array(j, "curve.strain");
-  require_number_array(j, "curve.stress_MPa");
-  require_same_length(j, "curve.step", "curve.strain");
-  require_same_length(j, "curve.step", "curve.stress_MPa");
-  require_steps(j, "curve.step");
-  require_ascending(j, "curve.step");
-  require_object(j, "ae");
-  require_number_array(j, "ae.step_end");
-  require_number_array(j, "ae.cumulative");
-  require_same_length(j, "ae.step_end", "ae.cumulative");
-  require_steps(j, "ae.step_end");
-  require_ascending(j, "ae.step_end");
-}
-
-// What a golden shares with the result it was blessed from, after the schema (and a golden's scheme).
-void validate_run_contents(const json& d) {
-  require_object(d, "summary");
-  require_object(d, "parameters");
-  validate_series(d);
-}
-
 }  // namespace
-
-void validate_result_json(const json& r) {
-  require_schema(r, kResultSchema);
-  validate_run_contents(r);
-}
 
 void validate_golden_json(const json& g) {
   require_schema(g, golden_schema);
   if (!g.contains("scheme") || !g["scheme"].is_number_integer()) throw InputError("scheme", "missing or not an integer");
-  validate_run_contents(g);
+  validate_run_contents(g);  // what a golden shares with its result: checked by result.json's validator
 }
 
 void validate_tolerances_json(const json& t) {

@@ -7,13 +7,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "verification/documents/result_validation.hpp"  // validate_result_json, the result's one validator
+
 namespace rocksph {
 
 inline constexpr const char* golden_schema = "rocksph.golden/1";
 
 // Structural checks; each throws InputError naming the offending field (e.g. "schema",
-// "summary.peak_stress_MPa", "rules[3].kind").
-void validate_result_json(const nlohmann::json& result);
+// "summary.peak_stress_MPa", "rules[3].kind"). A golden's summary, parameters and series are checked
+// by validate_run_contents, the part of result.json's validator they share.
 void validate_golden_json(const nlohmann::json& golden);
 void validate_tolerances_json(const nlohmann::json& tolerances);
 
