@@ -48,6 +48,8 @@ TEST(GoldenValidation, EachToleranceCheckNamesTheRule) {
     return field_of_golden_validation(validate_tolerances_json, t);
   };
   EXPECT_EQ(with([](json&) {}), "no error");
+  json other = {{"schema", "rocksph.golden/1"}, {"rules", {rule}}};
+  EXPECT_EQ(field_of_golden_validation(validate_tolerances_json, other), "schema");
   EXPECT_EQ(with([](json& r) { r["metric"] = "summary.ae_total"; }), "rules[1].metric");  // a duplicate
   EXPECT_EQ(with([](json& r) { r["value"] = -0.5; }), "rules[1].value");
   EXPECT_EQ(with([](json& r) { r.erase("floor"); }), "rules[1].floor");

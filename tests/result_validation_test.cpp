@@ -75,6 +75,11 @@ std::vector<Refusal> result_only_refusals() {
       {"an event's strain null", [](json& d) { d["events"][0]["strain"] = nullptr; }, "events[0].strain", "must be a number"},
       {"a cohesion missing", [](json& d) { d["cohesion_MPa"].erase(0); }, "cohesion_MPa", "has 49 entries, expected 50"},
       {"a final state short", [](json& d) { d["final_state"]["state"].erase(0); }, "final_state.state", "has 49 entries, expected 50"},
+      {"the whole final state cut short",
+       [](json& d) {
+         for (auto& [key, column] : d["final_state"].items()) column.erase(0);
+       },
+       "final_state.", "has 49 entries, expected 50"},
   };
 }
 
@@ -105,6 +110,10 @@ TEST(ResultValidation, AGoldenIsCheckedByTheSameRulesAsItsResult) {
   const json good = corpus_document("small_golden.json");
   for (const Refusal& r : run_content_refusals()) expect_refused(validate_golden_json, good, r);
   expect_refused(validate_golden_json, good, {"no scheme", [](json& d) { d.erase("scheme"); }, "scheme", "missing"});
+  expect_refused(validate_golden_json, good,
+                 {"a result's schema", [](json& d) { d["schema"] = "rocksph.result/1"; }, "schema", "expected \"rocksph.golden/1\""});
+  expect_refused(validate_golden_json, corpus_document("small_result.json"),
+                 {"a result given as the golden", [](json&) {}, "schema", "expected \"rocksph.golden/1\""});
 }
 
 }  // namespace
