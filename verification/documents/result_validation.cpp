@@ -17,11 +17,11 @@ using nlohmann::json;
 
 std::string item(const std::string& field, std::size_t i) { return field + "[" + std::to_string(i) + "]"; }
 
+// json_member, which names "at.key"; a top-level member (at empty) is named by its key alone.
 const json& member(const json& obj, const std::string& at, const char* key) {
-  const std::string field = at.empty() ? key : at + "." + key;
-  if (!obj.is_object()) throw InputError(at, "must be an object");
+  if (!at.empty()) return json_member(obj, key, at);
   const auto it = obj.find(key);
-  if (it == obj.end()) throw InputError(field, "missing");
+  if (it == obj.end()) throw InputError(key, "missing");
   return *it;
 }
 
