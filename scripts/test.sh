@@ -5,8 +5,9 @@
 #      full against reference/golden) included.
 #   2. AddressSanitizer + UndefinedBehaviorSanitizer (build-sanitize/): every test but 'long' and
 #      'golden' (under the sanitizers the same bit-identical runs would only be slower).
-#   3. clang 14 (build-clang/, the command-line tool alone; libomp, no MPI): the golden gate, so the
-#      four schemes' fingerprints under clang equal the goldens blessed with g++, bit for bit.
+#   3. clang 14 (build-clang/, the command-line tool alone; libomp, no MPI): the golden gate's first
+#      part (cli.golden_gate, GOLDEN_GATE_PART=fingerprints), so the four schemes' fingerprints under
+#      clang equal the goldens blessed with g++, bit for bit.
 #   4. the libFuzzer targets (build-fuzz/, clang, every library under ASan + UBSan and fuzzer
 #      coverage, tests/fuzz): each runs 15 s on its seed corpus (label 'fuzz'; longer: scripts/fuzz.sh).
 # Each pass builds only the targets its tests run (the benchmark is built by `cmake --build build
@@ -52,11 +53,12 @@ ROCKSPH_TARGETS="rocksph rocksph_tests" "$root/scripts/build.sh" "$root/build-sa
 pass_env=(ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1)
 test_pass sanitize --test-dir "$root/build-sanitize" -LE "long|golden" -j2
 
-pass_env=()
+pass_env=(GOLDEN_GATE_PART=fingerprints)
 CC=clang-14 CXX=clang++-14 ROCKSPH_TARGETS=rocksph \
   "$root/scripts/build.sh" "$root/build-clang" -DROCKSPH_MPI=OFF -DROCKSPH_BENCH=OFF
-test_pass clang --test-dir "$root/build-clang" -L golden
+test_pass clang --test-dir "$root/build-clang" -R '^cli\.golden_gate$'
 
+pass_env=()
 CC=clang-14 CXX=clang++-14 ROCKSPH_TARGETS="fuzz_drop_batch fuzz_config fuzz_result fuzz_tolerances fuzz_gate_documents" \
   "$root/scripts/build.sh" "$root/build-fuzz" -DROCKSPH_MPI=OFF -DROCKSPH_BENCH=OFF -DROCKSPH_TESTS=OFF -DROCKSPH_FUZZ=ON
 test_pass fuzz --test-dir "$root/build-fuzz" -L fuzz -j2

@@ -30,7 +30,9 @@ using A = AeClustering;
 // Written::always are the keys every result.json has had since the first.
 // A function's static: the rule names come from the registry, so the table is built on first use,
 // never before another file's static initialiser might read it.
-std::span<const Parameter> table() {
+// Held in a vector so that a test can take a line out (ParameterLineOutForTesting); nothing else
+// changes it.
+std::vector<Parameter>& lines() {
   static const Parameter kTable[] = {
     {"geometry", "width", field<&R::geometry, &G::width>, "m", {gt(0)}, "specimen width", {}, Written::always},
     {"geometry", "height", field<&R::geometry, &G::height>, "m", {gt(0)}, "specimen height", {}, Written::always},
@@ -70,8 +72,11 @@ std::span<const Parameter> table() {
     {"ae", "cluster_radius", field<&R::ae, &A::cluster_radius>, "m", {ge(0), le(1)}, "failures closer than this (and within cluster_duration) form one AE event; 0: one event per failure", {}, Written::unless_default},
     {"ae", "cluster_duration", field<&R::ae, &A::cluster_duration>, "s", {ge(0), le(1)}, "failures within this time (and within cluster_radius) form one AE event", {}, Written::unless_default},
   };
-  return kTable;
+  static std::vector<Parameter> kLines(std::begin(kTable), std::end(kTable));
+  return kLines;
 }
+
+std::span<const Parameter> table() { return lines(); }
 
 constexpr std::string_view kGroups[] = {"geometry", "material", "heterogeneity", "loading", "numerics", "ae"};
 
@@ -142,6 +147,24 @@ std::vector<ParamChange> params_diff(const RunParams& a, const RunParams& b) {
   }
   return out;
 }
+
+ParameterLineOutForTesting::ParameterLineOutForTesting(std::string_view field) {
+  auto& all = lines();
+  for (index_ = 0; index_ < all.size() && all[index_].field() != field; ++index_) {
+  }
+  if (index_ == all.size()) throw std::logic_error("ParameterLineOutForTesting: no line " + std::string(field));
+  line_ = all[index_];
+  all.erase(all.begin() + static_cast<std::ptrdiff_t>(index_));
+}
+
+void ParameterLineOutForTesting::add_back() {
+  if (!line_) return;
+  auto& all = lines();
+  all.insert(all.begin() + static_cast<std::ptrdiff_t>(index_), *line_);
+  line_.reset();
+}
+
+ParameterLineOutForTesting::~ParameterLineOutForTesting() { add_back(); }
 
 std::string ParamChange::text() const {
   return parameter->field() + ": " + value_text(*parameter, from) + " -> " + value_text(*parameter, to);

@@ -131,6 +131,24 @@ void check_range(const Parameter& e, const RunParams& p);
 // when empty); returns the index after it. validate() interleaves its cross-field checks this way.
 std::size_t check_ranges(const RunParams& p, std::size_t from, std::string_view through = {});
 
+// Tests only: a new parameter is its member plus its one line of the table, and this shows the rest
+// follows (tests/parameter_table_test.cpp, ANewParameterIsOneTableLine). While it lives, the line of
+// `field` is out of the table, which is then as it was before that parameter existed; add_back() (or
+// the destructor) puts it back where it was, which is what adding the line does. Entries' pointers
+// taken while the table changes are not kept.
+class ParameterLineOutForTesting {
+ public:
+  explicit ParameterLineOutForTesting(std::string_view field);
+  ~ParameterLineOutForTesting();
+  ParameterLineOutForTesting(const ParameterLineOutForTesting&) = delete;
+  ParameterLineOutForTesting& operator=(const ParameterLineOutForTesting&) = delete;
+  void add_back();
+
+ private:
+  std::size_t index_ = 0;
+  std::optional<Parameter> line_;
+};
+
 // One parameter that differs between two parameter sets.
 struct ParamChange {
   const Parameter* parameter;

@@ -56,5 +56,7 @@ set_tests_properties(cli.tampered_documents PROPERTIES COST 120)
 set_tests_properties(cli.mutate PROPERTIES TIMEOUT 5400)
 # The full solution-verification study, both refinement paths: about 70 min idle, longer loaded.
 set_tests_properties(cli.converge_study PROPERTIES TIMEOUT 10800)
+# The main job in full, its report against the committed one: about 13 min idle.
+set_tests_properties(cli.report_regenerated PROPERTIES TIMEOUT 3600)
 # The objectivity study at reduced size: about 10 min.
 set_tests_properties(cli.objectivity_study PROPERTIES TIMEOUT 3600)

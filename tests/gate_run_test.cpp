@@ -1,6 +1,7 @@
 // One gate run as a library (verification/gate/gate_run.hpp): its setup from files on disk, the
 // looks it plans, the change it names, what it refuses (each refusal by option or field), and the
-// record of a run judged from run folders. The golden here is three small runs of scheme 4.
+// record of a run judged from run folders; and the whole gate, its runs and documents, on one local
+// rank (run_gate, gate_looks.hpp). The golden here is three small runs of scheme 4.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -13,6 +14,7 @@
 #include "verification/checks/paper.hpp"
 #include "verification/documents/config.hpp"
 #include "verification/documents/result_io.hpp"
+#include "verification/gate/gate_looks.hpp"
 #include "verification/gate/gate_run.hpp"
 #include "refused_field.hpp"
 
@@ -213,6 +215,53 @@ TEST_F(GateRun, TheGoldenAgainstItselfIsIdenticalAndTheRecordSaysSo) {
   expect_change.expect_changed = true;
   EXPECT_EQ(gate_record(expect_change, s, {look}).exit_status, 1);
   EXPECT_THROW(gate_record(request_, s, {}), std::invalid_argument);
+}
+
+// run_gate from the request to the documents, as `rocksph gate` does on one process: the build
+// against its own golden runs is identical, every run is made once, and a second gate in the same
+// folder runs nothing (the runs are kept) and says the same.
+TEST_F(GateRun, RunGateRunsTheLookWritesTheDocumentsAndAResumedGateRunsNothing) {
+  std::vector<std::string> lines;
+  GateExecution exec;
+  exec.out = dir_ / "out";
+  exec.jobs = 2;
+  exec.say = [&](const std::string& line) { lines.push_back(line); };
+  Ranks local;
+  const std::optional<GateRecord> first = run_gate([&] { return request_; }, exec, local);
+  ASSERT_TRUE(first);
+  EXPECT_EQ(first->exit_status, 0);
+  EXPECT_EQ(first->final_look.overall, CellVerdict::identical);
+  EXPECT_EQ(first->looks.size(), 1u);
+  EXPECT_EQ(first->runs_done, 3);
+  EXPECT_EQ(first->runs_kept, 0);
+  for (const char* f : {"gate.json", "gate.md", "gate.junit.xml"}) EXPECT_TRUE(fs::is_regular_file(exec.out / f)) << f;
+  EXPECT_EQ(json::parse(std::ifstream(exec.out / "gate.json")).at("verdict"), "identical");
+  ASSERT_FALSE(lines.empty());
+  EXPECT_NE(lines.front().find("look 1 of 1: 1 schemes x 3 seeds, 0 runs complete, 3 to do on 2 job(s)"), std::string::npos)
+      << lines.front();
+  EXPECT_NE(lines.back().find("wrote"), std::string::npos) << lines.back();
+
+  const std::optional<GateRecord> again = run_gate([&] { return request_; }, exec, local);
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->runs_done, 0);
+  EXPECT_EQ(again->runs_kept, 3);
+  EXPECT_EQ(again->final_look.overall, CellVerdict::identical);
+}
+
+// The request's and the options' errors are thrown by field before any run or folder is made.
+TEST_F(GateRun, RunGateRefusesABadRequestBeforeAnyRun) {
+  GateExecution exec;
+  exec.out = dir_ / "never";
+  Ranks local;
+  EXPECT_EQ(refused_field([&] { run_gate([] () -> GateRequest { throw InputError("--expect", "bad"); }, exec, local); }),
+            "--expect");
+  exec.jobs = 0;
+  EXPECT_EQ(refused_field([&] { run_gate([&] { return request_; }, exec, local); }), "--jobs");
+  exec.jobs = 1;
+  GateRequest stale = request_;
+  stale.base_file.clear();  // the golden was blessed over base.json: stale against the defaults
+  EXPECT_NE(refused_field([&] { run_gate([&] { return stale; }, exec, local); }), "");
+  EXPECT_FALSE(fs::exists(exec.out));
 }
 
 }  // namespace

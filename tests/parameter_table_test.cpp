@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "verification/documents/config.hpp"
+#include "verification/documents/parameter_reference.hpp"
+#include "refused_field.hpp"
 
 namespace rocksph {
 namespace {
@@ -73,7 +75,7 @@ bool valid(const RunParams& p) {
 }
 
 // The field validate() refuses p on, or "" when it accepts it.
-std::string refused_field(const RunParams& p) {
+std::string field_validate_refuses(const RunParams& p) {
   try {
     validate(p);
     return "";
@@ -159,11 +161,11 @@ TEST(ParameterTable, EveryEntryRoundTripsThroughJsonExactly) {
 TEST(ParameterTable, AChoiceIndexBeyondItsNamesIsRefused) {
   RunParams p;
   p.material.rule = static_cast<FailureRuleIndex>(find_parameter("material.rule")->names.size());
-  EXPECT_EQ(refused_field(p), "material.rule");
+  EXPECT_EQ(field_validate_refuses(p), "material.rule");
   p.material.rule = static_cast<FailureRuleIndex>(-1);
-  EXPECT_EQ(refused_field(p), "material.rule");
+  EXPECT_EQ(field_validate_refuses(p), "material.rule");
   p.material.rule = static_cast<FailureRuleIndex>(1);
-  EXPECT_EQ(refused_field(p), "");
+  EXPECT_EQ(field_validate_refuses(p), "");
 }
 
 TEST(ParameterTable, OnlyTheFirstKeysAreWrittenAtTheirDefault) {
@@ -210,6 +212,40 @@ TEST(ParameterTable, ParamsDiffNamesExactlyTheEntriesThatDiffer) {
   EXPECT_EQ(both[1].text(), "numerics.steps: 9000 -> 10");
 }
 
+// A new parameter is its member plus one line of the table (docs/developing.md, Adding a parameter):
+// with band_h's line taken out, the table is as it was before the crack band rule existed; putting
+// the line back is adding it, and the file format, the files written before, the comparisons (the
+// gate's and the golden's parameters rows are params_diff), validation and the reference follow
+// with no other edit.
+TEST(ParameterTable, ANewParameterIsOneTableLine) {
+  const nlohmann::json change = nlohmann::json::parse(R"({"material": {"band_h": 0.002}})");
+  nlohmann::json written_before;
+  {
+    ParameterLineOutForTesting before("material.band_h");
+    written_before = params_to_json(RunParams{});
+    EXPECT_FALSE(written_before.at("material").contains("band_h"));
+    EXPECT_EQ(refused_field([&] { read_params(change); }), "material.band_h");  // an unknown key
+    EXPECT_EQ(parameter_reference_markdown().find("band_h"), std::string::npos);
+
+    before.add_back();  // the new line
+    // A file written before it reads as the default, and at the default nothing is written: the
+    // goldens and results written before it stay the same documents, byte for byte.
+    EXPECT_TRUE(params_equal(read_params(written_before), RunParams{}));
+    EXPECT_EQ(params_to_json(RunParams{}).dump(), written_before.dump());
+  }
+  // Read, written, read back, compared, range-checked and documented by its line alone.
+  const RunParams p = params_from_json(change);
+  EXPECT_EQ(p.material.band_h, 0.002);
+  EXPECT_EQ(params_to_json(p).at("material").at("band_h"), 0.002);
+  EXPECT_TRUE(params_equal(read_params(params_to_json(p)), p));
+  const auto d = params_diff(RunParams{}, p);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].text(), "material.band_h: 0.0012 -> 0.002");
+  EXPECT_EQ(refused_field([] { params_from_json(nlohmann::json::parse(R"({"material": {"band_h": -1}})")); }),
+            "material.band_h");
+  EXPECT_NE(parameter_reference_markdown().find("`material.band_h` | number | 0.0012 | m | (0, 1]"), std::string::npos);
+}
+
 TEST(ParameterTable, OnlyTheMarkedEntriesAreLeftOutAtTheirDefault) {
   const nlohmann::json j = params_to_json(RunParams{});
   for (const Parameter& e : parameter_table())
@@ -230,7 +266,7 @@ TEST(ParameterTable, EveryRangeIsEnforced) {
       RunParams p;
       e.access.set(p, as_value(v));
       if (inside) EXPECT_NO_THROW(check_range(e, p)) << e.field() << " " << what << " " << v;
-      else EXPECT_EQ(refused_field(p), e.field()) << e.field() << " " << what << " " << v;
+      else EXPECT_EQ(field_validate_refuses(p), e.field()) << e.field() << " " << what << " " << v;
     };
     for (const auto& [bound, outward] : {std::pair{e.range.lower, -kInf}, {e.range.upper, kInf}}) {
       if (!bound) continue;
@@ -300,27 +336,27 @@ TEST(ParameterTable, ValidateReportsTheFirstBadFieldInTheOrderBefore) {
   RunParams p;
   p.geometry.dx = -1;
   p.geometry.width = -1;
-  EXPECT_EQ(refused_field(p), "geometry.dx");
+  EXPECT_EQ(field_validate_refuses(p), "geometry.dx");
   RunParams q;
   q.geometry.width = 0.0505;  // not a whole number of dx: reported before h_over_dx's range
   q.geometry.h_over_dx = 5;
-  EXPECT_EQ(refused_field(q), "geometry.width");
+  EXPECT_EQ(field_validate_refuses(q), "geometry.width");
   RunParams r;
   r.material.phi1_deg = 40;  // beyond phi0: reported before k1's range
   r.material.k1 = 2;
-  EXPECT_EQ(refused_field(r), "material.phi1_deg");
+  EXPECT_EQ(field_validate_refuses(r), "material.phi1_deg");
   RunParams s;
   s.heterogeneity.weibull_m = 0.01;  // below the shape that stays finite: before cell's range
   s.heterogeneity.cell = -1;
-  EXPECT_EQ(refused_field(s), "heterogeneity.weibull_m");
+  EXPECT_EQ(field_validate_refuses(s), "heterogeneity.weibull_m");
   RunParams t;
   t.heterogeneity.cell = 1e-12;  // too many cells: before platen_velocity's range
   t.loading.platen_velocity = -1;
-  EXPECT_EQ(refused_field(t), "heterogeneity.cell");
+  EXPECT_EQ(field_validate_refuses(t), "heterogeneity.cell");
   RunParams u;
   u.numerics.dt = 1e-6;  // beyond the Courant limit: after every range
   u.numerics.ae_bin = 0;
-  EXPECT_EQ(refused_field(u), "numerics.ae_bin");
+  EXPECT_EQ(field_validate_refuses(u), "numerics.ae_bin");
 }
 
 TEST(ParameterTable, Texts) {

@@ -9,7 +9,7 @@
 namespace rocksph {
 namespace {
 
-bool bit_equal(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
 // The paper's rule through the interface is the map the solver called before the family existed.
 TEST(RuleShu2020, IsTheStressDropMapBitForBit) {
@@ -18,7 +18,7 @@ TEST(RuleShu2020, IsTheStressDropMapBitForBit) {
   for (const Stress2 s : {Stress2{-10e6, -120e6, 7e6}, Stress2{20e6, -5e6, 1e6}, Stress2{40e6, 40e6, 0}})
     for (const FailureState st : {FailureState::intact, FailureState::tensile, FailureState::shear}) {
       const DropResult a = rule->drop(s, m, st), b = stress_drop_unchecked(s, m, st);
-      EXPECT_TRUE(bit_equal(a.stress.sx, b.stress.sx) && bit_equal(a.stress.sy, b.stress.sy) && bit_equal(a.stress.txy, b.stress.txy) && a.state == b.state && a.event == b.event && bit_equal(a.k, b.k));
+      EXPECT_TRUE(same_bits(a.stress.sx, b.stress.sx) && same_bits(a.stress.sy, b.stress.sy) && same_bits(a.stress.txy, b.stress.txy) && a.state == b.state && a.event == b.event && same_bits(a.k, b.k));
     }
 }
 

@@ -2,7 +2,9 @@
 # The CI gate on constitutive changes, both ways: the four schemes, run as the paper does, match
 # their goldens (reference/golden) under the reviewed tolerances, bit for bit; and a changed
 # constitutive parameter (phi1 = 6 deg, then k2 = 0.6, through --config) fails the comparison
-# and the report names the metrics that moved.
+# and the report names the metrics that moved. GOLDEN_GATE_PART=fingerprints stops after the four
+# schemes' comparisons: the pass of another compiler (scripts/test.sh, clang) asks only whether its
+# runs equal the goldens bit for bit; how compare judges a change is the same code on either compiler.
 set -u
 : "${ROCKSPH:?set ROCKSPH to the rocksph binary}"
 : "${ROCKSPH_SOURCE_DIR:?}"
@@ -25,6 +27,11 @@ for n in 1 2 3 4; do
   [ $rc -eq 0 ] || { echo "$out"; fail "scheme $n moved against its golden (exit $rc)"; }
   grep -q "bitwise identical" <<<"$out" || fail "scheme $n: fingerprint differs from the golden"
 done
+
+if [ "${GOLDEN_GATE_PART:-all}" = fingerprints ]; then
+  echo "golden gate, the four fingerprints: PASS"
+  exit 0
+fi
 
 # A constitutive change must fail the gate and name what moved. Scheme 4 (the fastest to fail).
 for change in '{"material":{"phi1_deg":6.0}}' '{"material":{"k2":0.6}}'; do

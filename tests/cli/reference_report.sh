@@ -32,4 +32,19 @@ if [ -f "$ROCKSPH_SOURCE_DIR/reference/objectivity/objectivity.json" ]; then
       fail "reports/reference/figures: no objectivity figure of scheme $n"
   done
 fi
+# scripts/compare_report.sh, which judges a regenerated report against this one (the long test
+# cli.report_regenerated), masks what belongs to the invocation and nothing of the results: another
+# commit, date, machine, path and timing pass; one changed digit of a result fails.
+compare="$ROCKSPH_SOURCE_DIR/scripts/compare_report.sh"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+sed -E -e 's/[0-9a-f]{40}/0123456789abcdef0123456789abcdef01234567/' -e 's/^- made: .*/- made: 2030-01-01T00:00:00Z on another CPU/'   -e 's#/[a-z]+/[a-z]+/(out|reference|build)#/elsewhere/clone/\1#g'   -e 's/^(\| [0-9]+ \| [0-9]+ \| [0-9]+ \| )[0-9]+ \| [0-9.]+ \| [0-9.]+ M \|$/\12 | 99.9 | 1.23 M |/' "$report" >"$tmp/invocation.md"
+cmp -s "$report" "$tmp/invocation.md" && fail "the invocation-only edit changed nothing (the test's own sed)"
+"$compare" "$tmp/invocation.md" "$report" >/dev/null || fail "compare_report.sh: another commit, date, path or timing is not masked"
+line=$(grep -n '^| 1 | 2.5 | ' "$report" | head -1 | cut -d: -f1)
+[ -n "$line" ] || fail "no Table 1 row of scheme 1 in the committed report"
+sed -E "${line}s/^(\| 1 \| 2\.5 \| [0-9]+\.[0-9])/\19/" "$report" >"$tmp/result.md"  # sigma_c 28.23 -> 28.293
+cmp -s "$report" "$tmp/result.md" && fail "the result edit changed nothing (the test's own sed)"
+"$compare" "$tmp/result.md" "$report" >/dev/null 2>&1 && fail "compare_report.sh passed a report whose Table 1 differs"
+"$compare" "$tmp/missing.md" "$report" >/dev/null 2>&1; [ $? -eq 2 ] || fail "compare_report.sh: a missing report is not exit 2"
 echo "reference report: PASS"

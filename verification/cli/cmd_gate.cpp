@@ -1,42 +1,29 @@
 // rocksph gate [--config CHANGE.json] [--seeds N | --max-seeds N [--seeds-per-look B]] [--schemes 1,4]
 //              [--expect unchanged|changed] [--golden FILE] [--margins FILE] [--jobs J] [--out DIR]
-// The statistical gate for constitutive changes (verification/gate/gate_run.hpp): the build, with the change
+// The statistical gate for constitutive changes (verification/gate/gate_looks.hpp): the build, with the change
 // if one is given, runs the golden ensemble's seeds through the ensemble runner (local jobs,
 // resumable, MPI ranks under mpirun) and is judged per scheme and metric against the golden runs of
 // the same seeds. Writes DIR/gate.json, DIR/gate.md and DIR/gate.junit.xml; the runs go to DIR/runs.
 // Exit: 0 the verdict matches --expect, 1 it does not, 3 inconclusive at the cap, 2 bad input (the
 // verdicts and the policy: verification/gate/gate.hpp, gate_exit_status).
-#include <algorithm>
-#include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
-#include <vector>
 
-#include "solver/params.hpp"
-#include "verification/documents/atomic_file.hpp"
 #include "verification/cli/command.hpp"
 #include "verification/cli/mpi_comm.hpp"
-#include "verification/documents/config.hpp"
-#include "verification/ensemble/ensemble.hpp"
-#include "verification/documents/output_set.hpp"
-#include "verification/gate/gate.hpp"
-#include "verification/gate/gate_documents.hpp"
-#include "verification/gate/gate_run.hpp"
-#include "verification/golden/golden.hpp"
-#include "verification/documents/provenance.hpp"
-#include "verification/documents/result_io.hpp"
 #include "verification/cli/run_options.hpp"
+#include "verification/documents/provenance.hpp"
+#include "verification/gate/gate_documents.hpp"
+#include "verification/gate/gate_looks.hpp"
+#include "verification/gate/gate_run.hpp"
 
 namespace rocksph::cli {
 namespace {
 
 namespace fs = std::filesystem;
-using clock_type = std::chrono::steady_clock;
 
 struct GateOpts {
   std::string base, config, golden, margins, schemes, expect = "unchanged", out = "out/gate";
@@ -46,13 +33,10 @@ struct GateOpts {
   bool quiet = false;
 };
 
-const Say say_gate = progress_to_stderr("gate");
-
 GateRequest request_of(const GateOpts& o) {
   if (o.old_batch) throw InputError("--batch", "renamed: give --seeds-per-look (seeds added per look with --max-seeds)");
   if (o.expect != "unchanged" && o.expect != "changed")
     throw InputError("--expect", "must be unchanged or changed, not \"" + o.expect + "\"");
-  if (o.jobs && *o.jobs < 1) throw InputError("--jobs", "must be >= 1");
   GateRequest r;
   r.golden_file = o.golden.empty() ? reference_dir().path / "golden" / "ensemble.json" : fs::path(o.golden);
   r.reviewed_margins_file = reference_dir().path / "gate.json";
@@ -67,85 +51,17 @@ GateRequest request_of(const GateOpts& o) {
   return r;
 }
 
-// Another gate (or ensemble) writing into DIR is refused before any run.
-std::unique_ptr<OutputLock> lock_out(const fs::path& out) {
-  try {
-    fs::create_directories(out);
-  } catch (const std::exception& e) {
-    throw InputError("--out", "cannot write into " + out.string() + " (" + e.what() + ")");
-  }
-  return std::make_unique<OutputLock>(out, "--out");
-}
-
 int gate_command(const GateOpts& o) {
-  const auto start = clock_type::now();
-  const nlohmann::json prov = provenance(1, process_command_line());
+  GateExecution exec;
+  exec.provenance = provenance(1, process_command_line());  // before MPI starts (it runs git through popen)
+  exec.out = o.out;
+  exec.jobs = o.jobs;
+  if (!o.quiet) exec.say = progress_to_stderr("gate");
   Comm comm;
-  const bool root = comm.rank() == 0;
-  const fs::path out = o.out, runs = out / "runs";
-  GateRequest request;
-  GateSetup setup;
-  std::vector<GateLook> looks;
-  std::vector<std::vector<EnsembleMember>> members;
-  std::size_t planned_runs = 0;
-  long runs_done = 0;
-  std::unique_ptr<OutputLock> lock;  // rank 0, from before the first run to gate.json
-  const int jobs = o.jobs ? *o.jobs
-                          : (comm.active() ? 1 : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
-  for (std::size_t look = 0;; ++look) {
-    EnsemblePlan plan;
-    const auto todo = share_todo(comm, [&] {
-      if (look == 0) {
-        request = request_of(o);
-        setup = gate_setup(request);
-        lock = lock_out(out);
-      }
-      plan = gate_look_plan(setup, look);
-      return ensemble_todo(plan, runs);
-    });
-    if (!todo) return 0;
-    planned_runs = plan.runs.size();
-    if (root && !o.quiet)
-      say_gate("look " + std::to_string(look + 1) + " of " + std::to_string(setup.looks.size()) + ": " +
-          std::to_string(plan.schemes.size()) + " schemes x " + std::to_string(plan.seeds.size()) + " seeds, " +
-          std::to_string(plan.runs.size() - todo->size()) + " runs complete, " + std::to_string(todo->size()) +
-          " to do on " + std::to_string(jobs) + " job(s)" +
-          (comm.active() ? " x " + std::to_string(comm.size()) + " MPI ranks" : ""));
-    EnsembleExecution exec;
-    exec.jobs = jobs;
-    exec.provenance = prov;
-    exec.host = host_name();
-    if (root && !o.quiet) exec.say = say_gate;
-    int go_on = 0;
-    try {
-      execute_ensemble(*todo, runs, exec, transport_of(comm));
-      if (root) {
-        runs_done += static_cast<long>(todo->size());
-        looks.push_back(judge_gate_look(setup, look, plan, runs, members));
-        const GateLook& l = looks.back();
-        if (!o.quiet)
-          say_gate("look " + std::to_string(look + 1) + " on " + std::to_string(l.seeds) + " seeds: " +
-              cell_verdict_name(l.overall) + " (" + verdict_counts_text(l) + ")");
-        go_on = gate_goes_on(setup, look, l);
-      }
-    } catch (const std::exception& e) {
-      if (comm.active()) comm.abort(e.what());
-      throw;
-    }
-    comm.broadcast(go_on);
-    if (!go_on) break;
-  }
-  if (!root) return 0;
-
-  GateRecord rec = gate_record(request, setup, std::move(looks));
-  rec.work_dir = runs.string();
-  rec.runs_done = runs_done;
-  rec.runs_kept = static_cast<long>(planned_runs) - runs_done;
-  rec.wall_seconds = std::chrono::duration<double>(clock_type::now() - start).count();
-  write_gate_documents(rec, prov, out);
-  std::cout << gate_table(rec) << std::flush;
-  if (!o.quiet) say_gate("wrote " + (out / "gate.json").string() + ", gate.md, gate.junit.xml");
-  return rec.exit_status;
+  const std::optional<GateRecord> record = run_gate([&] { return request_of(o); }, exec, comm);
+  if (!record) return 0;
+  std::cout << gate_table(*record) << std::flush;
+  return record->exit_status;
 }
 
 const bool registered_gate = register_command(

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <string>
 
+#include "verification/documents/progress.hpp"
 #include "verification/documents/reference_dir.hpp"
 
 namespace rocksph::cli {
@@ -16,7 +17,6 @@ using Configure = std::function<std::function<int()>(CLI::App& sub)>;
 bool register_command(const char* name, const char* description, Configure configure);
 
 // A long command's progress: each line to stderr as "COMMAND: line", flushed.
-using Say = std::function<void(const std::string&)>;
 inline Say progress_to_stderr(const char* command) {
   return [command](const std::string& line) { std::cerr << command << ": " << line << "\n" << std::flush; };
 }

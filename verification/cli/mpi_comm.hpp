@@ -1,7 +1,8 @@
 #pragma once
 // MPI for the commands that run ensembles (ensemble, gate): started only when the binary is built
 // with MPI (ROCKSPH_WITH_MPI) and launched by mpirun; otherwise one local "rank". All MPI calls are
-// made by each rank's main thread (MPI_THREAD_FUNNELED).
+// made by each rank's main thread (MPI_THREAD_FUNNELED). The orchestration that uses it lives in
+// the ensemble and gate layers, which see it as Ranks.
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -11,7 +12,7 @@
 #include <vector>
 
 #include "solver/params.hpp"
-#include "verification/ensemble/ensemble.hpp"
+#include "verification/ensemble/ranks.hpp"
 
 #ifdef ROCKSPH_WITH_MPI
 #include <mpi.h>
@@ -25,7 +26,9 @@ inline constexpr bool mpi_built = true;
 inline constexpr bool mpi_built = false;
 #endif
 
-class Comm {
+// MPI_COMM_WORLD as the ensemble's ranks (verification/ensemble/ranks.hpp); without mpirun, or in a
+// build without MPI, the one local rank of Ranks itself.
+class Comm final : public Ranks {
  public:
   Comm() {
 #ifdef ROCKSPH_WITH_MPI
@@ -38,7 +41,7 @@ class Comm {
     }
 #endif
   }
-  ~Comm() {
+  ~Comm() override {
 #ifdef ROCKSPH_WITH_MPI
     if (active_) MPI_Finalize();
 #endif
@@ -46,12 +49,11 @@ class Comm {
   Comm(const Comm&) = delete;
   Comm& operator=(const Comm&) = delete;
 
-  bool active() const { return active_; }
-  int rank() const { return rank_; }
-  int size() const { return size_; }
+  bool active() const override { return active_; }
+  int rank() const override { return rank_; }
+  int size() const override { return size_; }
 
-  // Rank 0's value of s on every rank.
-  void broadcast(std::string& s) {
+  void broadcast(std::string& s) override {
 #ifdef ROCKSPH_WITH_MPI
     if (!active_) return;
     unsigned long long n = s.size();
@@ -62,22 +64,21 @@ class Comm {
     (void)s;
 #endif
   }
-  void broadcast(int& v) {
+  void broadcast(int& v) override {
 #ifdef ROCKSPH_WITH_MPI
     if (active_) MPI_Bcast(&v, 1, MPI_INT, 0, MPI_COMM_WORLD);
 #else
     (void)v;
 #endif
   }
-  void send_to_root(const std::string& s) {
+  void send_to_root(const std::string& s) override {
 #ifdef ROCKSPH_WITH_MPI
     MPI_Send(s.data(), static_cast<int>(s.size()), MPI_CHAR, 0, result_tag, MPI_COMM_WORLD);
 #else
     (void)s;
 #endif
   }
-  // A message from another rank, if one is waiting.
-  std::optional<std::string> try_receive() {
+  std::optional<std::string> try_receive() override {
 #ifdef ROCKSPH_WITH_MPI
     if (!active_) return std::nullopt;
     int flag = 0;
@@ -93,9 +94,7 @@ class Comm {
     return std::nullopt;
 #endif
   }
-  // One line on stderr, then every rank stops (an error on one rank must not leave the others
-  // waiting for it).
-  [[noreturn]] void abort(const std::string& what) {
+  [[noreturn]] void abort(const std::string& what) override {
     std::fprintf(stderr, "rocksph: error: rank %d: %s\n", rank_, what.c_str());
     std::fflush(stderr);
 #ifdef ROCKSPH_WITH_MPI
@@ -109,50 +108,5 @@ class Comm {
   bool active_ = false;
   int rank_ = 0, size_ = 1;
 };
-
-// The runner's link to the other ranks.
-inline EnsembleTransport transport_of(Comm& comm) {
-  EnsembleTransport t;
-  t.rank = comm.rank();
-  t.size = comm.size();
-  t.send = [&comm](const std::string& s) { comm.send_to_root(s); };
-  t.receive = [&comm] { return comm.try_receive(); };
-  return t;
-}
-
-// Rank 0 makes the to-do list with `plan`; every rank receives it. When `plan` throws, rank 0
-// rethrows (it alone reports the one-line error and sets mpirun's exit status) and the other ranks
-// get nullopt and should end cleanly: a non-zero exit there would let mpirun kill rank 0 before its
-// error line reaches stderr.
-inline std::optional<std::vector<EnsembleTodo>> share_todo(Comm& comm,
-                                                           const std::function<std::vector<EnsembleTodo>()>& plan) {
-  const bool root = comm.rank() == 0;
-  std::vector<EnsembleTodo> todo;
-  int status = 0;
-  std::exception_ptr error;
-  if (root) {
-    try {
-      todo = plan();
-    } catch (const InputError&) {
-      status = 2, error = std::current_exception();
-    } catch (const std::exception&) {
-      status = 1, error = std::current_exception();
-    }
-  }
-  comm.broadcast(status);
-  if (status != 0) {
-    if (root) std::rethrow_exception(error);
-    return std::nullopt;
-  }
-  if (!comm.active()) return todo;
-  std::string message = root ? todo_to_text(todo) : std::string();
-  comm.broadcast(message);
-  if (root) return todo;
-  try {
-    return todo_from_text(message);
-  } catch (const std::exception& e) {
-    comm.abort(std::string("cannot read the to-do list: ") + e.what());
-  }
-}
 
 }  // namespace rocksph::cli

@@ -15,6 +15,7 @@
 
 #include "solver/params.hpp"
 #include "verification/convergence/convergence.hpp"
+#include "verification/documents/progress.hpp"
 #include "verification/ensemble/ensemble_plan.hpp"
 
 namespace rocksph {
@@ -37,7 +38,6 @@ struct StudyRequest {
 };
 
 // Progress lines (may be empty).
-using Say = std::function<void(const std::string&)>;
 
 // "2" for 2e-3 m: the spacing in mm as the study's folders and lines name it.
 std::string mm(double dx);

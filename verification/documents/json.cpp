@@ -122,6 +122,14 @@ const nlohmann::json& json_member(const nlohmann::json& j, const char* key, cons
   return *it;
 }
 
+void require_schema(const nlohmann::json& doc, const char* schema) {
+  if (!doc.is_object()) throw InputError("schema", "the document is not a JSON object");
+  const auto it = doc.find("schema");
+  if (it == doc.end()) throw InputError("schema", std::string("missing (expected \"") + schema + "\")");
+  if (!it->is_string() || it->get<std::string>() != schema)
+    throw InputError("schema", std::string("expected \"") + schema + "\", got " + json_echo(*it));
+}
+
 nlohmann::json read_json_file(const std::filesystem::path& path, const char* field, const std::string& field_prefix) {
   const std::string text = read_file(path, field);
   return parse_json(text, field, "in " + path.string(), field_prefix);

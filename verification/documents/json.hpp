@@ -33,6 +33,10 @@ std::string json_echo(const nlohmann::json& v, std::size_t max = 80);
 // "at.key" when the member is missing. The readers of documents check their fields through it.
 const nlohmann::json& json_member(const nlohmann::json& j, const char* key, const std::string& at);
 
+// InputError("schema", ...) unless doc is an object whose "schema" is exactly `schema`: the first
+// check of every versioned document rocksph reads back (result.json, a golden, tolerances.json).
+void require_schema(const nlohmann::json& doc, const char* schema);
+
 // A nlohmann::json exception's message without its "[json.exception.type_error.302] " tag.
 std::string json_error_text(const std::exception& e);
 

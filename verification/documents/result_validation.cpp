@@ -146,10 +146,7 @@ void validate_run_contents(const json& doc) {
 }
 
 void validate_result_json(const json& r) {
-  if (!r.is_object()) throw InputError("schema", "the document is not a JSON object");
-  const auto sch = r.find("schema");
-  if (sch == r.end()) throw InputError("schema", std::string("missing (expected \"") + result_schema + "\")");
-  if (*sch != result_schema) throw InputError("schema", std::string("expected \"") + result_schema + "\", got " + json_echo(*sch));
+  require_schema(r, result_schema);
   validate_run_contents(r);
   const json& perf = object_member(r, "", "performance");
   for (const char* k : {"wall_seconds", "particle_steps_per_second", "threads"}) need_number(perf, "performance", k);

@@ -281,7 +281,7 @@ void write_ensemble_provenance(const fs::path& out, const nlohmann::json& proven
 }
 
 nlohmann::json run_local_ensemble(const EnsemblePlan& plan, const fs::path& out, int jobs,
-                                  const nlohmann::json& provenance, const std::function<void(const std::string&)>& say,
+                                  const nlohmann::json& provenance, const Say& say,
                                   const char* option) {
   const auto start = clock_type::now();
   std::error_code ec;

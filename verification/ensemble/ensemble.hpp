@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "verification/documents/progress.hpp"
 #include "verification/ensemble/ensemble_document.hpp"
 #include "verification/ensemble/ensemble_plan.hpp"
 #include "verification/ensemble/ensemble_stats.hpp"
@@ -25,7 +26,7 @@ namespace rocksph {
 
 // ------------------------------------------------------------------------------------ running
 // How the runs of one process are spread and where their files go. Locally: rank 0 of 1. Under MPI
-// (verification/cli/cmd_ensemble.cpp) each rank takes the to-do entries k with k % size == rank;
+// (verification/ensemble/ranks.hpp, run_ensemble) each rank takes the to-do entries k with k % size == rank;
 // ranks > 0 hand each finished run's files, packed as one string, to `send` (to rank 0); rank 0
 // polls `receive` for them and writes every file. Both are called from the calling thread only.
 struct EnsembleTransport {
@@ -39,7 +40,7 @@ struct EnsembleExecution {
   int threads = 1;                  // OpenMP threads per run
   nlohmann::json provenance;        // of this process (provenance()); "threads" is set per run
   std::string host;                 // recorded in each result.json's provenance.ensemble_run
-  std::function<void(const std::string&)> say;  // progress lines (rank 0; may be empty)
+  Say say;  // progress lines (rank 0; may be empty)
   int progress_every_s = 5;         // between progress lines while no run finishes
 };
 
@@ -83,8 +84,7 @@ nlohmann::json finish_ensemble(const EnsemblePlan& plan, const std::vector<Ensem
 // ensemble.json and provenance.json (the provenance plus an "ensemble" block of timings). Returns
 // ensemble.json's document.
 nlohmann::json run_local_ensemble(const EnsemblePlan& plan, const std::filesystem::path& out, int jobs,
-                                  const nlohmann::json& provenance,
-                                  const std::function<void(const std::string&)>& say = {},
+                                  const nlohmann::json& provenance, const Say& say = {},
                                   const char* option = "--out");
 
 }  // namespace rocksph

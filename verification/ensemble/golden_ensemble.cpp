@@ -192,7 +192,7 @@ GoldenEnsemble golden_ensemble_from_json(const json& j) {
 }
 
 GoldenEnsemble bless_golden_ensemble(const RunParams& base, long seeds, const std::filesystem::path& work, int jobs,
-                                     const std::string& reason, const std::function<void(const std::string&)>& say) {
+                                     const std::string& reason, const Say& say) {
   const EnsemblePlan plan = plan_ensemble(base, parse_scheme_list("1,2,3,4"), seeds_up_to(seeds));
   if (jobs < 1) throw InputError("--jobs", "must be >= 1");
   const json prov = provenance(1, process_command_line());

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "solver/params.hpp"
+#include "verification/documents/progress.hpp"
 #include "verification/ensemble/metrics.hpp"
 
 namespace rocksph {
@@ -56,7 +57,7 @@ bool golden_has_metric(const GoldenEnsemble& g, std::size_t k);
 // (resumable, `jobs` at a time; say: progress), summarised into the golden ensemble with its
 // reason, time and provenance. InputError("--jobs") unless jobs >= 1.
 GoldenEnsemble bless_golden_ensemble(const RunParams& base, long seeds, const std::filesystem::path& work, int jobs,
-                                     const std::string& reason, const std::function<void(const std::string&)>& say);
+                                     const std::string& reason, const Say& say);
 
 // The mean of metric k over all of the golden's seeds of scheme index s (the scale of a relative
 // margin: fixed, whatever subset of seeds a gate uses).

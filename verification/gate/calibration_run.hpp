@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "verification/documents/progress.hpp"
 #include "verification/ensemble/ensemble_plan.hpp"
 #include "verification/gate/gate_calibration.hpp"
 #include "verification/gate/gate_run.hpp"
@@ -35,8 +36,6 @@ struct CalibrationRequest {
   int jobs = 2;
   bool no_run = false;                // use the complete runs of the pool as it is
 };
-
-using Say = std::function<void(const std::string&)>;
 
 // The reference read (verification/gate/gate_run.hpp) and the options checked.
 struct CalibrationInputs : GateReference {

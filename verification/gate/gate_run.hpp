@@ -2,8 +2,8 @@
 // One gate run as a library: what the user asks (GateRequest), everything read and checked before
 // the first run (GateSetup: the golden, the margins, the change, the looks), each look's plan, its
 // judgement from the run folders, whether to go on, and the record the gate's documents are written
-// from. The command (verification/cli/cmd_gate.cpp) adds only the options, the processes (local jobs
-// or MPI ranks) and the printing.
+// from. run_gate (gate_looks.hpp) strings them together over the ranks; the command
+// (verification/cli/cmd_gate.cpp) adds only the options, MPI and the printing.
 #include <cstddef>
 #include <filesystem>
 #include <optional>

@@ -1,12 +1,11 @@
 #include "verification/golden/golden_validation.hpp"
 
 #include <cmath>
-#include <limits>
 #include <set>
 
-#include "solver/params.hpp"
 #include "verification/documents/config.hpp"
 #include "verification/documents/format.hpp"
+#include "verification/documents/json.hpp"
 
 namespace rocksph {
 namespace {
@@ -32,18 +31,6 @@ const json* lookup(const json& j, const std::string& path) {
   }
   return cur;
 }
-
-namespace {
-
-void require_schema(const json& j, const char* schema) {
-  if (!j.is_object()) throw InputError("schema", "not a JSON object");
-  auto it = j.find("schema");
-  if (it == j.end()) throw InputError("schema", std::string("missing (expected \"") + schema + "\")");
-  if (!it->is_string() || it->get<std::string>() != schema)
-    throw InputError("schema", std::string("expected \"") + schema + "\", got " + json_echo(*it));
-}
-
-}  // namespace
 
 void validate_golden_json(const json& g) {
   require_schema(g, golden_schema);

@@ -1,6 +1,7 @@
 #include "verification/report/ensemble_report.hpp"
 #include "verification/report/gnuplot.hpp"
 #include "verification/report/report_style.hpp"
+#include "verification/report/ae_report.hpp"
 
 #include <unistd.h>
 
@@ -19,6 +20,7 @@
 #include "verification/ensemble/ensemble.hpp"
 #include "verification/documents/config.hpp"
 #include "verification/documents/format.hpp"
+#include "verification/documents/result_io.hpp"
 #include "verification/checks/paper.hpp"
 
 namespace rocksph {
@@ -348,6 +350,26 @@ ReportSection ensemble_report_section(const json& e, const fs::path& out_dir) {
   sec.figures.push_back(mean_curves_figure(v, p));
   sec.figures.push_back(distributions_figure(v, p));
   return sec;
+}
+
+void write_ensemble_report(const EnsemblePlan& p, const std::filesystem::path& out, const nlohmann::json& doc,
+                           const nlohmann::json& prov) {
+  ReportInputs in;
+  in.title = "rocksph: Weibull-seed ensemble of SHU et al. (2020)";
+  in.provenance = prov;
+  bool paper_schemes = p.schemes.size() <= 4;
+  for (const auto& s : p.schemes) paper_schemes = paper_schemes && s.scheme > 0;
+  if (paper_schemes) {
+    for (std::size_t k = 0; k < p.schemes.size(); ++k) {
+      const std::filesystem::path file = out / p.runs[k * p.seeds.size()].dir / "result.json";
+      in.results.push_back({p.schemes[k].scheme, read_result(file), file});
+    }
+  }
+  in.extra.push_back(ensemble_report_section(doc, out / "report" / "ensemble"));
+  if (!in.results.empty()) in.extra.back().title += " (Figs. 2-6 above: seed " + std::to_string(p.seeds.front()) + ")";
+  in.extra.push_back(ae_catalogue_section(doc, in.results, out / "report" / "ae"));
+  in.input_files.push_back(out / "ensemble.json");
+  write_report(in, out / "report");
 }
 
 }  // namespace rocksph

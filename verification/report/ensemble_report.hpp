@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "verification/ensemble/ensemble_plan.hpp"
 #include "verification/report/report.hpp"
 
 namespace rocksph {
@@ -18,5 +19,11 @@ namespace rocksph {
 // `ensemble` is an ensemble.json document (schema rocksph.ensemble/1). Throws InputError("ensemble")
 // when it is not one, std::runtime_error when gnuplot is missing or fails (with its message).
 ReportSection ensemble_report_section(const nlohmann::json& ensemble, const std::filesystem::path& out_dir);
+
+// rocksph ensemble --report: DIR/report/ (report.md, report.html, figures/) with the ensemble's
+// section and its AE catalogue; Figs. 2-6 from the first seed's run of each scheme when the schemes
+// are the paper's. `ensemble` is the plan's ensemble.json document, `provenance` this process's.
+void write_ensemble_report(const EnsemblePlan& plan, const std::filesystem::path& out, const nlohmann::json& ensemble,
+                           const nlohmann::json& provenance);
 
 }  // namespace rocksph

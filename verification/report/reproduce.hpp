@@ -13,6 +13,7 @@
 #include <string>
 
 #include "solver/params.hpp"
+#include "verification/documents/progress.hpp"
 #include "verification/report/report.hpp"
 
 namespace rocksph {
@@ -24,8 +25,6 @@ struct ReproduceRequest {
   int ensemble_seeds = 8;                    // seeds of the ensemble section (0: none)
   RunParams base;                            // every run's parameters (reproduce --config)
 };
-
-using Say = std::function<void(const std::string&)>;
 
 // Everything the report holds, after it is written; report_verdict(inputs) says what failed.
 // InputError naming the option on a bad request (jobs < 1, ensemble_seeds < 0, an --out that cannot

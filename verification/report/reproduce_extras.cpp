@@ -68,7 +68,7 @@ ReportSection performance(const std::vector<RunResult>& runs) {
 std::vector<ReportSection> reproduce_extra_sections(const ReportInputs& in, const std::vector<RunResult>& runs,
                                                     const std::filesystem::path& out_dir, int ensemble_seeds,
                                                     int jobs, const RunParams& base,
-                                                    const std::function<void(const std::string&)>& say) {
+                                                    const Say& say) {
   std::vector<ReportSection> sections;
   sections.push_back(determinism(in, runs));
   sections.push_back(performance(runs));

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "solver/run.hpp"
+#include "verification/documents/progress.hpp"
 #include "verification/report/report.hpp"
 
 namespace rocksph {
@@ -16,6 +17,6 @@ namespace rocksph {
 std::vector<ReportSection> reproduce_extra_sections(const ReportInputs& in, const std::vector<RunResult>& runs,
                                                     const std::filesystem::path& out_dir, int ensemble_seeds,
                                                     int jobs, const RunParams& base,
-                                                    const std::function<void(const std::string&)>& say);
+                                                    const Say& say);
 
 }  // namespace rocksph
