@@ -6,7 +6,6 @@
 // A person blesses, with a reason: refused under CI (CI=true) and without a reason. Every run
 // finishes before any file is written, so a failed run leaves the old goldens in place. The
 // tolerance rules (reference/tolerances.json) are never touched here.
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -21,6 +20,7 @@
 #include "verification/cli/run_options.hpp"
 #include "verification/ensemble/ensemble.hpp"
 #include "verification/golden/golden.hpp"
+#include "verification/golden/golden_bless.hpp"
 #include "verification/ensemble/golden_ensemble.hpp"
 #include "verification/checks/paper.hpp"
 #include "verification/documents/provenance.hpp"
@@ -55,12 +55,7 @@ int bless_ensemble(const BlessOpts& o, const fs::path& dir) {
 }
 
 int bless(const BlessOpts& o) {
-  const char* ci = std::getenv("CI");
-  // Any non-empty CI other than false/0 is CI (CI=1, CI=TRUE, CI=yes).
-  if (ci && *ci && std::string(ci) != "false" && std::string(ci) != "0")
-    throw InputError("CI", "bless refuses to run under CI (CI set): goldens are blessed by a person, with a reason");
-  if (o.reason.find_first_not_of(" \t\r\n") == std::string::npos)
-    throw InputError("--reason", "a golden needs a non-empty reason (what changed and why the new result is right)");
+  check_bless_allowed(o.reason);
   if (o.schemes.empty()) throw InputError("--schemes", "no scheme given");
   for (int n : o.schemes) {
     try {
@@ -77,55 +72,24 @@ int bless(const BlessOpts& o) {
             << (o.out_dir.empty() ? "" : "; goldens into --out-dir " + dir.string()) << "\n";
   if (o.ensemble) return bless_ensemble(o, dir);
 
-  // All runs first: the schemes on the reference seed, one at a time.
+  // All runs first: the schemes on the reference seed, one at a time; then the goldens, what
+  // changed against the old ones, and only then every write.
   const std::vector<PlannedRun> plan = reference_runs(o.schemes);
-  std::vector<nlohmann::json> goldens(plan.size());
+  std::vector<nlohmann::json> results(plan.size());
   RunnerOptions runs;
   runs.threads = o.threads;
   runs.started = [&](std::size_t k) {
     std::cerr << "bless: running scheme " << o.schemes[k] << " (m = " << plan[k].params.heterogeneity.weibull_m << ")\n";
   };
   runs.finished = [&](std::size_t k, RunResult& r) {
-    const nlohmann::json result = result_to_json(r, provenance(r.threads, process_command_line()));
-    goldens[k] = make_golden(result, o.schemes[k], o.reason);
+    results[k] = result_to_json(r, provenance(r.threads, process_command_line()));
   };
   run_plan(plan, std::move(runs));
-
-  // What changed against the goldens being replaced (for the person blessing; never a refusal).
-  nlohmann::json tolerances;
-  try {
-    tolerances = load_json_file(default_tolerances_path());
-    validate_tolerances_json(tolerances);
-  } catch (const std::exception&) {
-    tolerances = nullptr;
-  }
-  for (std::size_t i = 0; i < goldens.size(); ++i) {
-    fs::path file = dir / ("scheme" + std::to_string(o.schemes[i]) + ".json");
-    if (!fs::exists(file) || tolerances.is_null()) continue;
-    try {
-      nlohmann::json old = load_json_file(file);
-      nlohmann::json as_result = goldens[i];
-      as_result["schema"] = result_schema;
-      GoldenComparison c = compare_to_golden(as_result, old, tolerances);
-      std::cerr << "bless: scheme " << o.schemes[i] << " against the old golden: "
-                << (c.pass ? std::string("unchanged within tolerance")
-                           : "moved: " + [&] {
-                               std::string s;
-                               for (const auto& m : c.moved) s += (s.empty() ? "" : ", ") + m;
-                               return s;
-                             }())
-                << (c.fingerprints_match ? " (bitwise identical)" : "") << "\n";
-    } catch (const std::exception& e) {
-      std::cerr << "bless: scheme " << o.schemes[i] << ": old golden not comparable (" << e.what() << ")\n";
-    }
-  }
-
-  // Then all writes.
-  for (std::size_t i = 0; i < goldens.size(); ++i) {
-    fs::path file = dir / ("scheme" + std::to_string(o.schemes[i]) + ".json");
-    write_file_atomic(file, result_json_text(goldens[i]));
-    std::cout << "blessed into " << file.string() << "\n";
-  }
+  const std::vector<SchemeGolden> goldens = scheme_goldens(results, o.schemes, o.reason, dir, default_tolerances_path());
+  for (const SchemeGolden& g : goldens)
+    if (!g.against_old.empty()) std::cerr << "bless: scheme " << g.scheme << " against the old golden: " << g.against_old << "\n";
+  write_scheme_goldens(goldens);
+  for (const SchemeGolden& g : goldens) std::cout << "blessed into " << g.file.string() << "\n";
   return 0;
 }
 
