@@ -1,8 +1,7 @@
 // rocksph verify: run the verification checks, print a table, optionally write them as JSON.
-// Exit 0 when every check passes, 1 otherwise. Each suite of checks is one option-gated block in
-// collect_checks(); a new suite (e.g. --trends) adds its option to VerifyOpts and one block there.
+// Exit 0 when every check passes, 1 otherwise. What runs is verification_suite
+// (verification/checks/check_suite.hpp); a new suite adds its option here and its block there.
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -10,15 +9,12 @@
 #include <thread>
 #include <vector>
 
-#include "solver/params.hpp"
-#include "verification/checks/analytic_checks.hpp"
-#include "verification/documents/atomic_file.hpp"
-#include "verification/report/check_report.hpp"
+#include "verification/checks/check_suite.hpp"
 #include "verification/cli/command.hpp"
 #include "verification/cli/run_options.hpp"
-#include "verification/checks/elastic_checks.hpp"
+#include "verification/documents/atomic_file.hpp"
 #include "verification/documents/result_io.hpp"
-#include "verification/checks/trends.hpp"
+#include "verification/report/check_report.hpp"
 
 namespace {
 
@@ -36,31 +32,11 @@ nlohmann::json load_result(const std::string& path) {
   return rocksph::read_result(p);
 }
 
-std::vector<rocksph::Check> collect_checks(const VerifyOpts& o) {
-  std::vector<rocksph::Check> checks = rocksph::analytic_checks();
-  if (!o.analytic_only && o.trends.empty()) {
-    std::vector<rocksph::Check> elastic = rocksph::elastic_checks(o.threads);
-    checks.insert(checks.end(), elastic.begin(), elastic.end());
-  }
-  if (!o.trends.empty()) {
-    std::vector<nlohmann::json> results;
-    for (const auto& path : o.trends) results.push_back(load_result(path));
-    for (const auto& r : results) {
-      const double m = r.at("parameters").at("heterogeneity").at("weibull_m").get<double>();
-      char label[32];
-      std::snprintf(label, sizeof label, "m%g", m);
-      auto sanity = rocksph::run_sanity_checks(r, label);
-      checks.insert(checks.end(), sanity.begin(), sanity.end());
-    }
-    auto trends = rocksph::trend_checks(results);
-    checks.insert(checks.end(), trends.begin(), trends.end());
-  }
-  return checks;
-}
-
 int run_verify(const VerifyOpts& o) {
   if (o.threads < 1) throw rocksph::InputError("threads", "must be >= 1");
-  const std::vector<rocksph::Check> checks = collect_checks(o);
+  std::vector<nlohmann::json> results;
+  for (const auto& path : o.trends) results.push_back(load_result(path));
+  const std::vector<rocksph::Check> checks = rocksph::verification_suite(results, o.analytic_only, o.threads);
   std::cout << rocksph::format_check_table(checks);
   if (!o.trends.empty()) {  // the trend and sanity checks carry the measured numbers beside the paper's
     std::cout << "\nnotes:\n";
