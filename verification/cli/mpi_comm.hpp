@@ -94,13 +94,12 @@ class Comm final : public Ranks {
     return std::nullopt;
 #endif
   }
-  [[noreturn]] void abort(const std::string& what) override {
-    std::fprintf(stderr, "rocksph: error: rank %d: %s\n", rank_, what.c_str());
-    std::fflush(stderr);
+
+ protected:
+  void stop_all_ranks() override {
 #ifdef ROCKSPH_WITH_MPI
     if (active_) MPI_Abort(MPI_COMM_WORLD, 1);
 #endif
-    std::_Exit(1);
   }
 
  private:

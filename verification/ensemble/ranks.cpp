@@ -13,6 +13,7 @@ namespace rocksph {
 void Ranks::abort(const std::string& what) {
   std::fprintf(stderr, "rocksph: error: rank %d: %s\n", rank(), what.c_str());
   std::fflush(stderr);
+  stop_all_ranks();
   std::_Exit(1);
 }
 

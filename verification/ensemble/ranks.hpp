@@ -24,8 +24,12 @@ class Ranks {
   virtual void send_to_root(const std::string& s) { (void)s; }
   virtual std::optional<std::string> try_receive() { return std::nullopt; }  // another rank's message, if one waits
   // One line on stderr, then every rank stops (an error on one rank must not leave the others waiting
-  // for it). Locally: the line and exit status 1.
-  [[noreturn]] virtual void abort(const std::string& what);
+  // for it): stop_all_ranks(), then exit status 1 here should it return.
+  [[noreturn]] void abort(const std::string& what);
+
+ protected:
+  // What abort does beyond the line and the exit: under MPI, MPI_Abort. Locally nothing.
+  virtual void stop_all_ranks() {}
 };
 
 // The runner's link to the other ranks (execute_ensemble).
