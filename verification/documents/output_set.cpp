@@ -161,4 +161,18 @@ void OutputSet::commit() {
   fs::remove_all(staging_, ec);  // the old set
 }
 
+std::unique_ptr<OutputLock> lock_output_folder(const fs::path& dir, const char* option, bool probe_write) {
+  try {
+    fs::create_directories(dir);
+    if (probe_write) {
+      const fs::path probe = dir / ".rocksph-write-probe";
+      write_file_atomic(probe, "");
+      fs::remove(probe);
+    }
+  } catch (const std::exception& e) {
+    throw InputError(option, "cannot write into " + dir.string() + " (" + e.what() + ")");
+  }
+  return std::make_unique<OutputLock>(dir, option);
+}
+
 }  // namespace rocksph

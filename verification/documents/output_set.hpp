@@ -12,6 +12,7 @@
 // carried as they are. Leftovers of a killed process (staging folders beside DIR) are removed by
 // the next OutputSet on DIR, under the lock.
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,6 +34,12 @@ class OutputLock {
  private:
   int fd_ = -1;
 };
+
+// The output folder of an ensemble or a gate, made and locked before the first run:
+// InputError(option, "cannot write into DIR (why)") when it cannot be made, or, with probe_write,
+// when a file written into it atomically fails (a folder that takes no new file); then OutputLock's.
+std::unique_ptr<OutputLock> lock_output_folder(const std::filesystem::path& dir, const char* option,
+                                               bool probe_write = false);
 
 class OutputSet {
  public:

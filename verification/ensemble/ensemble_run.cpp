@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "solver/errors.hpp"
-#include "verification/documents/atomic_file.hpp"
 #include "verification/documents/output_set.hpp"
 
 namespace rocksph {
@@ -17,18 +16,6 @@ namespace {
 namespace fs = std::filesystem;
 using clock_type = std::chrono::steady_clock;
 
-// The output folder must take a file before the first run, not after the last.
-std::unique_ptr<OutputLock> lock_ensemble_out(const fs::path& out) {
-  try {
-    fs::create_directories(out);
-    const fs::path probe = out / ".rocksph-write-probe";
-    write_file_atomic(probe, "");
-    fs::remove(probe);
-  } catch (const std::exception& e) {
-    throw InputError("--out", "cannot write into " + out.string() + " (" + e.what() + ")");
-  }
-  return std::make_unique<OutputLock>(out, "--out");
-}
 
 std::string plan_line(const EnsemblePlan& p, std::size_t todo, const Ranks& ranks, int jobs) {
   char line[512];
@@ -60,7 +47,7 @@ std::optional<EnsembleDone> run_ensemble(const std::function<EnsemblePlan()>& ma
   const auto shared = share_todo(ranks, [&] {
     if (job.jobs && *job.jobs < 1) throw InputError("--jobs", "must be >= 1, not " + std::to_string(*job.jobs));
     done.plan = make_plan();
-    lock = lock_ensemble_out(job.out);
+    lock = lock_output_folder(job.out, "--out", true);
     return ensemble_todo(done.plan, job.out, &redo_reasons);
   });
   if (!shared) return std::nullopt;

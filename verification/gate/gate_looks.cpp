@@ -15,15 +15,6 @@ namespace {
 namespace fs = std::filesystem;
 using clock_type = std::chrono::steady_clock;
 
-// Another gate (or ensemble) writing into DIR is refused before any run.
-std::unique_ptr<OutputLock> lock_gate_out(const fs::path& out) {
-  try {
-    fs::create_directories(out);
-  } catch (const std::exception& e) {
-    throw InputError("--out", "cannot write into " + out.string() + " (" + e.what() + ")");
-  }
-  return std::make_unique<OutputLock>(out, "--out");
-}
 
 std::string look_plan_line(std::size_t look, const GateSetup& setup, const EnsemblePlan& plan, std::size_t todo,
                            int jobs, const Ranks& ranks) {
@@ -58,7 +49,7 @@ std::optional<GateRecord> run_gate(const std::function<GateRequest()>& make_requ
         request = make_request();
         if (exec.jobs && *exec.jobs < 1) throw InputError("--jobs", "must be >= 1");
         setup = gate_setup(request);
-        lock = lock_gate_out(exec.out);
+        lock = lock_output_folder(exec.out, "--out");
       }
       plan = gate_look_plan(setup, look);
       return ensemble_todo(plan, runs);
