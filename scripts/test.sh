@@ -17,6 +17,11 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/setup.sh"
+# OpenMP threads that wait at a barrier sleep instead of spinning: the passes run two tests at a
+# time beside a build, so a spinning thread takes a core from another process's work. Measured on
+# five command-line tests at -j2 (Release): 158 s of CPU spinning, 116 s sleeping, the results
+# the same bits (the solver's sums do not depend on the scheduling).
+export OMP_WAIT_POLICY=passive
 logs=$(mktemp -d)
 running=""  # the pass whose tests run in the background, and its pid
 # A build that fails ends the command; the tests still running in the background end with it.

@@ -63,7 +63,7 @@ class CalibrationRun : public ::testing::Test {
     request_.null_seeds = 4;
     request_.change_seeds = 2;
     request_.scan_seeds = 1;
-    request_.batch = 2;
+    request_.seeds_per_look = 2;
     request_.gates_per_family = 2;
     request_.realisations = 2;
   }
@@ -240,8 +240,8 @@ TEST_F(CalibrationRun, BadOptionsAreRefusedByName) {
   r.scan_seeds = 0;
   EXPECT_EQ(refused(r), "--scan-seeds");
   r = request_;
-  r.batch = 4;  // a look of every null seed is no sequential gate
-  EXPECT_EQ(refused(r), "--batch");
+  r.seeds_per_look = 4;  // a look of every null seed is no sequential gate
+  EXPECT_EQ(refused(r), "--seeds-per-look");
   r = request_;
   r.archive = dir_ / "golden.json";  // a file, not a folder
   EXPECT_EQ(refused(r), "--archive");

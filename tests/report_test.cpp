@@ -12,6 +12,8 @@
 #include <sstream>
 #include <string>
 #include <unistd.h>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -31,83 +33,92 @@ using nlohmann::json;
 // A plausible result.json ("rocksph.result/1") for shape m on an nx x ny lattice: elastic rise to a
 // peak, a brittle drop, scattered pre-peak failures of weak particles and an inclined shear band after
 // the peak. Deterministic.
-json synthetic_result(double m, int nx = 10, int ny = 20) {
-  const int steps = 900, every = 20;
-  const double dx = 1.0, de = 3.0e-6;  // strain per step
-  const int n = nx * ny;
-  std::uint64_t s = 2020;
-  auto uniform = [&] {
-    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
-    return (static_cast<double>(s >> 11) + 0.5) / 9007199254740992.0;
-  };
-  std::vector<double> c(n);
-  for (int i = 0; i < n; ++i) c[i] = 33.0 * std::pow(-std::log(1.0 - uniform()), 1.0 / m);
-  const int peak = 500 + static_cast<int>(40 * m);
-  auto sigma = [&](int k) {
+// The synthetic run's shape: the cohesions (Weibull, shape m), the stress of step k with its peak.
+struct SyntheticRun {
+  int nx, ny, n, peak;
+  double m;
+  int steps = 900, every = 20;
+  double dx = 1.0, de = 3.0e-6;  // mm; strain per step
+  std::vector<double> c;
+  SyntheticRun(double m_, int nx_, int ny_) : nx(nx_), ny(ny_), n(nx_ * ny_), peak(500 + static_cast<int>(40 * m_)), m(m_) {
+    std::uint64_t s = 2020;
+    auto uniform = [&] {
+      s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+      return (static_cast<double>(s >> 11) + 0.5) / 9007199254740992.0;
+    };
+    c.resize(n);
+    for (int i = 0; i < n; ++i) c[i] = 33.0 * std::pow(-std::log(1.0 - uniform()), 1.0 / m);
+  }
+  double sigma(int k) const {
     double e = k * de;
     if (k <= peak) return 27470.0 * e * (1.0 - 0.25 * std::pow(static_cast<double>(k) / peak, 3.0));
     double sp = 27470.0 * peak * de * 0.75;
     return sp * (0.35 + 0.65 * std::exp(-(k - peak) / (30.0 * m)));
-  };
-  // Failures: weak particles before the peak, a band (y = 2x + const) after it, one tensile particle.
-  std::vector<int> fail(n, -1), state(n, 0);
-  json events = json::array();
+  }
+};
+
+// Failures as (step, particle), in order: weak particles before the peak, a band (y = 2x + const)
+// after it.
+std::vector<std::pair<int, int>> synthetic_failures(const SyntheticRun& run) {
   std::vector<std::pair<int, int>> order;
-  for (int i = 0; i < n; ++i) {
-    int row = i / nx, col = i % nx;
+  for (int i = 0; i < run.n; ++i) {
+    int row = i / run.nx, col = i % run.nx;
     double d = std::abs(row - 2.0 * col - 1.0) / std::sqrt(5.0);
     int step = -1;
-    if (c[i] < 33.0 * std::pow(0.25, 1.0 / m) * 0.9) step = peak - 200 + static_cast<int>(i * 7 % 190);
-    else if (d < 1.2) step = peak + 5 + static_cast<int>((row * 13 + col * 7) % (150 + 10 * static_cast<int>(m)));
+    if (run.c[i] < 33.0 * std::pow(0.25, 1.0 / run.m) * 0.9) step = run.peak - 200 + static_cast<int>(i * 7 % 190);
+    else if (d < 1.2)
+      step = run.peak + 5 + static_cast<int>((row * 13 + col * 7) % (150 + 10 * static_cast<int>(run.m)));
     if (step >= 0) order.push_back({step, i});
   }
   std::sort(order.begin(), order.end());
+  return order;
+}
+
+// The events of the failures, the first after the peak tensile; each particle's step and state.
+json synthetic_events(const SyntheticRun& run, const std::vector<std::pair<int, int>>& order,
+                      std::vector<int>& fail, std::vector<int>& state) {
+  json events = json::array();
   bool tensile_done = false;
   for (auto [step, i] : order) {
     fail[i] = step;
-    int mode = (!tensile_done && step > peak) ? 1 : 2;
+    int mode = (!tensile_done && step > run.peak) ? 1 : 2;
     tensile_done = tensile_done || mode == 1;
     state[i] = mode;
     events.push_back({{"particle", i},
                       {"step", step},
-                      {"strain", step * de},
+                      {"strain", step * run.de},
                       {"mode", mode == 1 ? "tensile" : "shear"},
-                      {"cohesion_MPa", c[i]}});
+                      {"cohesion_MPa", run.c[i]}});
   }
-  json curve = {{"step", json::array()}, {"strain", json::array()}, {"stress_MPa", json::array()}};
-  double peak_stress = 0;
-  int peak_step = 0;
-  for (int k = 0; k <= steps; ++k)
-    if (sigma(k) > peak_stress) peak_stress = sigma(k), peak_step = k;
-  for (int k = every; k <= steps; k += every) {
-    curve["step"].push_back(k);
-    curve["strain"].push_back(k * de);
-    curve["stress_MPa"].push_back(sigma(k));
-  }
+  return events;
+}
+
+json synthetic_ae(const SyntheticRun& run, const std::vector<std::pair<int, int>>& order, int& rate_max,
+                  double& rate_max_strain, int& cum) {
   json ae = {{"bin_steps", 20}, {"step_end", json::array()}, {"strain", json::array()}, {"events", json::array()},
              {"cumulative", json::array()}};
-  int cum = 0, rate_max = 0;
-  double rate_max_strain = 0;
   std::size_t e = 0;
-  for (int k = 20; k <= steps; k += 20) {
+  for (int k = 20; k <= run.steps; k += 20) {
     int count = 0;
     while (e < order.size() && order[e].first <= k) ++count, ++e;
     cum += count;
-    if (count > rate_max) rate_max = count, rate_max_strain = k * de;
+    if (count > rate_max) rate_max = count, rate_max_strain = k * run.de;
     ae["step_end"].push_back(k);
-    ae["strain"].push_back(k * de);
+    ae["strain"].push_back(k * run.de);
     ae["events"].push_back(count);
     ae["cumulative"].push_back(cum);
   }
-  int before = 0, shear = 0, tens = 0;
-  for (auto [step, i] : order) before += step <= peak_step;
-  for (int st : state) shear += st == 2, tens += st == 1;
+  return ae;
+}
+
+// The final state: a uniform lateral bulge and axial shortening, each particle's state.
+json synthetic_final_state(const SyntheticRun& run, const std::vector<int>& fail, const std::vector<int>& state) {
   json fs_ = {{"x_mm", json::array()},  {"y_mm", json::array()},  {"ux_mm", json::array()},
               {"uy_mm", json::array()}, {"state", json::array()}, {"fail_step", json::array()},
               {"sxx_MPa", json::array()}, {"syy_MPa", json::array()}, {"sxy_MPa", json::array()}};
-  for (int i = 0; i < n; ++i) {
-    double x0 = (i % nx + 0.5) * dx, y0 = (i / nx + 0.5) * dx;
-    double ux = 0.01 * (x0 - nx * dx / 2) * 0.3, uy = -0.0027 * y0;
+  for (int i = 0; i < run.n; ++i) {
+    double x0 = (i % run.nx + 0.5) * run.dx, y0 = (i / run.nx + 0.5) * run.dx;
+    double ux = 0.01 * (x0 - run.nx * run.dx / 2) * 0.3, uy = -0.0027 * y0;
     fs_["x_mm"].push_back(x0 + ux);
     fs_["y_mm"].push_back(y0 + uy);
     fs_["ux_mm"].push_back(ux);
@@ -115,34 +126,64 @@ json synthetic_result(double m, int nx = 10, int ny = 20) {
     fs_["state"].push_back(state[i]);
     fs_["fail_step"].push_back(fail[i]);
     fs_["sxx_MPa"].push_back(0.0);
-    fs_["syy_MPa"].push_back(-sigma(steps));
+    fs_["syy_MPa"].push_back(-run.sigma(run.steps));
     fs_["sxy_MPa"].push_back(0.0);
   }
-  json params = {
-      {"geometry", {{"width", nx * 1e-3}, {"height", ny * 1e-3}, {"dx", 1e-3}, {"h_over_dx", 1.2}, {"skin_over_dx", 1.0}}},
+  return fs_;
+}
+
+json synthetic_parameters(const SyntheticRun& run) {
+  return {
+      {"geometry",
+       {{"width", run.nx * 1e-3}, {"height", run.ny * 1e-3}, {"dx", 1e-3}, {"h_over_dx", 1.2}, {"skin_over_dx", 1.0}}},
       {"material",
        {{"density", 2700.0}, {"youngs", 25e9}, {"poisson", 0.3}, {"phi0_deg", 30.0}, {"phi1_deg", 5.0}, {"k1", 1.0 / 1.8},
         {"k2", 0.5}, {"failure", true}}},
-      {"heterogeneity", {{"weibull_m", m}, {"weibull_x0", 33e6}, {"mean_matched", false}, {"seed", 2020}, {"uniform_cohesion", 0.0}}},
+      {"heterogeneity",
+       {{"weibull_m", run.m}, {"weibull_x0", 33e6}, {"mean_matched", false}, {"seed", 2020}, {"uniform_cohesion", 0.0}}},
       {"loading", {{"platen_velocity", 0.2}, {"platen", "frictionless"}}},
-      {"numerics", {{"dt", 1.5e-7}, {"steps", steps}, {"curve_every", every}, {"ae_bin", 20}}}};
+      {"numerics", {{"dt", 1.5e-7}, {"steps", run.steps}, {"curve_every", run.every}, {"ae_bin", 20}}}};
+}
+
+json synthetic_result(double m, int nx = 10, int ny = 20) {
+  const SyntheticRun run(m, nx, ny);
+  const auto order = synthetic_failures(run);
+  std::vector<int> fail(run.n, -1), state(run.n, 0);
+  const json events = synthetic_events(run, order, fail, state);
+  json curve = {{"step", json::array()}, {"strain", json::array()}, {"stress_MPa", json::array()}};
+  double peak_stress = 0;
+  int peak_step = 0;
+  for (int k = 0; k <= run.steps; ++k)
+    if (run.sigma(k) > peak_stress) peak_stress = run.sigma(k), peak_step = k;
+  for (int k = run.every; k <= run.steps; k += run.every) {
+    curve["step"].push_back(k);
+    curve["strain"].push_back(k * run.de);
+    curve["stress_MPa"].push_back(run.sigma(k));
+  }
+  int cum = 0, rate_max = 0;
+  double rate_max_strain = 0;
+  const json ae = synthetic_ae(run, order, rate_max, rate_max_strain, cum);
+  int before = 0, shear = 0, tens = 0;
+  for (auto [step, i] : order) before += step <= peak_step;
+  for (int st : state) shear += st == 2, tens += st == 1;
+  const double de = run.de;
   json r;
   r["schema"] = "rocksph.result/1";
-  r["parameters"] = params;
+  r["parameters"] = synthetic_parameters(run);
   r["provenance"] = {{"version", "0.1.0"}, {"git_commit", "synthetic"}, {"compiler", "GNU 12"}, {"cxx_flags", "-O2"},
                      {"build_type", "Release"}, {"date_utc", "2024-01-01T00:00:00Z"}, {"threads", 1}};
   r["summary"] = {{"peak_stress_MPa", peak_stress}, {"peak_strain", peak_step * de}, {"peak_step", peak_step},
                   {"ae_before_peak", before},      {"ae_total", cum},              {"ae_rate_max", rate_max},
                   {"ae_rate_max_strain", rate_max_strain}, {"failed_shear", shear}, {"failed_tensile", tens},
-                  {"mode_changes", 0}, {"capped_events", 0}, {"capped_particles", 0}, {"final_strain", steps * de},
+                  {"mode_changes", 0}, {"capped_events", 0}, {"capped_particles", 0}, {"final_strain", run.steps * de},
                   {"fingerprint", "0123456789abcdef"}};
   r["performance"] = {{"wall_seconds", 1.0}, {"particle_steps_per_second", 1e6}, {"threads", 1}};
   r["curve"] = curve;
   r["ae"] = ae;
   r["events"] = events;
-  r["cohesion_MPa"] = c;
-  r["lattice"] = {{"nx", nx}, {"ny", ny}, {"dx_mm", dx}};
-  r["final_state"] = fs_;
+  r["cohesion_MPa"] = run.c;
+  r["lattice"] = {{"nx", nx}, {"ny", ny}, {"dx_mm", run.dx}};
+  r["final_state"] = synthetic_final_state(run, fail, state);
   return r;
 }
 

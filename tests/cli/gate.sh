@@ -106,7 +106,7 @@ fi
 
 # The calibration: independent null gates (one per family here), the scan, one realisation per change.
 "$ROCKSPH" gate-calibrate --base small.json --golden ref/ensemble.json --pool pool --gates-per-family 1 --realisations 1 \
-  --null-seeds 8 --change-seeds 4 --scan-seeds 1 --batch 4 --jobs 2 --archive archive >cal.out 2>&1 ||
+  --null-seeds 8 --change-seeds 4 --scan-seeds 1 --seeds-per-look 4 --jobs 2 --archive archive >cal.out 2>&1 ||
   die "gate-calibrate: exit $?: $(tail -3 cal.out)"
 jq -e '.null.independent_gates == 4 and .null.per_size."8".independent_realisations == 4 and
        .null.per_size."4".independent_realisations == 8 and (.power.changes | length) == 8 and
@@ -121,7 +121,7 @@ grep -q "^gate-calibrate: pool read: 288 of 288 runs; 4 of 4 null gates, 8 of 8 
 [ "$(ls archive | wc -l)" = 20 ] || die "the archive holds $(ls archive | wc -l) parts, not 20"
 mkdir -p nopool
 "$ROCKSPH" gate-calibrate --base small.json --golden ref/ensemble.json --pool nopool --gates-per-family 1 --realisations 1 \
-  --null-seeds 8 --change-seeds 4 --scan-seeds 1 --batch 4 --archive archive >arch.out 2>&1 ||
+  --null-seeds 8 --change-seeds 4 --scan-seeds 1 --seeds-per-look 4 --archive archive >arch.out 2>&1 ||
   die "gate-calibrate from the archive: exit $?: $(tail -3 arch.out)"
 grep -q "^gate-calibrate: pool read: 288 of 288 runs" arch.out || die "the archive was not read whole: $(grep 'pool read' arch.out)"
 ! grep -q "runs done" arch.out || die "gate-calibrate ran parts the archive holds"
@@ -133,10 +133,15 @@ strip='del(.wall_seconds, .commands)'
 # gate-calibrate's refusals come before anything runs or says what it read (issue 24).
 mkdir -p emptypool
 touch afile
-cal=(--base small.json --golden ref/ensemble.json --gates-per-family 1 --realisations 1 --null-seeds 8 --change-seeds 4 --scan-seeds 1 --batch 4)
+cal=(--base small.json --golden ref/ensemble.json --gates-per-family 1 --realisations 1 --null-seeds 8 --change-seeds 4 --scan-seeds 1 --seeds-per-look 4)
 BAD_CMD=gate-calibrate bad "--pool: missing is not a folder" "${cal[@]}" --no-run --pool missing
 BAD_CMD=gate-calibrate bad "--pool: emptypool holds 0 of 288 planned runs complete and no whole null gate" "${cal[@]}" --no-run --pool emptypool
 BAD_CMD=gate-calibrate bad "--out" "${cal[@]}" --pool newpool --out afile/cal.json
 [ ! -e newpool ] || die "gate-calibrate with a bad --out ran its pool first"
+BAD_CMD=gate-calibrate bad "--batch: renamed: give --seeds-per-look" --base small.json --golden ref/ensemble.json \
+  --gates-per-family 1 --realisations 1 --null-seeds 8 --change-seeds 4 --scan-seeds 1 --batch 4 --pool oldname  # the old name
+BAD_CMD=gate-calibrate bad "--seeds-per-look: must lie in 1..--null-seeds - 1" --base small.json --golden ref/ensemble.json \
+  --gates-per-family 1 --realisations 1 --null-seeds 8 --change-seeds 4 --scan-seeds 1 --seeds-per-look 8 --pool oldname
+[ ! -e oldname ] || die "gate-calibrate with a refused option ran its pool first"
 [ $fail -eq 0 ] && echo "PASS gate"
 finish $fail

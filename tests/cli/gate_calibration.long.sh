@@ -12,7 +12,7 @@ trap 'rm -rf "$work"' EXIT
 fail=0
 die() { echo "FAIL $*"; fail=1; }
 "$ROCKSPH" gate-calibrate --pool "$work/pool" --gates-per-family 1 --realisations 1 --null-seeds 8 --change-seeds 8 \
-  --scan-seeds 1 --batch 4 --jobs "$(nproc)" --out "$work/cal.json" 2>"$work/log" ||
+  --scan-seeds 1 --seeds-per-look 4 --jobs "$(nproc)" --out "$work/cal.json" 2>"$work/log" ||
   die "gate-calibrate: exit $?: $(tail -3 "$work/log")"
 jq -c '{null: .null.per_size."8" | {changed: .changed.count, beyond: .beyond_margin.count, of: .changed.of},
         phi1_6: (.power.changes[] | select(.name == "phi1_6") | .realisations[0].verdict)}' "$work/cal.json"

@@ -1,5 +1,5 @@
 // rocksph gate-calibrate [--pool DIR] [--archive DIR] [--gates-per-family G] [--realisations R] [--null-seeds N]
-//                        [--change-seeds N] [--scan-seeds N] [--jobs J] [--no-run] [--out FILE]
+//                        [--change-seeds N] [--scan-seeds N] [--seeds-per-look B] [--jobs J] [--no-run] [--out FILE]
 //                        [--golden F] [--margins F]
 // Measures the statistical gate's error rates (verification/gate/calibration_run.hpp): runs the pool
 // (independent null gates of four harmless families, a bifurcation scan, the dose ladder's
@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "verification/cli/command.hpp"
@@ -25,11 +26,13 @@ namespace fs = std::filesystem;
 struct CalibrateOpts {
   CalibrationRequest request;
   std::string golden, margins, pool = "out/calibration", out, archive;
+  std::optional<long> old_batch;  // --batch, renamed: gate's and drop's --batch meant other things
 };
 
 const Say say_gate_calibrate = progress_to_stderr("gate-calibrate");
 
 int calibrate_command(const CalibrateOpts& o) {
+  if (o.old_batch) throw InputError("--batch", "renamed: give --seeds-per-look (the sequential gate's seeds per look)");
   CalibrationRequest r = o.request;
   r.golden_file = o.golden.empty() ? reference_dir().path / "golden" / "ensemble.json" : fs::path(o.golden);
   r.reviewed_margins_file = reference_dir().path / "gate.json";
@@ -62,7 +65,8 @@ const bool registered_gate_calibrate = register_command(
       sub.add_option("--null-seeds", r->null_seeds, "Seeds 1..N of every null gate: the gate calibrated (default 16)");
       sub.add_option("--change-seeds", r->change_seeds, "Seeds 1..N of every change's realisation (default 16)");
       sub.add_option("--scan-seeds", r->scan_seeds, "Seeds 1..N of the bifurcation scan (default 4)");
-      sub.add_option("--batch", r->batch, "Seeds per look of the sequential gate (default 8)");
+      sub.add_option("--seeds-per-look", r->seeds_per_look, "Seeds per look of the sequential gate calibrated (default 8)");
+      sub.add_option("--batch", o->old_batch, "")->group("");  // the old name, refused with a pointer
       add_jobs_option(sub, r->jobs, "Runs at a time (default 2)");
       add_no_run_flag(sub, r->no_run, "Use the complete runs of the pool as it is, run nothing");
       add_out_option(sub, o->out, "The calibration document (default POOL/gate_calibration.json)");

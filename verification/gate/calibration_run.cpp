@@ -89,12 +89,13 @@ CalibrationInputs calibration_inputs(const CalibrationRequest& o) {
   seeds("--null-seeds", o.null_seeds, 2);
   seeds("--change-seeds", o.change_seeds, 2);
   seeds("--scan-seeds", o.scan_seeds, 1);
-  if (o.batch < 1 || o.batch >= o.null_seeds) throw InputError("--batch", "must lie in 1..--null-seeds - 1");
+  if (o.seeds_per_look < 1 || o.seeds_per_look >= o.null_seeds)
+    throw InputError("--seeds-per-look", "must lie in 1..--null-seeds - 1");
   std::error_code ec;
   if (!o.archive.empty() && fs::exists(o.archive, ec) && !fs::is_directory(o.archive, ec))
     throw InputError("--archive", o.archive.string() + " is not a folder");
   in.cs.seeds = static_cast<std::size_t>(o.null_seeds);
-  in.cs.batch = static_cast<std::size_t>(o.batch);
+  in.cs.batch = static_cast<std::size_t>(o.seeds_per_look);
   for (int s : in.golden.schemes) in.scheme_list += (in.scheme_list.empty() ? "" : ",") + std::to_string(s);
   return in;
 }

@@ -31,7 +31,7 @@ struct CalibrationRequest {
   long gates_per_family = 8;          // independent null gates per harmless family
   long realisations = 2;              // independent realisations per real change
   long null_seeds = 16, change_seeds = 16, scan_seeds = 4;  // seeds 1..N of the golden
-  long batch = 8;                     // the sequential gate's looks (seeds per look)
+  long seeds_per_look = 8;            // the sequential gate's looks
   std::uint64_t perturbation_seed = 20201010;
   int jobs = 2;
   bool no_run = false;                // use the complete runs of the pool as it is
