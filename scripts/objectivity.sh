@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The mesh-objectivity study (issue 22; docs/verification.md, "Mesh objectivity"), one command:
 #   scripts/objectivity.sh
-# Sets up and builds, then for each failure rule of the study (${RULES:-shu2020 crack_band}: the
-# paper's, the negative control, and the crack band) its failure runs alone, resumable (an
-# interrupted study keeps every finished run), into ${OBJECTIVITY:-out/objectivity}/RULE:
+# Sets up and builds, then for each failure rule of the study (${RULES:-shu2020 crack_band
+# nonlocal_onset}: the paper's, the negative control; the crack band; the nonlocal onset) its
+# failure runs alone, resumable (an interrupted study keeps every finished run), into
+# ${OBJECTIVITY:-out/objectivity}/RULE:
 #   rocksph converge --failure-only: schemes 1 and 4, seeds 1-3, the cohesion on 1 mm cells, on both
 #   refinement paths: fixed h/dx = 1.2 over dx = ${DX:-2,1,0.5,0.25} mm and fixed h = ${FIXED_H:-2.4}
 #   mm over dx = ${FIXED_H_DX:-2,1,0.5} mm (h/dx 1.2, 2.4, 4.8);
@@ -20,7 +21,7 @@ ROCKSPH_TARGETS=rocksph "$root/scripts/build.sh" "$root/build"
 cd "$root"
 mkdir -p reference/objectivity "$objectivity"
 studies=()
-for rule in ${RULES:-shu2020 crack_band}; do
+for rule in ${RULES:-shu2020 crack_band nonlocal_onset}; do
   echo "{\"material\": {\"rule\": \"$rule\"}}" >"$objectivity/$rule.config.json"
   build/rocksph converge --failure-only --config "$objectivity/$rule.config.json" --dx "${DX:-2,1,0.5,0.25}" \
     --fixed-h "${FIXED_H:-2.4}" --fixed-h-spacings "${FIXED_H_DX:-2,1,0.5}" --out "$objectivity/$rule" --jobs "$(nproc)"

@@ -25,6 +25,14 @@ class FailureRule {
   // or infinity.
   virtual DropResult drop(const Stress2& s, const Strength& m, FailureState state) const = 0;
 
+  // The map of a rule with a nonlocal onset (FailureRuleInfo::onset_length): `onset` is the stress
+  // its onset criterion reads (the solver's average over the rule's length), `s` the particle's own
+  // stress, which the drop maps. A local rule ignores `onset`.
+  virtual DropResult drop_nonlocal(const Stress2& s, const Stress2& /*onset*/, const Strength& m,
+                                   FailureState state) const {
+    return drop(s, m, state);
+  }
+
   // R(C) of a state, C the compression-positive centre: a stress of that state with Mohr radius
   // r <= R(C) is admissible, and the rule leaves it untouched. Negative where no stress of that
   // centre is admissible.
@@ -46,6 +54,9 @@ struct FailureRuleInfo {
   std::unique_ptr<const FailureRule> (*make)(const RunParams&);
   // Whether a drop keeps the principal directions (checked by the property suite where true).
   bool keeps_principal_axes = true;
+  // A rule with a nonlocal onset: the radius (m) of the average its onset reads, from the
+  // parameters (InputError naming a bad one); the solver then calls drop_nonlocal. nullptr: local.
+  double (*onset_length)(const RunParams&) = nullptr;
 };
 
 // Every rule, in registry order; the first is the paper's (the default of material.rule).

@@ -10,6 +10,7 @@
 #include "solver/rule_cohesionless.hpp"
 #include "solver/rule_crack_band.hpp"
 #include "solver/rule_hold_sigma3.hpp"
+#include "solver/rule_nonlocal_onset.hpp"
 #include "solver/rule_shu2020.hpp"
 
 namespace rocksph {
@@ -20,6 +21,7 @@ std::span<const FailureRuleInfo> failure_rules() {
       hold_sigma3_rule(),
       cohesionless_rule(),
       crack_band_rule(),
+      nonlocal_onset_rule(),
   };
   return rules;
 }

@@ -338,6 +338,14 @@ SphSolver::SphSolver(const RunParams& params, Particles particles, BoundaryConfi
   }
   correction_.assign(4 * n, 0.0);
   ae_flag_.assign(n, 0);
+  const FailureRuleInfo& rule_info = failure_rule_info(params.material.rule);
+  if (params.material.failure && rule_info.onset_length) {
+    onset_ = NonlocalAverage(p_.nx, p_.ny, params.geometry.dx, rule_info.onset_length(params));
+    trial_.assign(3 * n, 0.0);
+    rate_.assign(3 * n, 0.0);
+    row_sums_.assign(3 * n, 0.0);
+    nonlocal_ = true;
+  }
   wall_work_.assign(n, 0.0), viscous_work_.assign(n, 0.0), drop_energy_.assign(n, 0.0), drop_lag_.assign(n, 0.0);
   youngs_ = params.material.youngs, poisson_ = params.material.poisson;
   volume_.assign(n, 0.0);
@@ -353,13 +361,68 @@ SphSolver::SphSolver(const RunParams& params, Particles particles, BoundaryConfi
   }
 }
 
+// Velocity gradient L^{ab} = sum_j V_j (v_j - v_i)^a dW/dx^b of particle i, gathered in the fixed
+// order first, second, ghost links; with the gradient correction L <- L (M^-1)^T.
+ROCKSPH_INLINE inline SphSolver::VelocityGradient SphSolver::velocity_gradient(std::int32_t i, const double* volume,
+                                                                               const PairView& pv, const PairView& gv,
+                                                                               bool correct) const {
+  const auto n = static_cast<std::int32_t>(p_.size());
+  double lxx = 0, lxy = 0, lyx = 0, lyy = 0;
+  auto add = [&](const PairView& g, std::int32_t k, double vol) ROCKSPH_INLINE {
+    lxx += vol * g.tx[k], lxy += vol * g.txy[k], lyx += vol * g.tyx[k], lyy += vol * g.ty[k];
+  };
+  for (std::int32_t k = first_[i]; k < first_[i + 1]; ++k) add(pv, k, volume[pv.j[k]]);
+  for (std::int32_t s = second_[i]; s < second_[i + 1]; ++s) add(pv, second_ref_[s], volume[pv.i[second_ref_[s]]]);
+  if (unilateral_ && released_[i]) {  // a wall i has let go: a free face, as the lateral ones
+    for (std::int32_t k = ghost_[i]; k < ghost_[i + 1]; ++k)
+      if (!skips_ghost(i, gv.j[k])) add(gv, k, volume[gv.j[k] % n]);
+  } else {
+    for (std::int32_t k = ghost_[i]; k < ghost_[i + 1]; ++k) add(gv, k, volume[gv.j[k] % n]);
+  }
+  if (correct) {
+    const double* c = &correction_[4 * static_cast<std::size_t>(i)];
+    const double a = lxx * c[0] + lxy * c[1], b = lxx * c[2] + lxy * c[3];
+    const double d = lyx * c[0] + lyy * c[1], f = lyx * c[2] + lyy * c[3];
+    lxx = a, lxy = b, lyx = d, lyy = f;
+  }
+  return {lxx, lxy, lyx, lyy};
+}
+
+// The failure rule on particle i's trial stress (replaced by the rule's stress); its state, the
+// energy the map released and the leap-frog's share of it; returns the step's event flags.
+ROCKSPH_INLINE inline unsigned char SphSolver::apply_failure_rule(std::int32_t i, double exx, double eyy, double exy,
+                                                                  const double* volume, bool paper_rule,
+                                                                  const Stress2* onset, Stress2& sigma) {
+  // The paper's rule is called directly (the same map as through rule_, bit for bit): through the
+  // virtual call the bench's step was slower, best of 4 runs 7.3 against 8.0 M particle-steps/s
+  // (docs/measurements.md, 2026-12-17).
+  const Stress2 trial = sigma;
+  const Strength strength = strength_.with_cohesion(p_.cohesion[i]);
+  const DropResult r = paper_rule ? stress_drop_unchecked(trial, strength, p_.state[i])
+                       : onset    ? rule_->drop_nonlocal(trial, *onset, strength, p_.state[i])
+                                  : rule_->drop(trial, strength, p_.state[i]);
+  unsigned char flag = 0;
+  // The energy the map released: (w(trial) − w(after)) V, V = m/ρ (SPEC.md §11); an untouched
+  // stress releases none. And the leap-frog's share of the drop (StepEnergy::drop_lag).
+  if (r.stress.sx != trial.sx || r.stress.sy != trial.sy || r.stress.txy != trial.txy) {
+    drop_energy_[i] = released_energy(trial, r.stress, youngs_, poisson_, p_.mass / p_.rho[i]);
+    drop_lag_[i] = -0.5 * dt_ * volume[i] *
+                   (exx * (trial.sx - r.stress.sx) + eyy * (trial.sy - r.stress.sy) + 2 * exy * (trial.txy - r.stress.txy));
+    flag |= flag_dropped;
+  }
+  sigma = r.stress;
+  p_.state[i] = r.state;
+  if (r.event == FailureEvent::tensile) flag |= flag_ae_tensile;
+  if (r.event == FailureEvent::shear) flag |= flag_ae_shear;
+  if (r.event == FailureEvent::mode_change) flag |= flag_mode_change;
+  if (r.capped) flag |= flag_capped;
+  return flag;
+}
+
 void SphSolver::update_stress() {
   const auto n = static_cast<std::int32_t>(p_.size());
   const bool jaumann = params_.numerics.jaumann;
   const bool failure = params_.material.failure;
-  // The paper's rule is called directly (the same map as through rule_, bit for bit): through the
-  // virtual call the bench's step was slower, best of 4 runs 7.3 against 8.0 M particle-steps/s
-  // (docs/measurements.md, 2026-12-17).
   const bool paper_rule = params_.material.rule == FailureRuleIndex{};
   const bool correct = params_.numerics.gradient_correction;
   const double* volume = volume_.data();
@@ -368,73 +431,66 @@ void SphSolver::update_stress() {
   const PairView pv(pairs_), gv(ghosts_);
 #pragma omp for schedule(static)
   for (std::int32_t i = 0; i < n; ++i) {
-    // Velocity gradient L^{ab} = sum_j V_j (v_j - v_i)^a dW/dx^b.
-    double lxx = 0, lxy = 0, lyx = 0, lyy = 0;
-    auto add = [&](const PairView& g, std::int32_t k, double vol) ROCKSPH_INLINE {
-      lxx += vol * g.tx[k], lxy += vol * g.txy[k], lyx += vol * g.tyx[k], lyy += vol * g.ty[k];
-    };
-    for (std::int32_t k = first_[i]; k < first_[i + 1]; ++k) add(pv, k, volume[pv.j[k]]);
-    for (std::int32_t s = second_[i]; s < second_[i + 1]; ++s) add(pv, second_ref_[s], volume[pv.i[second_ref_[s]]]);
-    if (unilateral_ && released_[i]) {  // a wall i has let go: a free face, as the lateral ones
-      for (std::int32_t k = ghost_[i]; k < ghost_[i + 1]; ++k)
-        if (!skips_ghost(i, gv.j[k])) add(gv, k, volume[gv.j[k] % n]);
-    } else {
-      for (std::int32_t k = ghost_[i]; k < ghost_[i + 1]; ++k) add(gv, k, volume[gv.j[k] % n]);
-    }
-    if (correct) {  // L <- L (M^-1)^T
-      const double* c = &correction_[4 * static_cast<std::size_t>(i)];
-      const double a = lxx * c[0] + lxy * c[1], b = lxx * c[2] + lxy * c[3];
-      const double d = lyx * c[0] + lyy * c[1], f = lyx * c[2] + lyy * c[3];
-      lxx = a, lxy = b, lyx = d, lyy = f;
-    }
-    const double exx = lxx, eyy = lyy, exy = 0.5 * (lxy + lyx);
+    const VelocityGradient L = velocity_gradient(i, volume, pv, gv, correct);
+    const double exx = L.xx, eyy = L.yy, exy = 0.5 * (L.xy + L.yx);
     double dsxx = (lambda_ + 2 * shear_) * exx + lambda_ * eyy;
     double dsyy = lambda_ * exx + (lambda_ + 2 * shear_) * eyy;
     double dsxy = 2 * shear_ * exy;
     if (jaumann) {  // objective rate: sigma Omega^T + Omega sigma, Omega_xy = (dvx/dy - dvy/dx)/2
-      const double w = 0.5 * (lxy - lyx);
+      const double w = 0.5 * (L.xy - L.yx);
       dsxx += 2 * p_.sxy[i] * w;
       dsyy -= 2 * p_.sxy[i] * w;
       dsxy += w * (p_.syy[i] - p_.sxx[i]);
     }
     // Continuity (Eq. 3): d rho / dt = -rho div v, with the same gradient as the strain rate.
-    p_.rho[i] -= dt_ * p_.rho[i] * (lxx + lyy);
-    double sxx = p_.sxx[i] + dt_ * dsxx;
-    double syy = p_.syy[i] + dt_ * dsyy;
-    double sxy = p_.sxy[i] + dt_ * dsxy;
-    if (ghost_[i + 1] > ghost_[i]) wall_work_[i] += ghost_stress_power(i, volume, sxx, syy, sxy);
-    unsigned char flag = 0;
-    if (failure) {
-      const Stress2 trial{sxx, syy, sxy};
-      const Strength strength = strength_.with_cohesion(p_.cohesion[i]);
-      const DropResult r = paper_rule ? stress_drop_unchecked(trial, strength, p_.state[i])
-                                      : rule_->drop(trial, strength, p_.state[i]);
-      // The energy the map released: (w(trial) − w(after)) V, V = m/ρ (SPEC.md §11); an untouched
-      // stress releases none. And the leap-frog's share of the drop (StepEnergy::drop_lag).
-      if (r.stress.sx != sxx || r.stress.sy != syy || r.stress.txy != sxy) {
-        drop_energy_[i] = released_energy(trial, r.stress, youngs_, poisson_, p_.mass / p_.rho[i]);
-        drop_lag_[i] = -0.5 * dt_ * volume[i] *
-                       (exx * (sxx - r.stress.sx) + eyy * (syy - r.stress.sy) + 2 * exy * (sxy - r.stress.txy));
-        flag |= flag_dropped;
-      }
-      sxx = r.stress.sx, syy = r.stress.sy, sxy = r.stress.txy;
-      p_.state[i] = r.state;
-      if (r.event == FailureEvent::tensile) flag |= flag_ae_tensile;
-      if (r.event == FailureEvent::shear) flag |= flag_ae_shear;
-      if (r.event == FailureEvent::mode_change) flag |= flag_mode_change;
-      if (r.capped) flag |= flag_capped;
+    p_.rho[i] -= dt_ * p_.rho[i] * (L.xx + L.yy);
+    Stress2 sigma{p_.sxx[i] + dt_ * dsxx, p_.syy[i] + dt_ * dsyy, p_.sxy[i] + dt_ * dsxy};
+    if (ghost_[i + 1] > ghost_[i]) wall_work_[i] += ghost_stress_power(i, volume, sigma.sx, sigma.sy, sigma.txy);
+    if (nonlocal_) {  // the rule waits for every trial stress: failure_pass()
+      double* t = &trial_[3 * static_cast<std::size_t>(i)];
+      double* e = &rate_[3 * static_cast<std::size_t>(i)];
+      t[0] = sigma.sx, t[1] = sigma.sy, t[2] = sigma.txy, e[0] = exx, e[1] = eyy, e[2] = exy;
+      continue;
     }
+    const unsigned char flag = failure ? apply_failure_rule(i, exx, eyy, exy, volume, paper_rule, nullptr, sigma) : 0;
+    const double sxx = sigma.sx, syy = sigma.sy, sxy = sigma.txy;
     p_.sxx[i] = sxx, p_.syy[i] = syy, p_.sxy[i] = sxy;
     ae_flag_[i] = flag;
     bad |= !(std::abs(sxx) < slim && std::abs(syy) < slim && std::abs(sxy) < slim && p_.rho[i] > rho_lo &&
              p_.rho[i] < rho_hi);
   }
+  if (nonlocal_) failure_pass();  // after the loop's barrier: every trial stress is in trial_
   // After the loop's barrier; read once the step's parallel region has ended.
   if (bad) {
 #pragma omp critical(rocksph_unstable)
     stress_bad_ = true;
   }
 }
+
+void SphSolver::failure_pass() {
+  const auto n = static_cast<std::int32_t>(p_.size());
+  const double* volume = volume_.data();
+  const double slim = stress_limit_, rho_lo = rho_lo_, rho_hi = rho_hi_;
+  bool bad = false;
+#pragma omp for schedule(static)
+  for (std::int32_t i = 0; i < n; ++i) onset_.row_sum(i, trial_.data(), &row_sums_[3 * static_cast<std::size_t>(i)]);
+#pragma omp for schedule(static)
+  for (std::int32_t i = 0; i < n; ++i) {
+    const double* t = &trial_[3 * static_cast<std::size_t>(i)];
+    const double* e = &rate_[3 * static_cast<std::size_t>(i)];
+    Stress2 sigma{t[0], t[1], t[2]};
+    const Stress2 onset = onset_.average(i, row_sums_.data());
+    ae_flag_[i] = apply_failure_rule(i, e[0], e[1], e[2], volume, false, &onset, sigma);
+    p_.sxx[i] = sigma.sx, p_.syy[i] = sigma.sy, p_.sxy[i] = sigma.txy;
+    bad |= !(std::abs(sigma.sx) < slim && std::abs(sigma.sy) < slim && std::abs(sigma.txy) < slim &&
+             p_.rho[i] > rho_lo && p_.rho[i] < rho_hi);
+  }
+  if (bad) {
+#pragma omp critical(rocksph_unstable)
+    stress_bad_ = true;
+  }
+}
+
 
 double SphSolver::ghost_stress_power(std::int32_t i, const double* volume, double sxx, double syy,
                                      double sxy) const {

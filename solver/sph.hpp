@@ -13,6 +13,7 @@
 #include "solver/failure_rule.hpp"
 #include "solver/kernel.hpp"
 #include "solver/neighbours.hpp"
+#include "solver/nonlocal_average.hpp"
 #include "solver/params.hpp"
 #include "solver/particles.hpp"
 #include "solver/stress_drop.hpp"
@@ -150,6 +151,21 @@ class SphSolver {
         : i(g.i.data()), j(g.j.data()), gx(g.gx.data()), gy(g.gy.data()), tx(g.tx.data()), ty(g.ty.data()),
           txy(g.txy.data()), tyx(g.tyx.data()) {}
   };
+  // update_stress()'s per-particle parts, always inlined into its loop.
+  struct VelocityGradient {
+    double xx, xy, yx, yy;  // L^{ab} = d v^a / d x^b
+  };
+  VelocityGradient velocity_gradient(std::int32_t i, const double* volume, const PairView& pv, const PairView& gv,
+                                     bool correct) const;
+  unsigned char apply_failure_rule(std::int32_t i, double exx, double eyy, double exy, const double* volume,
+                                   bool paper_rule, const Stress2* onset, Stress2& sigma);
+  void failure_pass();  // update_stress()'s second pass under a nonlocal onset
+  // A rule with a nonlocal onset (solver/rule_nonlocal_onset.hpp): the average its onset reads, of
+  // the trial stresses trial_; the strain rates rate_ for the drop's energy. Empty for a local rule.
+  NonlocalAverage onset_;
+  bool nonlocal_ = false;
+  std::vector<double> trial_, rate_;  // per particle sx, sy, txy and exx, eyy, exy of the first pass
+  std::vector<double> row_sums_;      // the average's first sums (NonlocalAverage::row_sum)
   PairGeometry pairs_;   // real-real pairs
   PairGeometry ghosts_;  // real-ghost links: i the real particle, j the ghost's entry code
   // Particle k gathers pairs [first_[k], first_[k+1]) as i, second_ref_[second_[k]..second_[k+1])

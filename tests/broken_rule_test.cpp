@@ -27,6 +27,29 @@ class Broken final : public FailureRule {
   }
 };
 
+// A nonlocal onset judged on a stress 1% above the average: with the average equal to the stress
+// it fails before the paper's rule does.
+class EarlyOnset final : public FailureRule {
+ public:
+  DropResult drop(const Stress2& s, const Strength& m, FailureState state) const override {
+    return stress_drop_unchecked(s, m, state);
+  }
+  DropResult drop_nonlocal(const Stress2& s, const Stress2& onset, const Strength& m,
+                           FailureState state) const override {
+    const Stress2 high{1.01 * onset.sx, 1.01 * onset.sy, 1.01 * onset.txy};
+    const Onset o = failure_onset(mohr_of(high), m, state);
+    DropResult r = stress_drop_unchecked(s, m, o.state);
+    if (o.event != FailureEvent::none) r.event = o.event;
+    return r;
+  }
+  double yield_radius(FailureState state, double centre, const Strength& m) const override {
+    return rocksph::yield_radius(state, centre, m);
+  }
+  bool keeps_invariant(const Stress2& before, const DropResult& after, double tolerance) const override {
+    return after.capped || std::abs(mohr_of(after.stress).centre - mohr_of(before).centre) <= tolerance;
+  }
+};
+
 template <class Wrong>
 FailureRuleInfo broken(std::string_view name) {
   return {name, "a broken rule", "the mean stress held", "this test", {},
@@ -124,6 +147,14 @@ TEST(BrokenRules, HoldingATensileSigma3FailsDissipation) {
 }
 
 TEST(BrokenRules, ImpureFailsPurity) { EXPECT_FALSE(property_holds(named("pure"), broken<Impure>("impure"), caught)); }
+
+TEST(BrokenRules, AnEarlyNonlocalOnsetFailsLocalWhenUniform) {
+  const FailureRuleInfo info{"early_onset", "a broken rule", "the mean stress held", "this test", {},
+                             [](const RunParams&) -> std::unique_ptr<const FailureRule> {
+                               return std::make_unique<EarlyOnset>();
+                             }};
+  EXPECT_FALSE(property_holds(named("local_when_uniform"), info, caught));
+}
 
 TEST(BrokenRules, OffsetFailsHomogeneity) {
   EXPECT_FALSE(property_holds(named("homogeneous"), broken<Offset>("offset"), caught));

@@ -62,6 +62,7 @@ RunParams unusual() {
   p.numerics.ae_bin = 11;
   p.material.rule = static_cast<FailureRuleIndex>(1);
   p.material.band_h = 2.4e-3 / 3.0;
+  p.material.onset_length = 1e-2 / 3.0;
   p.ae.cluster_radius = 4e-3;
   p.ae.cluster_duration = 2e-6;
   return p;
@@ -94,13 +95,15 @@ TEST(Config, RoundTripIsExact) {
   EXPECT_EQ(q.heterogeneity.seed, std::numeric_limits<std::uint64_t>::max());
   EXPECT_EQ(q.geometry.skin_over_dx, 0.1 + 0.2);
   // Defaults, too, and into a different base: every key but those that the default leaves out
-  // (loading.contact, loading.bottom_contact, heterogeneity.cell, material.rule, material.band_h, the ae group),
+  // (loading.contact, loading.bottom_contact, heterogeneity.cell, material.rule, material.band_h,
+  // material.onset_length, the ae group),
   // which keep the base's value.
   RunParams expected;
   expected.ae = p.ae;
   expected.heterogeneity.cell = p.heterogeneity.cell;
   expected.material.rule = p.material.rule;
   expected.material.band_h = p.material.band_h;
+  expected.material.onset_length = p.material.onset_length;
   expected.loading.contact = p.loading.contact;
   expected.loading.bottom_contact = p.loading.bottom_contact;
   EXPECT_TRUE(params_equal(params_from_json(params_to_json(RunParams{}), p), expected));

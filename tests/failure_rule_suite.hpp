@@ -201,6 +201,20 @@ inline void keeps_its_own_invariant(const FailureRuleInfo& info) {
   RC_ASSERT(rule->keeps_invariant(s, r, 1e-12 * scale(s, m)));
 }
 
+// Given an average equal to its own stress (a uniform field, or no neighbour within the length),
+// a rule with a nonlocal onset is its local map, bit for bit; a local rule ignores the average.
+inline void local_when_the_average_is_the_stress(const FailureRuleInfo& info) {
+  const Strength m = any_strength();
+  const FailureState st = any_state();
+  const Stress2 s = suite_stress(info, m, st);
+  const auto rule = info.make(RunParams{});
+  const DropResult a = rule->drop_nonlocal(s, s, m, st), b = rule->drop(s, m, st);
+  classify(a);
+  RC_ASSERT(bit_equal(a.stress, b.stress));
+  RC_ASSERT(a.state == b.state && a.event == b.event && a.capped == b.capped);
+  RC_ASSERT(bit_equal(a.k, b.k) && bit_equal(a.r0, b.r0) && bit_equal(a.r1, b.r1));
+}
+
 inline std::span<const RuleProperty> rule_properties() {
   static const RuleProperty properties[] = {
       {"pure", "the same input gives the same bits", &pure},
@@ -214,6 +228,7 @@ inline std::span<const RuleProperty> rule_properties() {
       {"homogeneous", "homogeneous of degree 1 in stress and cohesion", &homogeneous_of_degree_one},
       {"dissipative", "the elastic energy never rises", &dissipation_never_negative},
       {"own_invariant", "the rule's own invariant holds", &keeps_its_own_invariant},
+      {"local_when_uniform", "with the average equal to the stress, the local map", &local_when_the_average_is_the_stress},
   };
   return properties;
 }

@@ -298,6 +298,7 @@ TEST(ParameterTable, RangeMessages) {
       {"material.k1", "must lie in (0, 1]"},
       {"material.k2", "must lie in (0, 1]"},
       {"material.band_h", "must lie in (0, 1] m"},
+      {"material.onset_length", "must lie in (0, 0.05] m"},
       {"heterogeneity.weibull_m", "must lie in (0, 100]"},
       {"heterogeneity.weibull_x0", "must be finite and positive (Pa)"},
       {"heterogeneity.uniform_cohesion", "must be finite and >= 0 (Pa; 0 = Weibull)"},

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "solver/failure_rule.hpp"
 #include "solver/specimen.hpp"
 #include "solver/sph.hpp"
 
@@ -45,6 +46,37 @@ BENCHMARK(BM_Step)
 BENCHMARK(BM_Step)
     ->ArgsProduct({{20000}, {1, 2}, {24, 48}})
     ->ArgNames({"particles", "threads", "h_over_dx_x10"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+
+// The nonlocal onset's extra passes (solver/nonlocal_average.hpp): the paper's specimen's elastic
+// step with material.rule = nonlocal_onset at l = 3 mm, on the paper's 1 mm lattice (3 offsets per
+// axis) and at dx = 0.25 mm (12), against BM_Step's rate at the same particle count.
+void BM_StepNonlocalOnset(benchmark::State& state) {
+  const int particles = static_cast<int>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+  rocksph::RunParams p;
+  p.geometry.dx = static_cast<double>(state.range(2)) * 1e-6;
+  p.material.rule = rocksph::parse_failure_rule("nonlocal_onset");
+  const int nx = static_cast<int>(std::lround(std::sqrt(particles / 2.0)));
+  p.geometry.width = nx * p.geometry.dx;
+  p.geometry.height = 2 * nx * p.geometry.dx;
+  p.numerics.dt *= p.geometry.dx / 1e-3;  // the Courant limit follows h
+  rocksph::SphSolver solver(p, rocksph::make_specimen(p), rocksph::BoundaryConfig{}, threads);
+  rocksph::StepEvents ev;
+  for (int k = 0; k < 200; ++k) solver.step(ev);
+  for (auto _ : state) solver.step(ev);
+  const double n = static_cast<double>(solver.particles().size());
+  state.counters["particles"] = n;
+  state.counters["threads"] = threads;
+  state.counters["particle_steps_per_s"] =
+      benchmark::Counter(n * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+BENCHMARK(BM_StepNonlocalOnset)
+    ->ArgsProduct({{20000}, {1, 2}, {1000, 250}})
+    ->ArgNames({"particles", "threads", "dx_um"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(2.0);

@@ -12,7 +12,7 @@ head -1 <<<"$out" | grep -q '^| parameter | kind | default | unit | range | desc
 grep -q '^| `geometry.dx` | number | 0.001 | m | > 0 |' <<<"$out" || fail "no geometry.dx row: $out"
 grep -q '^| `loading.platen` | frictionless \\| bonded | frictionless |' <<<"$out" || fail "no loading.platen row: $out"
 rows=$(grep -c '^| `' <<<"$out")
-[ "$rows" -eq 37 ] || fail "$rows rows, expected 37"
+[ "$rows" -eq 38 ] || fail "$rows rows, expected 38"
 
 # docs/parameters.md's section is the same text.
 readme=$(sed -n '/^<!-- parameter reference: begin/,/^<!-- parameter reference: end/p' "$ROCKSPH_SOURCE_DIR/docs/parameters.md" | sed '1d;$d')
