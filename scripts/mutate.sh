@@ -47,8 +47,8 @@ mutants=(
   'solver/sph.cpp|      dsxx += 2 * p_.sxy[i] * w;|      dsxx -= 2 * p_.sxy[i] * w;|killed'
   'solver/sph.cpp|      dsxy += w * (p_.syy[i] - p_.sxx[i]);|      dsxy += w * (p_.sxx[i] - p_.syy[i]);|killed'
   'solver/sph.cpp|const double kick = step_ == 0 ? 0.5 * dt_ : dt_;|const double kick = step_ == 0 ? 1.0 * dt_ : dt_;|killed'
-  'solver/sph.cpp|    p_.rho[i] -= dt_ * p_.rho[i] * (lxx + lyy);|    p_.rho[i] += dt_ * p_.rho[i] * (lxx + lyy);|killed'
-  'solver/sph.cpp|exy = 0.5 * (lxy + lyx);|exy = 0.5 * (lxy - lyx);|killed'
+  'solver/sph.cpp|    p_.rho[i] -= dt_ * p_.rho[i] * (L.xx + L.yy);|    p_.rho[i] += dt_ * p_.rho[i] * (L.xx + L.yy);|killed'
+  'solver/sph.cpp|exy = 0.5 * (L.xy + L.yx);|exy = 0.5 * (L.xy - L.yx);|killed'
   'solver/sph.cpp|    double dsxy = 2 * shear_ * exy;|    double dsxy = 1 * shear_ * exy;|killed'
   'solver/sph.cpp|const double txy = (sxy[i] + sign * sxy[j]) * inv;|const double txy = (sxy[i] - sign * sxy[j]) * inv;|killed'
   'solver/sph.cpp|events.ae_modes.push_back((f & flag_ae_tensile) ? FailureState::tensile : FailureState::shear);|events.ae_modes.push_back((f & flag_ae_tensile) ? FailureState::shear : FailureState::tensile);|killed'
@@ -142,7 +142,7 @@ mutants=(
   'verification/gate/gate_looks.cpp|        if (exec.jobs && *exec.jobs < 1) throw|        if (false) throw|killed||GateRun.RunGate*'
   'verification/ensemble/ensemble_run.cpp|    if (job.jobs && *job.jobs < 1) throw|    if (false) throw|killed||EnsembleRun.*'
   'verification/cli/cmd_gate.cpp|          ->needs("--max-seeds");|          ;|killed|gate'
-  'verification/gate/calibration_run.cpp|  if (o.batch < 1 \|\| o.batch >= o.null_seeds)|  if (o.batch < 1)|killed'
+  'verification/gate/calibration_run.cpp|  if (o.seeds_per_look < 1 \|\| o.seeds_per_look >= o.null_seeds)|  if (o.seeds_per_look < 1)|killed'
   'verification/gate/calibration_run.cpp|  if (o.gates_per_family < 1 \|\| o.gates_per_family > 64)|  if (false)|killed'
   'verification/gate/calibration_run.cpp|    if (!whole) continue;|    (void)whole;|killed|gate'
   'verification/gate/calibration_run.cpp|  if (pool.nulls.empty())|  if (false)|killed|gate'
@@ -166,6 +166,10 @@ mutants=(
   'verification/gate/calibration_archive.cpp|  if (g.seeds != plan.seeds) return|  if (false) return|killed'
   'verification/gate/calibration_archive.cpp|    if (!golden_has_metric(g, k))|    if (false)|killed'
   'tests/cli/file_local_names.sh|if (n[k] > 1) print|if (n[k] > 99) print|killed|file_local_names'
+  'solver/rule_nonlocal_onset.cpp|    if (state != FailureState::intact) return stress_drop_unchecked(s, m, state);|    if (false) return stress_drop_unchecked(s, m, state);|killed'
+  'solver/rule_nonlocal_onset.cpp|    const Onset o = failure_onset(mohr_of(onset), m, state);|    const Onset o = failure_onset(mohr_of(s), m, state);|killed'
+  'solver/nonlocal_average.cpp|  while (static_cast<double>(reach_ + 1) * dx <= l) ++reach_;|  while (static_cast<double>(reach_ + 1) * dx < l) ++reach_;|killed'
+  'solver/sph.cpp|  if (params.material.failure && rule_info.onset_length) {|  if (false) {|killed||RuleNonlocalOnset*'
 )
 
 # Replaces the one occurrence of $2 in file $1 by $3; 1 if absent, 2 if not unique.

@@ -73,7 +73,9 @@ TEST(NonlocalAverage, ASpikeIsSeenWithTheWeightOfItsOffsets) {
     const double dcol = i % nx - 7, drow = i / nx - 7;
     const double expected = nonlocal_weight(dcol * dx, l) * nonlocal_weight(drow * dx, l) / a.norm(i);
     EXPECT_NEAR(avg[i].sx, expected, 1e-15) << i;
-    if (std::abs(dcol) > 2 || std::abs(drow) > 2) EXPECT_EQ(avg[i].sx, 0.0) << i;
+    if (std::abs(dcol) > 2 || std::abs(drow) > 2) {
+      EXPECT_EQ(avg[i].sx, 0.0) << i;
+    }
   }
 }
 

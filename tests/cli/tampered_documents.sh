@@ -10,8 +10,8 @@
 #   gate-calibrate --no-run  the golden ensemble and the margins (read before the pool is)
 #   compare                  a run's result.json, as the result and as the golden
 #   reproduce                the reference folder's calibration, convergence and objectivity
-#                            documents, their middle path as a string and deleted (each try runs
-#                            the small specimen's 4 schemes)
+#                            documents, their middle path as a string and deleted (a try that
+#                            reads runs the small specimen's 4 schemes; one that is refused, nothing)
 set -u
 . "$(dirname "$0")/common.bash"
 src=${ROCKSPH_SOURCE_DIR:?set ROCKSPH_SOURCE_DIR to the source folder}
@@ -80,6 +80,14 @@ cp -r "$src/reference" ref
 for d in gate_calibration.json convergence/convergence.json objectivity/objectivity.json; do
   tamper "$src/reference/$d" "ref/$d" 1 "$report_values" "$ROCKSPH" reproduce --reference ref --config small.json --ensemble-seeds 0 --quiet --out rep
 done
+
+# A committed document reproduce cannot read is refused before anything runs: no runs folder.
+jq '.schema = "x"' "$src/reference/convergence/convergence.json" >ref/convergence/convergence.json
+out=$("$ROCKSPH" reproduce --reference ref --config small.json --ensemble-seeds 0 --quiet --out early 2>&1 >/dev/null)
+rc=$?
+[ $rc -eq 2 ] || die "reproduce with a bad committed study: exit $rc: $(tail -1 <<<"$out")"
+[ ! -e early/runs ] || die "reproduce ran the schemes before it refused the committed study"
+cp "$src/reference/convergence/convergence.json" ref/convergence/convergence.json
 
 echo "$tries tampered documents read"
 [ $fail -eq 0 ] && echo "PASS tampered documents"

@@ -74,6 +74,7 @@ ReportInputs reproduce_paper(const ReproduceRequest& o, const Say& say) {
   const Say tell = say ? say : Say([](const std::string&) {});
   ReportInputs in;
   in.provenance = provenance(1, process_command_line());
+  const std::vector<ReportSection> committed = committed_study_sections(o.out, tell);
 
   tell("step 2/6: analytic and elastic checks");
   in.verify = analytic_checks();
@@ -98,10 +99,11 @@ ReportInputs reproduce_paper(const ReproduceRequest& o, const Say& say) {
   tell("step 5/6: golden comparison (" + o.golden_dir.string() + ")");
   compare_with_goldens(in, o.golden_dir, tell);
 
-  // The extra sections: determinism, the ensemble (when asked for), the run performance, the
-  // committed studies.
+  // The extra sections: determinism, the ensemble (when asked for), the run performance; then the
+  // committed studies read at the start.
   for (auto& s : reproduce_extra_sections(in, runs, o.out, o.ensemble_seeds, o.jobs, o.base, tell))
     in.extra.push_back(std::move(s));
+  for (const auto& s : committed) in.extra.push_back(s);
   in.extra.push_back(alternatives_report_section());
 
   tell("step 6/6: writing the report to " + o.out.string());

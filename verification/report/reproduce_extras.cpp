@@ -86,7 +86,12 @@ std::vector<ReportSection> reproduce_extra_sections(const ReportInputs& in, cons
     sections.push_back(std::move(s));
     sections.push_back(ae_catalogue_section(ensemble, in.results, out_dir / "ae"));
   }
-  // The gate's committed calibration (a long study, not re-run here).
+  return sections;
+}
+
+std::vector<ReportSection> committed_study_sections(const std::filesystem::path& out_dir, const Say& say) {
+  std::vector<ReportSection> sections;
+  // The gate's committed calibration.
   const std::filesystem::path calibration = reference_dir().path / "gate_calibration.json";
   if (std::filesystem::exists(calibration)) {
     say("gate: the committed calibration " + calibration.string());
@@ -95,14 +100,14 @@ std::vector<ReportSection> reproduce_extra_sections(const ReportInputs& in, cons
                                       out_dir / "gate");
     }));
   }
-  // The committed solution-verification study (a long study, not re-run here).
+  // The committed solution-verification study.
   const std::filesystem::path convergence = reference_dir().path / "convergence" / "convergence.json";
   if (std::filesystem::exists(convergence)) {
     say("convergence: the committed study " + convergence.string());
     sections.push_back(read_document(convergence.string(), "reference",
                                      [&] { return convergence_section(load_json_file(convergence), out_dir / "convergence"); }));
   }
-  // The committed mesh-objectivity verdicts (scripts/objectivity.sh; not re-run here).
+  // The committed mesh-objectivity verdicts (scripts/objectivity.sh).
   const std::filesystem::path objectivity = reference_dir().path / "objectivity" / "objectivity.json";
   if (std::filesystem::exists(objectivity)) {
     say("objectivity: the committed study " + objectivity.string());
