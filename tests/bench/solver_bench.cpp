@@ -13,18 +13,15 @@
 
 namespace {
 
-void BM_Step(benchmark::State& state) {
-  const int particles = static_cast<int>(state.range(0));
-  const int threads = static_cast<int>(state.range(1));
-  rocksph::RunParams p;
-  p.geometry.h_over_dx = static_cast<double>(state.range(2)) / 10.0;
-  // Keep the paper's 1:2 aspect: nx * (2 nx) = particles.
+// The paper's elastic specimen of about `particles` particles at p's spacing, in the paper's 1:2
+// aspect (nx * (2 nx) = particles), stepped past the start-up (failure active) and then timed.
+void step_specimen(benchmark::State& state, rocksph::RunParams p, int particles, int threads) {
   const int nx = static_cast<int>(std::lround(std::sqrt(particles / 2.0)));
   p.geometry.width = nx * p.geometry.dx;
   p.geometry.height = 2 * nx * p.geometry.dx;
   rocksph::SphSolver solver(p, rocksph::make_specimen(p), rocksph::BoundaryConfig{}, threads);
   rocksph::StepEvents ev;
-  for (int k = 0; k < 200; ++k) solver.step(ev);  // past the start-up, failure active
+  for (int k = 0; k < 200; ++k) solver.step(ev);
   for (auto _ : state) solver.step(ev);
   const double n = static_cast<double>(solver.particles().size());
   state.counters["particles"] = n;
@@ -35,6 +32,12 @@ void BM_Step(benchmark::State& state) {
       static_cast<double>(solver.pair_evaluations()) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["pairs_per_particle"] = static_cast<double>(solver.pair_evaluations()) / n;
   state.counters["bytes_per_particle"] = static_cast<double>(solver.memory_bytes()) / n;
+}
+
+void BM_Step(benchmark::State& state) {
+  rocksph::RunParams p;
+  p.geometry.h_over_dx = static_cast<double>(state.range(2)) / 10.0;
+  step_specimen(state, p, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
 }
 
 BENCHMARK(BM_Step)
@@ -54,24 +57,11 @@ BENCHMARK(BM_Step)
 // step with material.rule = nonlocal_onset at l = 3 mm, on the paper's 1 mm lattice (3 offsets per
 // axis) and at dx = 0.25 mm (12), against BM_Step's rate at the same particle count.
 void BM_StepNonlocalOnset(benchmark::State& state) {
-  const int particles = static_cast<int>(state.range(0));
-  const int threads = static_cast<int>(state.range(1));
   rocksph::RunParams p;
   p.geometry.dx = static_cast<double>(state.range(2)) * 1e-6;
   p.material.rule = rocksph::parse_failure_rule("nonlocal_onset");
-  const int nx = static_cast<int>(std::lround(std::sqrt(particles / 2.0)));
-  p.geometry.width = nx * p.geometry.dx;
-  p.geometry.height = 2 * nx * p.geometry.dx;
   p.numerics.dt *= p.geometry.dx / 1e-3;  // the Courant limit follows h
-  rocksph::SphSolver solver(p, rocksph::make_specimen(p), rocksph::BoundaryConfig{}, threads);
-  rocksph::StepEvents ev;
-  for (int k = 0; k < 200; ++k) solver.step(ev);
-  for (auto _ : state) solver.step(ev);
-  const double n = static_cast<double>(solver.particles().size());
-  state.counters["particles"] = n;
-  state.counters["threads"] = threads;
-  state.counters["particle_steps_per_s"] =
-      benchmark::Counter(n * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  step_specimen(state, p, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
 }
 
 BENCHMARK(BM_StepNonlocalOnset)
