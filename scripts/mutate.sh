@@ -170,6 +170,8 @@ mutants=(
   'solver/rule_nonlocal_onset.cpp|    const Onset o = failure_onset(mohr_of(onset), m, state);|    const Onset o = failure_onset(mohr_of(s), m, state);|killed'
   'solver/nonlocal_average.cpp|  while (static_cast<double>(reach_ + 1) * dx <= l) ++reach_;|  while (static_cast<double>(reach_ + 1) * dx < l) ++reach_;|killed'
   'solver/sph.cpp|  if (params.material.failure && rule_info.onset_length) {|  if (false) {|killed||RuleNonlocalOnset*'
+  'solver/sph.cpp|onset_.row_sum(i, effective_.data(), |onset_.row_sum(i, trial_.data(), |killed||RuleNonlocalOnset*'
+  'solver/sph.cpp|      const Stress2 effective = advance(f[0], f[1], f[2]);|      const Stress2 effective = sigma;|killed||RuleNonlocalOnset*'
 )
 
 # Replaces the one occurrence of $2 in file $1 by $3; 1 if absent, 2 if not unique.

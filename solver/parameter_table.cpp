@@ -50,7 +50,7 @@ std::vector<Parameter>& lines() {
     {"material", "failure", field<&R::material, &M::failure>, "", {}, "the stress-drop map on; off: purely elastic", {}, Written::always},
     {"material", "rule", field<&R::material, &M::rule>, "", {}, "the failure rule: what a failed particle's stress does (rocksph rules)", failure_rule_names(), Written::unless_default},
     {"material", "band_h", field<&R::material, &M::band_h>, "m", {gt(0), le(1)}, "crack_band rule: the smoothing length h at which the drawn cohesion is the strength (strength x sqrt(band_h / h))", {}, Written::unless_default},
-    {"material", "onset_length", field<&R::material, &M::onset_length>, "m", {gt(0), le(0.05)}, "nonlocal_onset rule: the length l of the average of the stress its onset criterion reads (weight exp(-(2r/l)^2), cut off at l)", {}, Written::unless_default},
+    {"material", "onset_length", field<&R::material, &M::onset_length>, "m", {gt(0), le(0.05)}, "nonlocal_onset rule: the length l of the average of the effective stress (C : strain) its onset criterion reads (weight exp(-(2r/l)^2), cut off at l)", {}, Written::unless_default},
     {"heterogeneity", "weibull_m", field<&R::heterogeneity, &H::weibull_m>, "", {gt(0), le(100)}, "Weibull shape (homogeneity degree) of the cohesion", {}, Written::always},
     {"heterogeneity", "weibull_x0", field<&R::heterogeneity, &H::weibull_x0>, "Pa", {gt(0)}, "Weibull scale of the cohesion (Eq. 12)", {}, Written::always},
     {"heterogeneity", "mean_matched", field<&R::heterogeneity, &H::mean_matched>, "", {}, "scale x0 / Gamma(1 + 1/m), so that the mean is x0", {}, Written::always},

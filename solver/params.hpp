@@ -43,7 +43,7 @@ struct Material {
   bool failure = true;     // off: purely elastic (the elastic_modulus check)
   FailureRuleIndex rule{};  // what a failed particle's stress does; 0: the paper's (SPEC.md §5)
   double band_h = 1.2e-3;   // m; crack_band rule: the h at which the drawn cohesion is the strength
-  double onset_length = 3e-3;  // m; nonlocal_onset rule: the radius of the average its onset reads
+  double onset_length = 3e-3;  // m; nonlocal_onset rule: the radius of the average of the effective stress its onset reads
 };
 
 struct Heterogeneity {

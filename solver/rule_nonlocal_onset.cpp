@@ -51,8 +51,8 @@ double onset_length(const RunParams& p) {
 
 FailureRuleInfo nonlocal_onset_rule() {
   return {"nonlocal_onset",
-          "the paper's drop with a nonlocal onset: an intact particle fails when its stress averaged over "
-          "onset_length meets the paper's criteria; the drop and the failed states are the paper's, local",
+          "the paper's drop with a nonlocal onset: an intact particle fails when its effective stress (C : strain) "
+          "averaged over onset_length meets the paper's criteria; the drop and the failed states are the paper's, local",
           "the mean stress (sx + sy)/2 is unchanged, except at the edge cap",
           "Pijaudier-Cabot & Bazant 1987, J. Eng. Mech. 113:1512-1533; Bazant & Jirasek 2002, J. Eng. Mech. "
           "128:1119-1149 (docs/failure-rules.md)",

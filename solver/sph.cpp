@@ -343,6 +343,7 @@ SphSolver::SphSolver(const RunParams& params, Particles particles, BoundaryConfi
     onset_ = NonlocalAverage(p_.nx, p_.ny, params.geometry.dx, rule_info.onset_length(params));
     trial_.assign(3 * n, 0.0);
     rate_.assign(3 * n, 0.0);
+    effective_.assign(3 * n, 0.0);
     row_sums_.assign(3 * n, 0.0);
     nonlocal_ = true;
   }
@@ -433,23 +434,29 @@ void SphSolver::update_stress() {
   for (std::int32_t i = 0; i < n; ++i) {
     const VelocityGradient L = velocity_gradient(i, volume, pv, gv, correct);
     const double exx = L.xx, eyy = L.yy, exy = 0.5 * (L.xy + L.yx);
-    double dsxx = (lambda_ + 2 * shear_) * exx + lambda_ * eyy;
-    double dsyy = lambda_ * exx + (lambda_ + 2 * shear_) * eyy;
-    double dsxy = 2 * shear_ * exy;
-    if (jaumann) {  // objective rate: sigma Omega^T + Omega sigma, Omega_xy = (dvx/dy - dvy/dx)/2
-      const double w = 0.5 * (L.xy - L.yx);
-      dsxx += 2 * p_.sxy[i] * w;
-      dsyy -= 2 * p_.sxy[i] * w;
-      dsxy += w * (p_.syy[i] - p_.sxx[i]);
-    }
+    // Hooke's rate (Eq. 4) from the stress (sx, sy, txy) at n: sigma(n + 1) = sigma(n) + dt rate.
+    auto advance = [&](double sx, double sy, double txy) ROCKSPH_INLINE {
+      double dsxx = (lambda_ + 2 * shear_) * exx + lambda_ * eyy;
+      double dsyy = lambda_ * exx + (lambda_ + 2 * shear_) * eyy;
+      double dsxy = 2 * shear_ * exy;
+      if (jaumann) {  // objective rate: sigma Omega^T + Omega sigma, Omega_xy = (dvx/dy - dvy/dx)/2
+        const double w = 0.5 * (L.xy - L.yx);
+        dsxx += 2 * txy * w;
+        dsyy -= 2 * txy * w;
+        dsxy += w * (sy - sx);
+      }
+      return Stress2{sx + dt_ * dsxx, sy + dt_ * dsyy, txy + dt_ * dsxy};
+    };
     // Continuity (Eq. 3): d rho / dt = -rho div v, with the same gradient as the strain rate.
     p_.rho[i] -= dt_ * p_.rho[i] * (L.xx + L.yy);
-    Stress2 sigma{p_.sxx[i] + dt_ * dsxx, p_.syy[i] + dt_ * dsyy, p_.sxy[i] + dt_ * dsxy};
+    Stress2 sigma = advance(p_.sxx[i], p_.syy[i], p_.sxy[i]);
     if (ghost_[i + 1] > ghost_[i]) wall_work_[i] += ghost_stress_power(i, volume, sigma.sx, sigma.sy, sigma.txy);
-    if (nonlocal_) {  // the rule waits for every trial stress: failure_pass()
-      double* t = &trial_[3 * static_cast<std::size_t>(i)];
-      double* e = &rate_[3 * static_cast<std::size_t>(i)];
+    if (nonlocal_) {  // the rule waits for every effective stress: failure_pass()
+      const std::size_t k = 3 * static_cast<std::size_t>(i);
+      double *t = &trial_[k], *e = &rate_[k], *f = &effective_[k];
+      const Stress2 effective = advance(f[0], f[1], f[2]);
       t[0] = sigma.sx, t[1] = sigma.sy, t[2] = sigma.txy, e[0] = exx, e[1] = eyy, e[2] = exy;
+      f[0] = effective.sx, f[1] = effective.sy, f[2] = effective.txy;
       continue;
     }
     const unsigned char flag = failure ? apply_failure_rule(i, exx, eyy, exy, volume, paper_rule, nullptr, sigma) : 0;
@@ -459,7 +466,7 @@ void SphSolver::update_stress() {
     bad |= !(std::abs(sxx) < slim && std::abs(syy) < slim && std::abs(sxy) < slim && p_.rho[i] > rho_lo &&
              p_.rho[i] < rho_hi);
   }
-  if (nonlocal_) failure_pass();  // after the loop's barrier: every trial stress is in trial_
+  if (nonlocal_) failure_pass();  // after the loop's barrier: every effective stress is in effective_
   // After the loop's barrier; read once the step's parallel region has ended.
   if (bad) {
 #pragma omp critical(rocksph_unstable)
@@ -473,7 +480,7 @@ void SphSolver::failure_pass() {
   const double slim = stress_limit_, rho_lo = rho_lo_, rho_hi = rho_hi_;
   bool bad = false;
 #pragma omp for schedule(static)
-  for (std::int32_t i = 0; i < n; ++i) onset_.row_sum(i, trial_.data(), &row_sums_[3 * static_cast<std::size_t>(i)]);
+  for (std::int32_t i = 0; i < n; ++i) onset_.row_sum(i, effective_.data(), &row_sums_[3 * static_cast<std::size_t>(i)]);
 #pragma omp for schedule(static)
   for (std::int32_t i = 0; i < n; ++i) {
     const double* t = &trial_[3 * static_cast<std::size_t>(i)];

@@ -88,6 +88,9 @@ class SphSolver {
   // Pair evaluations per step: unique real pairs plus ghost links of the current list (the bench's
   // pair evaluations per second, as DualSPHysics and SPHinXsys report them).
   std::size_t pair_evaluations() const { return pairs_.i.size() + ghosts_.i.size(); }
+  // Under a nonlocal onset, per particle the effective stress sx, sy, txy whose average the onset
+  // reads (3 per particle; empty for a local rule).
+  const std::vector<double>& effective_stress() const { return effective_; }
 
  private:
   // The passes of a step. Each is an orphaned OpenMP worksharing loop, run by the team of the one
@@ -161,10 +164,15 @@ class SphSolver {
                                    bool paper_rule, const Stress2* onset, Stress2& sigma);
   void failure_pass();  // update_stress()'s second pass under a nonlocal onset
   // A rule with a nonlocal onset (solver/rule_nonlocal_onset.hpp): the average its onset reads, of
-  // the trial stresses trial_; the strain rates rate_ for the drop's energy. Empty for a local rule.
+  // the effective stresses effective_; the trial stresses trial_ and strain rates rate_ of the first
+  // pass for the drop and its energy. Empty for a local rule.
   NonlocalAverage onset_;
   bool nonlocal_ = false;
   std::vector<double> trial_, rate_;  // per particle sx, sy, txy and exx, eyy, exy of the first pass
+  // Per particle the effective stress sx, sy, txy: the stress its strain would carry had it never
+  // dropped (continuum damage mechanics' effective stress, C : epsilon), integrated by the same
+  // Hooke rate as the stress and never dropped. Bit for bit the stress while a particle is intact.
+  std::vector<double> effective_;
   std::vector<double> row_sums_;      // the average's first sums (NonlocalAverage::row_sum)
   PairGeometry pairs_;   // real-real pairs
   PairGeometry ghosts_;  // real-ghost links: i the real particle, j the ghost's entry code

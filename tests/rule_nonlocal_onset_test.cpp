@@ -3,8 +3,8 @@
 // particle intact and untouched whatever its own stress; an average beyond it fails the particle
 // with the onset's event and puts its own stress on the new state's surface, the mean held; a failed
 // particle is the paper's, whatever the average. In a run: the paper's run bit for bit where l is
-// below one spacing, the same bits on 1 and 2 threads, and in a uniform specimen a peak closer to
-// the homogeneous onset than the paper's.
+// below one spacing, the same bits on 1 and 2 threads, the average read from the effective stress
+// (the stress while intact, still loading after failure), and a failure that spreads past the peak.
 #include "solver/rule_nonlocal_onset.hpp"
 
 #include <gtest/gtest.h>
@@ -16,6 +16,8 @@
 #include "rule_generators.hpp"
 #include "small_specimen.hpp"
 #include "solver/run.hpp"
+#include "solver/specimen.hpp"
+#include "solver/sph.hpp"
 
 namespace rocksph {
 namespace {
@@ -125,19 +127,54 @@ TEST(RuleNonlocalOnset, TheRunIsTheSameBitsOnOneAndTwoThreads) {
   EXPECT_EQ(one.summary.fingerprint, two.summary.fingerprint);
 }
 
-// A specimen of one cohesion (20 MPa): the homogeneous onset is σ1 = 2c cos φ0 / (1 − sin φ0) =
-// 69.3 MPa. The paper's rule fails first where the stress concentrates (measured: its peak 49.6 MPa,
-// no failure before it); averaged over l = 3 mm those concentrations start nothing, and the peak
-// rises towards the homogeneous onset (measured: 62.7 MPa) without passing it.
-TEST(RuleNonlocalOnset, InAUniformSpecimenThePeakRisesTowardsTheHomogeneousOnset) {
-  RunParams uniform = small_specimen(7);
-  uniform.heterogeneity.uniform_cohesion = 20e6;
-  uniform.numerics.steps = 600;
-  const RunResult a = run_specimen(uniform, 2), b = run_specimen(nonlocal(uniform, 3e-3), 2);
-  const double onset = 2 * 20e6 * std::cos(M_PI / 6) / (1 - std::sin(M_PI / 6));
-  EXPECT_LT(a.summary.peak_stress, 0.8 * onset);
-  EXPECT_GT(b.summary.peak_stress, 1.15 * a.summary.peak_stress);
-  EXPECT_LT(b.summary.peak_stress, onset);
+// The onset reads the effective stress (C : epsilon, the stress the particle's strain would carry
+// had it never dropped). While a particle is intact it is the particle's stress, bit for bit (the
+// same Hooke rate from the same start); once it has failed, its strain goes on loading its
+// neighbours' averages while its stress sits on the residual surface: the failed particles'
+// effective Mohr radius exceeds their stress's.
+TEST(RuleNonlocalOnset, TheOnsetReadsTheEffectiveStressOfTheStrain) {
+  const RunParams p = nonlocal(small_specimen(7), 3e-3);
+  SphSolver solver(p, make_specimen(p), BoundaryConfig{}, 2);
+  StepEvents ev;
+  for (int k = 0; k < p.numerics.steps; ++k) solver.step(ev);
+  const Particles& q = solver.particles();
+  const std::vector<double>& f = solver.effective_stress();
+  ASSERT_EQ(f.size(), 3 * q.size());
+  std::size_t intact = 0, failed = 0;
+  double effective_radius = 0, radius = 0;  // summed over the failed particles
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const Stress2 e{f[3 * i], f[3 * i + 1], f[3 * i + 2]}, s{q.sxx[i], q.syy[i], q.sxy[i]};
+    if (q.state[i] == FailureState::intact) {
+      ++intact;
+      EXPECT_TRUE(e.sx == s.sx && e.sy == s.sy && e.txy == s.txy) << "intact particle " << i;
+    } else {
+      ++failed, effective_radius += mohr_of(e).radius, radius += mohr_of(s).radius;
+    }
+  }
+  ASSERT_GT(intact, 0u);
+  ASSERT_GT(failed, 20u);
+  EXPECT_GT(effective_radius, 1.5 * radius) << failed << " failed particles";
+}
+
+// Why the effective stress and not the stress: averaging the stress, a failed particle lowers its
+// neighbours' averages (its stress dropped) and the failures shield each other; in the objectivity
+// study every such run at dx <= 1 mm was still loading at the end of the paper's loading. Averaging
+// the effective stress the failure spreads as in the paper's rule, at the scale l: past the peak the
+// specimen's stress falls to below half of it within the loading (measured: the peak 42.0 MPa, the lowest stress after it 5.3 MPa;
+// averaging the stress instead, 71.2 and 58.6 MPa).
+TEST(RuleNonlocalOnset, PastThePeakTheFailureSpreadsAndTheStressFalls) {
+  RunParams p = nonlocal(small_specimen(7), 3e-3);
+  p.numerics.steps = 600;
+  const RunResult r = run_specimen(p, 2);
+  ASSERT_FALSE(r.curve.empty());
+  double peak = 0;
+  std::size_t at = 0;
+  for (std::size_t k = 0; k < r.curve.size(); ++k)
+    if (r.curve[k].stress > peak) peak = r.curve[k].stress, at = k;
+  double after = peak;
+  for (std::size_t k = at; k < r.curve.size(); ++k) after = std::min(after, r.curve[k].stress);
+  EXPECT_LT(at + 1, r.curve.size()) << "the peak is the last sample: still loading";
+  EXPECT_LT(after, 0.5 * peak);
 }
 
 }  // namespace
