@@ -172,6 +172,10 @@ mutants=(
   'solver/sph.cpp|  if (params.material.failure && rule_info.onset_length) {|  if (false) {|killed||RuleNonlocalOnset*'
   'solver/sph.cpp|onset_.row_sum(i, effective_.data(), |onset_.row_sum(i, trial_.data(), |killed||RuleNonlocalOnset*'
   'solver/sph.cpp|      const Stress2 effective = advance(f[0], f[1], f[2]);|      const Stress2 effective = sigma;|killed||RuleNonlocalOnset*'
+  'verification/checks/drop_batch.cpp|  if (!info.onset_length) {|  if (false) {|killed||DropBatch*'
+  'verification/checks/drop_batch.cpp|    if (!(std::isfinite(v[k]) && std::abs(v[k]) <= 1e100)) throw|    if (false) throw|killed||DropBatch*'
+  'verification/cli/cmd_drop.cpp|      if (o.onset_opts[i]->count() == 0)|      if (false)|killed|drop'
+  'solver/sph.cpp|    bad \|= out_of_bounds(sigma, p_.rho[i], slim, rho_lo, rho_hi);  // the stress of the rule|    bad = false;|killed||Sph.NegativeViscosity*'
 )
 
 # Replaces the one occurrence of $2 in file $1 by $3; 1 if absent, 2 if not unique.

@@ -420,6 +420,12 @@ ROCKSPH_INLINE inline unsigned char SphSolver::apply_failure_rule(std::int32_t i
   return flag;
 }
 
+// A stress component at the P-wave modulus or a density outside (rho0/2, 2 rho0), or either not
+// finite (NaN fails every comparison): the bounds of step()'s NumericalInstability.
+static ROCKSPH_INLINE inline bool out_of_bounds(const Stress2& s, double rho, double slim, double rho_lo, double rho_hi) {
+  return !(std::abs(s.sx) < slim && std::abs(s.sy) < slim && std::abs(s.txy) < slim && rho > rho_lo && rho < rho_hi);
+}
+
 void SphSolver::update_stress() {
   const auto n = static_cast<std::int32_t>(p_.size());
   const bool jaumann = params_.numerics.jaumann;
@@ -460,11 +466,9 @@ void SphSolver::update_stress() {
       continue;
     }
     const unsigned char flag = failure ? apply_failure_rule(i, exx, eyy, exy, volume, paper_rule, nullptr, sigma) : 0;
-    const double sxx = sigma.sx, syy = sigma.sy, sxy = sigma.txy;
-    p_.sxx[i] = sxx, p_.syy[i] = syy, p_.sxy[i] = sxy;
+    p_.sxx[i] = sigma.sx, p_.syy[i] = sigma.sy, p_.sxy[i] = sigma.txy;
     ae_flag_[i] = flag;
-    bad |= !(std::abs(sxx) < slim && std::abs(syy) < slim && std::abs(sxy) < slim && p_.rho[i] > rho_lo &&
-             p_.rho[i] < rho_hi);
+    bad |= out_of_bounds(sigma, p_.rho[i], slim, rho_lo, rho_hi);
   }
   if (nonlocal_) failure_pass();  // after the loop's barrier: every effective stress is in effective_
   // After the loop's barrier; read once the step's parallel region has ended.
@@ -489,8 +493,7 @@ void SphSolver::failure_pass() {
     const Stress2 onset = onset_.average(i, row_sums_.data());
     ae_flag_[i] = apply_failure_rule(i, e[0], e[1], e[2], volume, false, &onset, sigma);
     p_.sxx[i] = sigma.sx, p_.syy[i] = sigma.sy, p_.sxy[i] = sigma.txy;
-    bad |= !(std::abs(sigma.sx) < slim && std::abs(sigma.sy) < slim && std::abs(sigma.txy) < slim &&
-             p_.rho[i] > rho_lo && p_.rho[i] < rho_hi);
+    bad |= out_of_bounds(sigma, p_.rho[i], slim, rho_lo, rho_hi);  // the stress of the rule
   }
   if (bad) {
 #pragma omp critical(rocksph_unstable)

@@ -57,6 +57,35 @@ TEST(DropBatch, TextThatIsNotAnObjectHasNoField) {
   }
 }
 
+// A nonlocal onset's average (onset_sx, onset_sy, onset_txy) reaches drop_nonlocal: an intact
+// particle under the surface with an average beyond it fails and keeps its own stress where that is
+// inside the failed surface; an average inside leaves a stress beyond the surface untouched; without
+// one the map is local. The average is refused for a rule that would ignore it, and in part.
+TEST(DropBatch, AnOnsetAverageReachesTheNonlocalRule) {
+  const std::string stress = R"("sx": -10, "sy": -20, "txy": 0, "c": 30, "rule": "nonlocal_onset")";
+  auto [failed, bad1] = answer("{" + stress + R"(, "onset_sx": -5, "onset_sy": -200, "onset_txy": 0})");
+  EXPECT_FALSE(bad1) << failed.dump();
+  EXPECT_EQ(failed["state"], "shear");
+  EXPECT_EQ(failed["event"], "shear");
+  EXPECT_EQ(failed["sy"], -20.0);
+  const std::string beyond = R"("sx": -10, "sy": -200, "txy": 0, "c": 30, "rule": "nonlocal_onset")";
+  auto [held, bad2] = answer("{" + beyond + R"(, "onset_sx": -5, "onset_sy": -60, "onset_txy": 0})");
+  EXPECT_EQ(held["state"], "intact") << held.dump();
+  EXPECT_EQ(held["sy"], -200.0);
+  auto [local, bad3] = answer("{" + beyond + "}");
+  EXPECT_EQ(local["state"], "shear") << local.dump();
+  EXPECT_FALSE(bad2 || bad3);
+  auto [paper, bad4] = answer(R"({"sx": -10, "sy": -20, "txy": 0, "c": 30, "onset_sx": -5, "onset_sy": -200, "onset_txy": 0})");
+  EXPECT_TRUE(bad4);
+  EXPECT_EQ(paper["field"], "onset_sx") << paper.dump();
+  auto [part, bad5] = answer("{" + stress + R"(, "onset_sx": -5, "onset_txy": 0})");
+  EXPECT_TRUE(bad5);
+  EXPECT_EQ(part["field"], "onset_sy") << part.dump();
+  auto [huge, bad6] = answer("{" + stress + R"(, "onset_sx": -5, "onset_sy": 0, "onset_txy": 2e100})");
+  EXPECT_TRUE(bad6);
+  EXPECT_EQ(huge["field"], "onset_txy") << huge.dump();
+}
+
 TEST(DropBatch, BlankLinesAreNotRecords) {
   EXPECT_TRUE(drop_blank_line(""));
   EXPECT_TRUE(drop_blank_line(" \t\r"));

@@ -340,6 +340,19 @@ TEST(Sph, NegativeViscosityStopsWithMemoryBounded) {
   EXPECT_LE(b.memory_end, 2 * b.memory_start) << b.what;
 }
 
+// Under a nonlocal onset the stress is set in the second pass (failure_pass), which checks the bounds
+// again: the same slip stops there too, on the density bound, at the same step.
+TEST(Sph, NegativeViscosityStopsUnderTheNonlocalOnsetToo) {
+  RunParams base = small_failure_run();
+  base.material.rule = parse_failure_rule("nonlocal_onset");
+  RunParams p = base;
+  p.numerics.av_alpha = -1.0;
+  const Blowup b = step_until_unstable(base, p, 1500);
+  ASSERT_GT(b.step, 0) << "no NumericalInstability within 1500 steps";
+  EXPECT_LE(b.step, 100) << b.what;
+  EXPECT_NE(b.what.find("density"), std::string::npos) << b.what;
+}
+
 // The stability checks change no bit: a failing run gives the same fingerprint as before them
 // (the golden gate checks the four schemes; this is the quick version on the small run).
 TEST(Sph, StableRunIsNotFlagged) {

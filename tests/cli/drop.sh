@@ -147,4 +147,20 @@ check "cohesionless: centre held, radius C sin5" '(-(.sx + .sy) / 2 - 51.9615242
 jq -e --slurpfile s sigma3.json '. == $s[0]' r2.json >/dev/null || fail "the batch's rule hold_sigma3 differs from --rule hold_sigma3"
 check "unknown rule named" '.field == "rule" and (.error | test("shu2020, hold_sigma3, cohesionless"))' r3.json
 ok "--rule and per-line rule (hold_sigma3, cohesionless; an unknown one refused on its line)"
+
+# --- a nonlocal onset's average (--onset-sx/-sy/-txy; a line's onset_sx/_sy/_txy) ----------------
+# nonlocal_onset: a stress beyond the intact surface (uniaxial 200 MPa, c = 30) with an average inside
+# it (60 MPa) stays intact and untouched; without an average the map is local and it fails.
+"$ROCKSPH" drop --rule nonlocal_onset --sx -10 --sy -200 --txy 0 --c 30 --onset-sx -5 --onset-sy -60 --onset-txy 0 > held.json
+check "nonlocal_onset: an average inside the surface holds the particle" '.state == "intact" and .event == null and .sy == -200' held.json
+"$ROCKSPH" drop --rule nonlocal_onset --sx -10 --sy -200 --txy 0 --c 30 > alone.json
+check "nonlocal_onset without an average: the local map" '.state == "shear" and .event == "shear"' alone.json
+echo '{"sx": -10, "sy": -200, "txy": 0, "c": 30, "rule": "nonlocal_onset", "onset_sx": -5, "onset_sy": -60, "onset_txy": 0}' |
+  "$ROCKSPH" drop --batch > held_batch.json
+jq -e --slurpfile s held.json '. == $s[0]' held_batch.json >/dev/null || fail "the batch's onset average differs from --onset-*"
+expect_error "onset_sx" --sx 0 --sy -10 --txy 0 --c 30 --onset-sx 0 --onset-sy -10 --onset-txy 0
+expect_error "onset_txy" --rule nonlocal_onset --sx 0 --sy -10 --txy 0 --c 30 --onset-sx 0 --onset-sy -10
+expect_error "onset-sy" --rule nonlocal_onset --sx 0 --sy -10 --txy 0 --c 30 --onset-sx 0 --onset-sy nan --onset-txy 0
+expect_error "batch" --batch --onset-sx 0 < /dev/null
+ok "--onset-*: the average reaches nonlocal_onset's drop; refused for a rule without one and in part"
 echo "drop.sh: all passed"

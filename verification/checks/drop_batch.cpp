@@ -42,6 +42,26 @@ std::vector<const Parameter*> drop_parameters() {
   return out;
 }
 
+namespace {
+
+constexpr const char* kOnsetKeys[] = {"onset_sx", "onset_sy", "onset_txy"};
+
+// An onset average only for a rule that reads one: for the others it would be ignored, silently.
+void check_onset(const Stress2& onset, const RunParams& params) {
+  const FailureRuleInfo& info = failure_rule_info(params.material.rule);
+  if (!info.onset_length) {
+    std::string with;
+    for (const FailureRuleInfo& rule : failure_rules())
+      if (rule.onset_length) with += (with.empty() ? "" : ", ") + std::string(rule.name);
+    throw InputError(kOnsetKeys[0], "rule " + std::string(info.name) + " has no nonlocal onset (only " + with + " reads an average)");
+  }
+  const double v[] = {onset.sx, onset.sy, onset.txy};
+  for (int k = 0; k < 3; ++k)
+    if (!(std::isfinite(v[k]) && std::abs(v[k]) <= 1e100)) throw InputError(kOnsetKeys[k], "must be finite with magnitude <= 1e100");
+}
+
+}  // namespace
+
 ordered_json drop_answer(const DropRecord& r) {
   const FailureState state = parse_failure_state(r.state);
   for (const Parameter* e : drop_parameters())
@@ -49,8 +69,10 @@ ordered_json drop_answer(const DropRecord& r) {
       throw InputError(std::string(e->short_name()), "must be finite (" + std::string(e->unit.empty() ? "a ratio" : e->unit) + ")");
   const Stress2 stress{r.sx, r.sy, r.txy};
   check_stress(stress);  // a bad stress is named before a bad strength, whatever else is wrong
+  if (r.onset) check_onset(*r.onset, r.params);
   const Strength strength = particle_strength(r.params.material, r.c);  // names c, phi0, phi1, k1, k2
-  const DropResult d = make_failure_rule(r.params)->drop(stress, strength, state);
+  const auto rule = make_failure_rule(r.params);
+  const DropResult d = r.onset ? rule->drop_nonlocal(stress, *r.onset, strength, state) : rule->drop(stress, strength, state);
   ordered_json out;
   out["state"] = std::string(to_string(d.state));
   out["event"] = d.event == FailureEvent::none ? ordered_json(nullptr) : ordered_json(std::string(to_string(d.event)));
@@ -69,7 +91,7 @@ DropRecord parse_drop_record(const std::string& line, const DropRecord& defaults
   const nlohmann::json obj = parse_json(line, "");
   if (!obj.is_object()) throw std::invalid_argument("expected a JSON object");
   const std::vector<const Parameter*> parameters = drop_parameters();
-  std::vector<std::string> known = {"sx", "sy", "txy", "c", "state", "rule"};
+  std::vector<std::string> known = {"sx", "sy", "txy", "c", "state", "rule", "onset_sx", "onset_sy", "onset_txy"};
   for (const Parameter* e : parameters) known.emplace_back(e->short_name());
   for (const auto& [key, value] : obj.items())
     if (std::find(known.begin(), known.end(), key) == known.end()) {
@@ -94,6 +116,11 @@ DropRecord parse_drop_record(const std::string& line, const DropRecord& defaults
     if (!it->is_string()) throw InputError("rule", "must be a string (" + failure_rule_list() + ")");
     r.params.material.rule = parse_failure_rule(it->get<std::string>());
   }
+  int given = 0;
+  for (const char* key : kOnsetKeys) given += obj.contains(key) ? 1 : 0;
+  if (given > 0)  // the three or none: number_field names a missing one
+    r.onset = Stress2{number_field(obj, kOnsetKeys[0], std::nullopt), number_field(obj, kOnsetKeys[1], std::nullopt),
+                      number_field(obj, kOnsetKeys[2], std::nullopt)};
   return r;
 }
 

@@ -10,6 +10,7 @@
 
 #include "solver/parameter_table.hpp"
 #include "solver/params.hpp"
+#include "solver/stress_drop.hpp"
 
 namespace rocksph {
 
@@ -17,6 +18,9 @@ namespace rocksph {
 struct DropRecord {
   double sx = 0, sy = 0, txy = 0, c = 0;
   std::string state = "intact";
+  // The average a nonlocal onset reads (MPa; FailureRule::drop_nonlocal), for a rule that has one
+  // (FailureRuleInfo::onset_length); none: the local map.
+  std::optional<Stress2> onset;
   // material.rule and the parameters the rules read (drop_parameters()), at the table's defaults
   // (the paper's strength, SPEC.md §2) unless a record or option sets them.
   RunParams params;
@@ -26,12 +30,14 @@ struct DropRecord {
 // registered rule reads, in table order. Numbers only (a rule reading another kind is a logic_error).
 std::vector<const Parameter*> drop_parameters();
 
-// Validates (InputError names the field) and applies the record's rule: {"state", "event", "sx",
-// "sy", "txy", "k", "r0", "r1", "capped"}.
+// Validates (InputError names the field) and applies the record's rule, with its onset average if
+// given (refused for a rule without a nonlocal onset): {"state", "event", "sx", "sy", "txy", "k",
+// "r0", "r1", "capped"}.
 nlohmann::ordered_json drop_answer(const DropRecord& r);
 
-// One JSON Lines record: an object with keys sx, sy, txy, c (required) and state, rule and the short
-// names of drop_parameters() (optional, taken from `defaults`). Throws InputError (the key, or an
+// One JSON Lines record: an object with keys sx, sy, txy, c (required) and state, rule, the short
+// names of drop_parameters() (optional, taken from `defaults`) and onset_sx, onset_sy, onset_txy
+// (optional, the three or none). Throws InputError (the key, or an
 // empty field for text that is not JSON) or std::invalid_argument (not an object).
 DropRecord parse_drop_record(const std::string& line, const DropRecord& defaults);
 

@@ -9,8 +9,13 @@
 // --rule NAME picks the failure rule (rocksph rules; default the paper's). The rules' parameters
 // (--phi0, --phi1, --k1, --k2) are the parameter table's entries the rules read, by their short names.
 //
+// --onset-sx, --onset-sy, --onset-txy give the average a nonlocal onset reads (FailureRule::
+// drop_nonlocal; the three or none, and only for a rule with one: nonlocal_onset); without them
+// the map is local (for nonlocal_onset: the average is the stress itself).
+//
 // --batch reads JSON Lines from stdin, one object per line with keys sx, sy, txy, c (required) and
-// state, rule, phi0, phi1, k1, k2 (optional; the command-line values are their defaults). It writes one
+// state, rule, phi0, phi1, k1, k2, onset_sx, onset_sy, onset_txy (optional; the command-line values
+// are their defaults, except the onset's, which belong to each stress). It writes one
 // output line per input line, in order, flushed as it goes (nothing accumulates). A bad line gets
 // {"error": "FIELD: why", "field": FIELD or null, "line": N}; the other lines are still answered and
 // the exit status is 1. Line numbers count every physical line of stdin. Blank (whitespace-only)
@@ -51,6 +56,8 @@ struct DropOpts {
   Record defaults;  // sx, sy, txy, c are set from the options in single mode only
   std::string rule = std::string(rocksph::failure_rules().front().name);
   CLI::Option* stress_opts[4] = {};
+  rocksph::Stress2 onset;
+  CLI::Option* onset_opts[3] = {};
   bool batch = false;
 };
 
@@ -153,7 +160,17 @@ int run_single(const DropOpts& o) {
   static const char* names[] = {"sx", "sy", "txy", "c"};
   for (int i = 0; i < 4; ++i)
     if (o.stress_opts[i]->count() == 0) throw InputError(names[i], "required (or use --batch)");
-  std::cout << drop_answer(o.defaults).dump() << '\n';
+  static const char* onset_names[] = {"onset_sx", "onset_sy", "onset_txy"};
+  int given = 0;
+  for (CLI::Option* opt : o.onset_opts) given += opt->count() > 0 ? 1 : 0;
+  Record r = o.defaults;
+  if (given > 0) {
+    for (int i = 0; i < 3; ++i)
+      if (o.onset_opts[i]->count() == 0)
+        throw InputError(onset_names[i], "required with the other --onset options (the average's three components, or none)");
+    r.onset = o.onset;
+  }
+  std::cout << drop_answer(r).dump() << '\n';
   return 0;
 }
 
@@ -166,6 +183,9 @@ const bool registered_drop = rocksph::cli::register_command(
       o->stress_opts[1] = sub.add_option("--sy", d.sy, "sigma_y, MPa, tension-positive")->check(decimal_number);
       o->stress_opts[2] = sub.add_option("--txy", d.txy, "tau_xy, MPa")->check(decimal_number);
       o->stress_opts[3] = sub.add_option("--c", d.c, "cohesion, MPa (> 0)")->check(decimal_number);
+      o->onset_opts[0] = sub.add_option("--onset-sx", o->onset.sx, "the onset's average of sigma_x, MPa (nonlocal_onset only)")->check(decimal_number);
+      o->onset_opts[1] = sub.add_option("--onset-sy", o->onset.sy, "the onset's average of sigma_y, MPa")->check(decimal_number);
+      o->onset_opts[2] = sub.add_option("--onset-txy", o->onset.txy, "the onset's average of tau_xy, MPa")->check(decimal_number);
       sub.add_option("--state", d.state, "failure state before the map: intact, tensile or shear")
           ->capture_default_str();
       sub.add_option("--rule", o->rule, "failure rule (rocksph rules): " + rocksph::failure_rule_list())
@@ -184,6 +204,7 @@ const bool registered_drop = rocksph::cli::register_command(
                                         "Read JSON Lines from stdin (keys sx, sy, txy, c; optional state, rule "
                                         "and the rule parameters default to the options); one line out per line in");
       for (CLI::Option* s : o->stress_opts) batch->excludes(s);
+      for (CLI::Option* s : o->onset_opts) batch->excludes(s);
       return std::function<int()>([o] {
         o->defaults.params.material.rule = rocksph::parse_failure_rule(o->rule);
         return o->batch ? run_batch(o->defaults) : run_single(*o);
