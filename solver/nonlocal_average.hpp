@@ -1,9 +1,10 @@
 #pragma once
-// The average a nonlocal onset reads (solver/rule_nonlocal_onset.hpp): a particle's stress averaged
-// over the particles of the reference lattice around it with the Gaussian weight of Pijaudier-Cabot
-// & Bažant 1987 (J. Eng. Mech. 113:1512-1533), α(r) = exp(−(2r/l)²), cut off where either offset
-// passes l (there α <= e^−4 = 1.8%), and normalised by the weights of the particles the specimen
-// has, so that a uniform stress averages to itself at the faces and corners too.
+// The average a nonlocal onset reads (solver/rule_nonlocal_onset.hpp): a field of three components
+// per particle (the solver gives it the effective stresses) averaged over the particles of the
+// reference lattice around it with the Gaussian weight of Pijaudier-Cabot & Bažant 1987 (J. Eng.
+// Mech. 113:1512-1533), α(r) = exp(−(2r/l)²), cut off where either offset passes l (there α <=
+// e^−4 = 1.8%), and normalised by the weights of the particles the specimen has, so that a uniform
+// field averages to itself at the faces and corners too.
 //
 // Why a Gaussian: it is a product of one weight per axis, and on the rectangular reference lattice
 // (a total-Lagrangian average) so is its normalisation, so the average is two one-dimensional sums,
