@@ -170,10 +170,10 @@ mutants=(
   'solver/rule_nonlocal_onset.cpp|    const Onset o = failure_onset(mohr_of(onset), m, state);|    const Onset o = failure_onset(mohr_of(s), m, state);|killed'
   'solver/nonlocal_average.cpp|  while (static_cast<double>(reach_ + 1) * dx <= l) ++reach_;|  while (static_cast<double>(reach_ + 1) * dx < l) ++reach_;|killed'
   'solver/sph.cpp|  if (params.material.failure && rule_info.onset_length) {|  if (false) {|killed||RuleNonlocalOnset*'
-  'solver/sph.cpp|onset_.row_sum(i, effective_.data(), |onset_.row_sum(i, trial_.data(), |killed||RuleNonlocalOnset*'
+  'solver/sph.cpp|    ae_flag_[i] = apply_failure_rule(i, e[0], e[1], e[2], volume, false, &onset, sigma);|    ae_flag_[i] = apply_failure_rule(i, e[0], e[1], e[2], volume, false, &onset, sigma); effective_[3 * static_cast<std::size_t>(i)] = sigma.sx, effective_[3 * static_cast<std::size_t>(i) + 1] = sigma.sy, effective_[3 * static_cast<std::size_t>(i) + 2] = sigma.txy;|killed||RuleNonlocalOnset*'
   'solver/sph.cpp|      const Stress2 effective = advance(f[0], f[1], f[2]);|      const Stress2 effective = sigma;|killed||RuleNonlocalOnset*'
   'verification/checks/drop_batch.cpp|  if (!info.onset_length) {|  if (false) {|killed||DropBatch*'
-  'verification/checks/drop_batch.cpp|    if (!(std::isfinite(v[k]) && std::abs(v[k]) <= 1e100)) throw|    if (false) throw|killed||DropBatch*'
+  'verification/checks/drop_batch.cpp|    throw e.refiled("onset_" + e.field);|    (void)e;|killed||DropBatch*'
   'verification/cli/cmd_drop.cpp|      if (o.onset_opts[i]->count() == 0)|      if (false)|killed|drop'
   'solver/sph.cpp|    bad \|= out_of_bounds(sigma, p_.rho[i], slim, rho_lo, rho_hi);  // the stress of the rule|    bad = false;|killed||Sph.NegativeViscosity*'
 )

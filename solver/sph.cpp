@@ -341,7 +341,6 @@ SphSolver::SphSolver(const RunParams& params, Particles particles, BoundaryConfi
   const FailureRuleInfo& rule_info = failure_rule_info(params.material.rule);
   if (params.material.failure && rule_info.onset_length) {
     onset_ = NonlocalAverage(p_.nx, p_.ny, params.geometry.dx, rule_info.onset_length(params));
-    trial_.assign(3 * n, 0.0);
     rate_.assign(3 * n, 0.0);
     effective_.assign(3 * n, 0.0);
     row_sums_.assign(3 * n, 0.0);
@@ -458,10 +457,12 @@ void SphSolver::update_stress() {
     Stress2 sigma = advance(p_.sxx[i], p_.syy[i], p_.sxy[i]);
     if (ghost_[i + 1] > ghost_[i]) wall_work_[i] += ghost_stress_power(i, volume, sigma.sx, sigma.sy, sigma.txy);
     if (nonlocal_) {  // the rule waits for every effective stress: failure_pass()
+      // The trial stress waits in p_ (this pass reads only particle i's own stress, and the next
+      // reads only effective_), the strain rate in rate_ for the drop's energy.
       const std::size_t k = 3 * static_cast<std::size_t>(i);
-      double *t = &trial_[k], *e = &rate_[k], *f = &effective_[k];
+      double *e = &rate_[k], *f = &effective_[k];
       const Stress2 effective = advance(f[0], f[1], f[2]);
-      t[0] = sigma.sx, t[1] = sigma.sy, t[2] = sigma.txy, e[0] = exx, e[1] = eyy, e[2] = exy;
+      p_.sxx[i] = sigma.sx, p_.syy[i] = sigma.sy, p_.sxy[i] = sigma.txy, e[0] = exx, e[1] = eyy, e[2] = exy;
       f[0] = effective.sx, f[1] = effective.sy, f[2] = effective.txy;
       continue;
     }
@@ -487,9 +488,8 @@ void SphSolver::failure_pass() {
   for (std::int32_t i = 0; i < n; ++i) onset_.row_sum(i, effective_.data(), &row_sums_[3 * static_cast<std::size_t>(i)]);
 #pragma omp for schedule(static)
   for (std::int32_t i = 0; i < n; ++i) {
-    const double* t = &trial_[3 * static_cast<std::size_t>(i)];
     const double* e = &rate_[3 * static_cast<std::size_t>(i)];
-    Stress2 sigma{t[0], t[1], t[2]};
+    Stress2 sigma{p_.sxx[i], p_.syy[i], p_.sxy[i]};  // the trial stress of update_stress()
     const Stress2 onset = onset_.average(i, row_sums_.data());
     ae_flag_[i] = apply_failure_rule(i, e[0], e[1], e[2], volume, false, &onset, sigma);
     p_.sxx[i] = sigma.sx, p_.syy[i] = sigma.sy, p_.sxy[i] = sigma.txy;
@@ -613,7 +613,7 @@ std::size_t SphSolver::memory_bytes() const {
   auto add = [&](const auto& v) { b += v.capacity() * sizeof(v[0]); };
   for (const auto* v : {&p_.x, &p_.y, &p_.x0, &p_.y0, &p_.vx, &p_.vy, &p_.rho, &p_.sxx, &p_.syy, &p_.sxy,
                         &p_.cohesion, &correction_, &volume_, &inv_rho_, &wall_work_, &viscous_work_, &drop_energy_, &drop_lag_, &list_.x_built, &list_.y_built,
-                        &release_gap_top_, &release_gap_bottom_, &wall_force_y_})
+                        &release_gap_top_, &release_gap_bottom_, &wall_force_y_, &rate_, &effective_, &row_sums_})
     add(*v);
   for (const PairGeometry* g : {&pairs_, &ghosts_}) {
     add(g->i), add(g->j);

@@ -164,11 +164,11 @@ class SphSolver {
                                    bool paper_rule, const Stress2* onset, Stress2& sigma);
   void failure_pass();  // update_stress()'s second pass under a nonlocal onset
   // A rule with a nonlocal onset (solver/rule_nonlocal_onset.hpp): the average its onset reads, of
-  // the effective stresses effective_; the trial stresses trial_ and strain rates rate_ of the first
-  // pass for the drop and its energy. Empty for a local rule.
+  // the effective stresses effective_; the strain rates rate_ of the first pass for the drop's
+  // energy (the trial stresses wait in the particles). Empty for a local rule.
   NonlocalAverage onset_;
   bool nonlocal_ = false;
-  std::vector<double> trial_, rate_;  // per particle sx, sy, txy and exx, eyy, exy of the first pass
+  std::vector<double> rate_;  // per particle exx, eyy, exy of the first pass
   // Per particle the effective stress sx, sy, txy: the stress its strain would carry had it never
   // dropped (continuum damage mechanics' effective stress, C : epsilon), integrated by the same
   // Hooke rate as the stress and never dropped. Bit for bit the stress while a particle is intact.

@@ -44,20 +44,21 @@ std::vector<const Parameter*> drop_parameters() {
 
 namespace {
 
-constexpr const char* kOnsetKeys[] = {"onset_sx", "onset_sy", "onset_txy"};
-
 // An onset average only for a rule that reads one: for the others it would be ignored, silently.
+// Its components have the stress's bounds (check_stress), named as the onset's.
 void check_onset(const Stress2& onset, const RunParams& params) {
   const FailureRuleInfo& info = failure_rule_info(params.material.rule);
   if (!info.onset_length) {
     std::string with;
     for (const FailureRuleInfo& rule : failure_rules())
       if (rule.onset_length) with += (with.empty() ? "" : ", ") + std::string(rule.name);
-    throw InputError(kOnsetKeys[0], "rule " + std::string(info.name) + " has no nonlocal onset (only " + with + " reads an average)");
+    throw InputError(kDropOnsetKeys[0], "rule " + std::string(info.name) + " has no nonlocal onset (only " + with + " reads an average)");
   }
-  const double v[] = {onset.sx, onset.sy, onset.txy};
-  for (int k = 0; k < 3; ++k)
-    if (!(std::isfinite(v[k]) && std::abs(v[k]) <= 1e100)) throw InputError(kOnsetKeys[k], "must be finite with magnitude <= 1e100");
+  try {
+    check_stress(onset);
+  } catch (const InputError& e) {
+    throw e.refiled("onset_" + e.field);
+  }
 }
 
 }  // namespace
@@ -117,10 +118,10 @@ DropRecord parse_drop_record(const std::string& line, const DropRecord& defaults
     r.params.material.rule = parse_failure_rule(it->get<std::string>());
   }
   int given = 0;
-  for (const char* key : kOnsetKeys) given += obj.contains(key) ? 1 : 0;
+  for (const char* key : kDropOnsetKeys) given += obj.contains(key) ? 1 : 0;
   if (given > 0)  // the three or none: number_field names a missing one
-    r.onset = Stress2{number_field(obj, kOnsetKeys[0], std::nullopt), number_field(obj, kOnsetKeys[1], std::nullopt),
-                      number_field(obj, kOnsetKeys[2], std::nullopt)};
+    r.onset = Stress2{number_field(obj, kDropOnsetKeys[0], std::nullopt), number_field(obj, kDropOnsetKeys[1], std::nullopt),
+                      number_field(obj, kDropOnsetKeys[2], std::nullopt)};
   return r;
 }
 

@@ -14,6 +14,9 @@
 
 namespace rocksph {
 
+// The names of an onset average's components: a line's keys, and (with - for _) drop's options.
+inline constexpr const char* kDropOnsetKeys[] = {"onset_sx", "onset_sy", "onset_txy"};
+
 // One input record, in the units of the command line (MPa, degrees).
 struct DropRecord {
   double sx = 0, sy = 0, txy = 0, c = 0;

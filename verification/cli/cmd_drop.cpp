@@ -160,14 +160,13 @@ int run_single(const DropOpts& o) {
   static const char* names[] = {"sx", "sy", "txy", "c"};
   for (int i = 0; i < 4; ++i)
     if (o.stress_opts[i]->count() == 0) throw InputError(names[i], "required (or use --batch)");
-  static const char* onset_names[] = {"onset_sx", "onset_sy", "onset_txy"};
   int given = 0;
   for (CLI::Option* opt : o.onset_opts) given += opt->count() > 0 ? 1 : 0;
   Record r = o.defaults;
   if (given > 0) {
     for (int i = 0; i < 3; ++i)
       if (o.onset_opts[i]->count() == 0)
-        throw InputError(onset_names[i], "required with the other --onset options (the average's three components, or none)");
+        throw InputError(rocksph::kDropOnsetKeys[i], "required with the other --onset options (the average's three components, or none)");
     r.onset = o.onset;
   }
   std::cout << drop_answer(r).dump() << '\n';
